@@ -12,6 +12,7 @@ add_library(synthetic_world_algo STATIC
   src/parametric_head.cpp
   src/ray_caster.cpp
   src/renderer.cpp
+  src/scene_generator.cpp
   src/scene_parser.cpp
   src/truth_message.cpp
   src/world.cpp)
