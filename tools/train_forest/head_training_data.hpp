@@ -1,6 +1,13 @@
 // Rendered training data for the head-pose forest: MakeHuman heads with random morph
-// weights and the built-in parametric head, on a torso, at random Biwi-like poses, seen
-// by a Kinect-like depth camera (the synthetic world's renderer and noise model).
+// weights and the built-in parametric head, on a torso, seen by a Kinect-like depth camera
+// (the synthetic world's renderer and noise model). Two kinds of views:
+// - camera: the head 0.8-1.25 m in front of the camera at random Biwi-like poses, the
+//   image as the camera sees it (the release's training setup);
+// - normalised: the head 0.9-2.7 m from the robot's camera (the paper's mount: 57.5 cm
+//   above R, 26 deg down), turned and pitched as people at a table are, the camera's noisy
+//   image moved into P and splatted by head_pose.normalise's own ViewpointNormaliser
+//   (anchored on a head top it finds, or on a skeleton-like noisy head centre): the views
+//   the forest sees behind the normalisation.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +23,26 @@
 
 namespace perspecta::head_pose {
 
+enum class TrainingViews { camera, normalised };
+
+// Ranges of the normalised views (robot frame R: x towards the people, z up).
+struct NormalisedViewOptions {
+  double min_distance_m = 0.9, max_distance_m = 2.7;   // head centre, horizontally from R
+  double lateral_m = 0.6;                              // |y| of the head centre in R
+  double min_height_m = 0.15, max_height_m = 0.55;     // head centre above R (camera: 0.575)
+  double camera_height_jitter_m = 0.03, camera_tilt_jitter_deg = 3;   // around the paper's mount
+  double yaw_deg = 70;                                 // head turned from facing the robot, +-
+  double min_pitch_deg = -20, max_pitch_deg = 45;      // Eq. 10 pitch, positive = looking down
+  double roll_deg = 15;
+  double table_probability = 0.6;                      // a table in front of the person
+  double head_top_anchor_fraction = 0.6;               // else a skeleton-like anchor
+  double skeleton_noise_m = 0.03;                      // uniform +- per axis around the head centre
+};
+
 struct TrainingDataOptions {
   int images = 300;
+  TrainingViews views = TrainingViews::camera;
+  NormalisedViewOptions normalised;
   double parametric_fraction = 0.2;       // share of parametric heads (the rest MakeHuman)
   double yaw_deg = 75, pitch_deg = 60, roll_deg = 30;   // uniform in +-range (release convention)
   double min_distance_m = 0.8, max_distance_m = 1.25;   // head centre depth
@@ -36,7 +61,8 @@ struct TrainingData {
   int makehuman_heads = 0, parametric_heads = 0;
 };
 
-// One rendered validation image: depth (full 640x480 Kinect-like camera) and its true pose.
+// One rendered validation image: depth (full 640x480 Kinect-like camera, or the 640x480
+// normalised view) and its true pose in that image's optical frame.
 struct ValidationImage {
   DepthImage depth;
   Intrinsics K;

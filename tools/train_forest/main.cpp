@@ -1,7 +1,8 @@
 // perspecta-train-forest: trains the head-pose forest on rendered heads (docs/head_pose.md).
 //
 //   perspecta-train-forest --config small --out /tmp/heads.forest
-//   perspecta-train-forest --config default --out models/heads.forest   # the committed model
+//   perspecta-train-forest --config normalised --out models/heads.forest   # the committed model
+//   perspecta-train-forest --evaluate-scenes models/heads.forest           # on the demo and Fig. 8 scenes
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "head_training_data.hpp"
+#include "scene_evaluation.hpp"
 #include "perspecta/data.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta/head_pose/biwi.hpp"
@@ -28,14 +30,19 @@ namespace {
 
 struct Preset {
   int images, trees, depth, tests, thresholds, min_samples, positives, negatives;
+  TrainingViews views = TrainingViews::camera;
+  double sample_fraction = 1.0, parametric_fraction = 0.2;
+  int crop = 300;
 };
 
-// "test": seconds, for tests; "small": a few minutes; "default": the committed model;
-// "full": the configuration closest to Fanelli et al. (hours on 2 cores).
+// "test": seconds, for tests; "small": a few minutes; "default": camera views (the
+// release's setup); "normalised": the committed model, trained on the views behind
+// head_pose.normalise; "full": the configuration closest to Fanelli et al. (hours on 2 cores).
 const std::map<std::string, Preset> kPresets = {
     {"test", {60, 2, 10, 100, 8, 10, 40, 40}},
     {"small", {300, 5, 13, 200, 10, 15, 50, 50}},
     {"default", {1200, 10, 15, 300, 10, 20, 60, 80}},
+    {"normalised", {1600, 10, 15, 200, 10, 20, 70, 70, TrainingViews::normalised, 0.5, 0.35, 260}},
     {"full", {6000, 10, 15, 2000, 10, 20, 80, 80}},
 };
 
@@ -85,6 +92,27 @@ void run_validation(const std::string& file, TrainingDataOptions d, int count) {
   }
 }
 
+// The forest behind head_pose.normalise on the demo scene (parametric heads) and the Fig. 8
+// scene (MakeHuman heads, skipped without the data), every band of 1-2.5 m.
+void run_scene_evaluation(const std::string& forest, int frame_step) {
+  const std::filesystem::path configs = std::filesystem::path(PERSPECTA_SOURCE_DIR) / "configs" / "scenes";
+  for (const char* name : {"two_people_table", "fig8_focal_points"}) {
+    if (std::string(name) == "fig8_focal_points" && !std::filesystem::exists(data_path("makehuman") / "base.obj")) {
+      std::printf("%s: skipped, MakeHuman data missing (%s)\n", name, data_path("makehuman").c_str());
+      continue;
+    }
+    SceneEvaluationOptions o;
+    o.scene = configs / (std::string(name) + ".yaml");
+    o.forest = forest;
+    o.frame_step = frame_step;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto bands = evaluate_on_scene(o);
+    std::printf("%s", bands_table(name, bands).c_str());
+    std::fprintf(stderr, "[evaluate-scenes] %s: %.0f s\n", name,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,7 +123,11 @@ int main(int argc, char** argv) {
   bool no_makehuman = false, quiet = false;
   int validate = 0;
   std::string evaluate;
-  app.add_option("--config", preset, "preset: test, small, default, full")->check(CLI::IsMember({"test", "small", "default", "full"}));
+  std::string views, evaluate_scenes;
+  int frame_step = 1;
+  app.add_option("--config", preset, "preset: test, small, default, normalised, full")
+      ->check(CLI::IsMember({"test", "small", "default", "normalised", "full"}));
+  app.add_option("--views", views, "camera or normalised (overrides the preset)")->check(CLI::IsMember({"camera", "normalised"}));
   app.add_option("--out", out, "output .forest file");
   app.add_option("--images", images, "rendered training images (overrides the preset)");
   app.add_option("--trees", trees, "trees (overrides the preset)");
@@ -108,18 +140,27 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress line");
   app.add_option("--validate", validate, "after training, evaluate on this many held-out rendered images and the Biwi frames");
   app.add_option("--evaluate", evaluate, "only evaluate this forest (file or release folder) on --validate images");
+  app.add_option("--evaluate-scenes", evaluate_scenes,
+                 "only evaluate this forest behind head_pose.normalise on the demo and Fig. 8 scenes at 1-2.5 m");
+  app.add_option("--frame-step", frame_step, "--evaluate-scenes: every n-th frame")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   try {
     const Preset p = kPresets.at(preset);
+    if (!evaluate_scenes.empty()) {
+      run_scene_evaluation(evaluate_scenes, frame_step);
+      return 0;
+    }
     if (out.empty() && evaluate.empty()) throw InvalidInput("--out is required (the .forest file to write)");
     TrainingDataOptions d;
     d.images = images > 0 ? images : p.images;
+    d.views = views.empty() ? p.views : views == "normalised" ? TrainingViews::normalised : TrainingViews::camera;
+    d.parametric_fraction = p.parametric_fraction;
     d.seed = seed;
     d.threads = threads;
     d.samples.positives = p.positives;
     d.samples.negatives = p.negatives;
-    d.samples.crop = 300;
+    d.samples.crop = p.crop;
     if (!no_makehuman) d.makehuman_dir = makehuman;
     TrainerParams t;
     t.trees = trees > 0 ? trees : p.trees;
@@ -127,6 +168,7 @@ int main(int argc, char** argv) {
     t.tests_per_node = tests > 0 ? tests : p.tests;
     t.thresholds_per_test = p.thresholds;
     t.min_samples = p.min_samples;
+    t.sample_fraction = p.sample_fraction;
     t.threads = threads;
     t.seed = seed;
 
@@ -172,9 +214,19 @@ int main(int argc, char** argv) {
         {"tests_per_node", t.tests_per_node},
         {"thresholds_per_test", t.thresholds_per_test},
         {"min_samples", t.min_samples},
+        {"sample_fraction", t.sample_fraction},
+        {"views", d.views == TrainingViews::normalised ? "normalised" : "camera"},
+        {"parametric_fraction", d.parametric_fraction},
+        {"crop_px", d.samples.crop},
         {"lambda", t.lambda},
-        {"pose_range_deg", {{"yaw", d.yaw_deg}, {"pitch", d.pitch_deg}, {"roll", d.roll_deg}}},
-        {"distance_m", {d.min_distance_m, d.max_distance_m}},
+        {"pose_range_deg", d.views == TrainingViews::normalised
+                               ? nlohmann::json{{"yaw", d.normalised.yaw_deg},
+                                                {"pitch", {d.normalised.min_pitch_deg, d.normalised.max_pitch_deg}},
+                                                {"roll", d.normalised.roll_deg}}
+                               : nlohmann::json{{"yaw", d.yaw_deg}, {"pitch", d.pitch_deg}, {"roll", d.roll_deg}}},
+        {"distance_m", d.views == TrainingViews::normalised
+                           ? nlohmann::json{d.normalised.min_distance_m, d.normalised.max_distance_m}
+                           : nlohmann::json{d.min_distance_m, d.max_distance_m}},
         {"noise", d.noise},
         {"nose_offset_m", {data.mean_nose_G.x(), data.mean_nose_G.y(), data.mean_nose_G.z()}},
         {"render_seconds", render_s},

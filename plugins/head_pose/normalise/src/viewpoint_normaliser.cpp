@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -34,46 +34,68 @@ std::vector<Eigen::Vector3d> ViewpointNormaliser::head_tops(const RgbdFrame& fra
   struct Cell {
     double z = -1e9;
     Eigen::Vector3d top = Eigen::Vector3d::Zero();
+    bool used = false;
   };
-  std::map<std::pair<int, int>, Cell> grid;
+  // A dense height map over the cells the cloud covers (every point of interest lies within
+  // max_range_m of the camera, so the map is at most 2 * max_range_m / kCell a side).
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(D.pixels() / 4);
   const Eigen::Isometry3d& T_R_K = frame.T_R_K;
+  const double range2 = p.max_range_m * p.max_range_m;
   for (int v = 0; v < D.height; v += 2)
     for (int u = 0; u < D.width; u += 2) {
       const float d = D.at(u, v);
       if (!(d > 0.f) || !std::isfinite(d)) continue;
       const Eigen::Vector3d pK = optical_to_body(frame.intrinsics.unproject_optical(u, v, d));
-      if (pK.norm() > p.max_range_m) continue;
+      if (pK.squaredNorm() > range2) continue;
       const Eigen::Vector3d pR = T_R_K * pK;
       if (pR.z() < p.min_head_height_m || pR.z() > p.max_head_height_m) continue;
-      Cell& c = grid[{int(std::floor(pR.x() / kCell)), int(std::floor(pR.y() / kCell))}];
-      if (pR.z() > c.z) {
-        c.z = pR.z();
-        c.top = pR;
-      }
+      points.push_back(pR);
     }
+  if (points.empty()) return tops;
+  int gx0 = std::numeric_limits<int>::max(), gy0 = gx0, gx1 = std::numeric_limits<int>::min(), gy1 = gx1;
+  for (const Eigen::Vector3d& pR : points) {
+    const int gx = int(std::floor(pR.x() / kCell)), gy = int(std::floor(pR.y() / kCell));
+    gx0 = std::min(gx0, gx), gx1 = std::max(gx1, gx), gy0 = std::min(gy0, gy), gy1 = std::max(gy1, gy);
+  }
+  const int nx = gx1 - gx0 + 1, ny = gy1 - gy0 + 1;
+  std::vector<Cell> grid(std::size_t(nx) * std::size_t(ny));
+  const auto cell_at = [&](int gx, int gy) -> Cell* {
+    if (gx < gx0 || gx > gx1 || gy < gy0 || gy > gy1) return nullptr;
+    return &grid[std::size_t(gx - gx0) * std::size_t(ny) + std::size_t(gy - gy0)];
+  };
+  for (const Eigen::Vector3d& pR : points) {
+    Cell& c = *cell_at(int(std::floor(pR.x() / kCell)), int(std::floor(pR.y() / kCell)));
+    c.used = true;
+    if (pR.z() > c.z) {
+      c.z = pR.z();
+      c.top = pR;
+    }
+  }
   // A head top stands out: every part of the cloud 22-30 cm away from it (horizontally) is
   // at least 10 cm lower (shoulders, the table) or absent, and something lower is there (a
   // body below it). The top edge of a wall or a table has neighbours as high as itself.
   std::vector<std::pair<double, Eigen::Vector3d>> candidates;
-  for (const auto& [key, c] : grid) {
-    bool top = true;
-    int support = 0;
-    for (int k = 0; k < 16 && top; ++k) {
-      const double a = k * kPi / 8;
-      for (double r : {0.22, 0.26, 0.30}) {
-        const int gx = key.first + int(std::lround(r * std::cos(a) / kCell));
-        const int gy = key.second + int(std::lround(r * std::sin(a) / kCell));
-        auto it = grid.find({gx, gy});
-        if (it == grid.end()) continue;
-        if (it->second.z > c.z - 0.10) {
-          top = false;
-          break;
+  for (int gx = gx0; gx <= gx1; ++gx)
+    for (int gy = gy0; gy <= gy1; ++gy) {
+      const Cell& c = *cell_at(gx, gy);
+      if (!c.used) continue;
+      bool top = true;
+      int support = 0;
+      for (int k = 0; k < 16 && top; ++k) {
+        const double a = k * kPi / 8;
+        for (double r : {0.22, 0.26, 0.30}) {
+          const Cell* n = cell_at(gx + int(std::lround(r * std::cos(a) / kCell)), gy + int(std::lround(r * std::sin(a) / kCell)));
+          if (!n || !n->used) continue;
+          if (n->z > c.z - 0.10) {
+            top = false;
+            break;
+          }
+          ++support;
         }
-        ++support;
       }
+      if (top && support >= 2) candidates.emplace_back(c.z, c.top);
     }
-    if (top && support >= 2) candidates.emplace_back(c.z, c.top);
-  }
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
     if (a.first != b.first) return a.first > b.first;
     return std::make_tuple(a.second.x(), a.second.y()) < std::make_tuple(b.second.x(), b.second.y());
@@ -113,6 +135,37 @@ std::vector<Eigen::Vector3d> ViewpointNormaliser::anchors(const RgbdFrame& frame
   return out;
 }
 
+namespace {
+
+struct PixelBox {
+  int u0 = 0, v0 = 0, u1 = 0, v1 = 0;   // [u0, u1) x [v0, v1)
+};
+
+// The source pixels whose rays can meet the cube around the crop sphere: the projections of
+// its corners bound the projection of the cube (a convex set in front of the camera). The
+// whole image when the radius is 0 (no crop) or the cube reaches behind the camera.
+PixelBox crop_pixels(const Intrinsics& K, int width, int height, const Eigen::Vector3d& anchor_K, double radius) {
+  PixelBox all{0, 0, width, height};
+  if (!(radius > 0)) return all;
+  double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner_K =
+        anchor_K + radius * Eigen::Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+    const Eigen::Vector3d o = body_to_optical(corner_K);
+    if (o.z() <= 1e-3) return all;
+    const Eigen::Vector2d px = K.project_optical(o);
+    u0 = std::min(u0, px.x()), u1 = std::max(u1, px.x()), v0 = std::min(v0, px.y()), v1 = std::max(v1, px.y());
+  }
+  PixelBox b;
+  b.u0 = int(std::clamp(std::floor(u0), 0.0, double(width)));
+  b.u1 = int(std::clamp(std::ceil(u1) + 1, 0.0, double(width)));
+  b.v0 = int(std::clamp(std::floor(v0), 0.0, double(height)));
+  b.v1 = int(std::clamp(std::ceil(v1) + 1, 0.0, double(height)));
+  return b;
+}
+
+}  // namespace
+
 RgbdFrame ViewpointNormaliser::render_from(const RgbdFrame& frame, const Eigen::Isometry3d& T_P_K,
                                            const Eigen::Vector3d& anchor_K) const {
   RgbdFrame out;
@@ -134,8 +187,9 @@ RgbdFrame ViewpointNormaliser::render_from(const RgbdFrame& frame, const Eigen::
   const Eigen::Matrix3f R = T_P_K.linear().cast<float>();
   const Eigen::Vector3f t = T_P_K.translation().cast<float>();
   const Eigen::Vector3f a = anchor_K.cast<float>();
-  for (int v = 0; v < D.height; ++v)
-    for (int u = 0; u < D.width; ++u) {
+  const PixelBox box = crop_pixels(frame.intrinsics, D.width, D.height, anchor_K, params_.crop_radius_m);
+  for (int v = box.v0; v < box.v1; ++v)
+    for (int u = box.u0; u < box.u1; ++u) {
       const float d = D.at(u, v);
       if (!(d > 0.f) || !std::isfinite(d)) continue;
       const Eigen::Vector3f pK = optical_to_body(frame.intrinsics.unproject_optical(u, v, d)).cast<float>();

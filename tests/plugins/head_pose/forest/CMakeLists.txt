@@ -6,7 +6,7 @@ perspecta_add_test(test_head_pose_forest
 if(TARGET synthetic_world_algo)
   perspecta_add_test(test_head_pose_training_data
     SOURCES test_training_data.cpp ${PROJECT_SOURCE_DIR}/tools/train_forest/head_training_data.cpp
-    LIBRARIES forest_algo synthetic_world_algo)
+    LIBRARIES forest_algo normalise_algo synthetic_world_algo)
   if(TARGET test_head_pose_training_data)
     target_include_directories(test_head_pose_training_data PRIVATE ${PROJECT_SOURCE_DIR}/tools/train_forest)
   endif()
