@@ -9,6 +9,9 @@ add_library(perspecta_ab STATIC
   src/descriptive.cpp
   src/paired_t_test.cpp
   src/wilcoxon.cpp
+  src/units.cpp
+  src/permutation_test.cpp
+  src/bootstrap.cpp
   src/run_metrics.cpp
   src/comparison.cpp
   src/comparison_json.cpp

@@ -5,6 +5,7 @@ perspecta_add_test(test_ab
     test_descriptive.cpp
     test_paired_t_test.cpp
     test_wilcoxon.cpp
+    test_units.cpp
     test_run_metrics.cpp
     test_comparison.cpp
     test_plots.cpp
