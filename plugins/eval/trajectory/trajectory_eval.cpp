@@ -28,13 +28,23 @@ Trajectory select(const Trajectory& t, const std::vector<std::string>& names, co
 
 Metrics trajectory_metrics(const Trajectory& trajectory, const std::vector<Trajectory>& references,
                            const std::vector<std::string>& columns, double dtw_band) {
+  return trajectory_metrics(std::vector<Trajectory>{trajectory}, references, columns, dtw_band);
+}
+
+Metrics trajectory_metrics(const std::vector<Trajectory>& candidates, const std::vector<Trajectory>& references,
+                           const std::vector<std::string>& columns, double dtw_band) {
   if (references.empty()) throw InvalidInput("eval.trajectory: no reference trajectory to compare with");
-  const learning::Demonstration g = learning::to_demonstration(select(trajectory, columns, "trajectory"));
+  if (candidates.empty()) throw InvalidInput("eval.trajectory: no trajectory to evaluate");
+  std::vector<learning::Demonstration> gs;
+  for (const auto& t : candidates) gs.push_back(learning::to_demonstration(select(t, columns, "trajectory")));
   Metrics m;
   double sum_rmse = 0, sum_dtw = 0, sum_tn = 0;
   std::vector<std::pair<std::string, double>> per;
   for (std::size_t i = 0; i < references.size(); ++i) {
     const learning::Demonstration r = learning::to_demonstration(select(references[i], columns, "reference"));
+    if (r.x.rows() == 0) throw InvalidInput("eval.trajectory: reference '" + references[i].name + "' is empty");
+    const int chosen = gs.size() == 1 || r.x.cols() != gs[0].x.cols() ? 0 : learning::nearest_start(gs, r.x.row(0));
+    const learning::Demonstration& g = gs[std::size_t(chosen)];
     if (r.x.cols() != g.x.cols())
       throw InvalidInput("eval.trajectory: reference '" + references[i].name + "' has " + std::to_string(r.x.cols()) +
                          " columns, the trajectory " + std::to_string(g.x.cols()) + " (set `columns`)");
@@ -45,6 +55,7 @@ Metrics trajectory_metrics(const Trajectory& trajectory, const std::vector<Traje
     per.emplace_back("rmse_aligned/" + name, c.rmse_aligned);
     per.emplace_back("dtw_distance/" + name, c.dtw_distance);
     per.emplace_back("rmse_time_normalised/" + name, c.rmse_time_normalised);
+    if (gs.size() > 1) per.emplace_back("candidate/" + name, double(chosen));
     sum_rmse += c.rmse_aligned;
     sum_dtw += c.dtw_distance;
     sum_tn += c.rmse_time_normalised;
@@ -65,6 +76,9 @@ void TrajectoryEvaluator::setup(Spec& s) {
   s.optional_input<Trajectory>("trajectory", "the trajectory to evaluate (e.g. a learner's `generalised`)");
   s.optional_input<TrajectorySet>("reference", "references, e.g. held-out demonstrations");
   s.optional_input<Trajectory>("reference_trajectory", "one reference, e.g. the true trajectory");
+  s.optional_input<TrajectorySet>("candidates",
+                                  "several trajectories (a multi-modal learner's modes or reproductions), used instead of `trajectory`; "
+                                  "each reference is compared with the one starting nearest its first sample");
   s.output<Metrics>("metrics", "the distances (in the units of the compared columns)");
   s.param(columns_, "columns", "columns compared, by name (empty: all)", std::vector<std::string>{});
   s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the longer sequence (-1: none)", -1.0)
@@ -76,18 +90,22 @@ void TrajectoryEvaluator::process(Context& c) {
   if (auto t = c.get_if<Trajectory>("trajectory")) trajectory_ = t;
   if (auto r = c.get_if<TrajectorySet>("reference")) references_ = r;
   if (auto r = c.get_if<Trajectory>("reference_trajectory")) reference_one_ = r;
+  if (auto k = c.get_if<TrajectorySet>("candidates")) candidates_ = k;
 }
 
 void TrajectoryEvaluator::finish(Context& c) {
-  if (!trajectory_)
-    throw InvalidInput(c.node_name() + ": no trajectory reached the evaluator (connect `trajectory`)");
+  if (!trajectory_ && !candidates_)
+    throw InvalidInput(c.node_name() + ": no trajectory reached the evaluator (connect `trajectory` or `candidates`)");
+  if (candidates_ && candidates_->trajectories.empty())
+    throw InvalidInput(c.node_name() + ": `candidates` arrived empty");
   std::vector<Trajectory> refs;
   if (references_) refs = references_->trajectories;
   if (reference_one_) refs.push_back(*reference_one_);
   if (refs.empty())
     throw InvalidInput(c.node_name() + ": no reference reached the evaluator (connect `reference` or "
                                        "`reference_trajectory`)");
-  Metrics m = trajectory_metrics(*trajectory_, refs, columns_, dtw_band_);
+  Metrics m = candidates_ ? trajectory_metrics(candidates_->trajectories, refs, columns_, dtw_band_)
+                          : trajectory_metrics(*trajectory_, refs, columns_, dtw_band_);
   m.index = index_;
   c.emit("metrics", std::move(m));
 }

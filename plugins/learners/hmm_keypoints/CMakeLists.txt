@@ -7,6 +7,7 @@ add_library(hmm_keypoints_algo STATIC
   src/lbg.cpp
   src/model_io.cpp
   src/observations.cpp
+  src/phase_alignment.cpp
   src/smoothing_spline.cpp
   src/trajectory_learner.cpp
   src/synthetic.cpp

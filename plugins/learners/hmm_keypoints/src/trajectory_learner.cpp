@@ -9,23 +9,11 @@
 #include <tbb/parallel_for.h>
 
 #include "perspecta/errors.hpp"
+#include "perspecta/learning/phase_alignment.hpp"
 
 namespace perspecta::learning {
 
 namespace {
-
-void prepare(std::vector<Demonstration>& demos, const std::vector<int>& angle_columns, const char* who) {
-  if (demos.empty()) throw InvalidInput(std::string(who) + ": no demonstrations");
-  for (std::size_t k = 0; k < demos.size(); ++k) {
-    if (demos[k].name.empty()) demos[k].name = "#" + std::to_string(k);
-    check_demonstration(demos[k], 3);
-    if (demos[k].x.cols() != demos[0].x.cols())
-      throw InvalidInput(std::string(who) + ": demonstration '" + demos[k].name + "' has " +
-                         std::to_string(demos[k].x.cols()) + " columns, '" + demos[0].name + "' has " +
-                         std::to_string(demos[0].x.cols()));
-    unwrap_angles(demos[k].x, angle_columns);
-  }
-}
 
 // Time at a fractional sample index of t (linear interpolation).
 double time_at(const Eigen::VectorXd& t, double index) {
@@ -34,10 +22,6 @@ double time_at(const Eigen::VectorXd& t, double index) {
   const Eigen::Index hi = std::min<Eigen::Index>(lo + 1, t.size() - 1);
   const double f = i - double(lo);
   return (1 - f) * t(lo) + f * t(hi);
-}
-
-int band_samples(double fraction, Eigen::Index length) {
-  return fraction < 0 ? -1 : int(std::ceil(fraction * double(length)));
 }
 
 }  // namespace
@@ -79,7 +63,7 @@ DiscreteHmm initial_left_right_model(const std::vector<SymbolSequence>& seqs, co
 }
 
 LearningResult learn_generalised_trajectory(std::vector<Demonstration> demos, const LearnerOptions& opt) {
-  prepare(demos, opt.angle_columns, "learner");
+  prepare_demonstrations(demos, opt.angle_columns, "learner");
   if (opt.max_jump < 1) throw InvalidInput("learner: max_jump must be >= 1, got " + std::to_string(opt.max_jump));
   if (opt.min_states < 2 || opt.max_states < opt.min_states)
     throw InvalidInput("learner: need 2 <= min_states <= max_states");
@@ -259,35 +243,23 @@ LearningResult learn_generalised_trajectory(std::vector<Demonstration> demos, co
 }
 
 Demonstration dtw_mean_trajectory(std::vector<Demonstration> demos, double dtw_band) {
-  prepare(demos, {}, "dtw_mean");
+  prepare_demonstrations(demos, {}, "dtw_mean");
   const int K = int(demos.size());
   const ObservationEncoder enc = ObservationEncoder::fit(demos, {});
   std::vector<Eigen::MatrixXd> pose;
   for (const auto& d : demos) pose.push_back(enc.encode_pose(d));
-  // Medoid: smallest total DTW distance to the other demonstrations.
-  Eigen::MatrixXd dist = Eigen::MatrixXd::Zero(K, K);
-  std::vector<std::pair<int, int>> pairs;
-  for (int a = 0; a < K; ++a)
-    for (int b = a + 1; b < K; ++b) pairs.emplace_back(a, b);
-  tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t p) {
-    const auto [a, b] = pairs[p];
-    DtwOptions o;
-    o.band = band_samples(dtw_band, std::max(demos[std::size_t(a)].x.rows(), demos[std::size_t(b)].x.rows()));
-    dist(a, b) = dist(b, a) = dtw_distance(pose[std::size_t(a)], pose[std::size_t(b)], o);
-  });
-  Eigen::Index medoid;
-  dist.rowwise().sum().minCoeff(&medoid);
-  const Demonstration& ref = demos[std::size_t(medoid)];
+  const int centre = medoid(dtw_distance_matrix(demos, dtw_band));
+  const Demonstration& ref = demos[std::size_t(centre)];
   const Eigen::Index T = ref.x.rows(), D = ref.x.cols();
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(T, D);
   DtwOptions o;
   o.band = band_samples(dtw_band, T);
   for (int k = 0; k < K; ++k) {
-    if (k == int(medoid)) {
+    if (k == centre) {
       sum += ref.x;
       continue;
     }
-    const DtwResult r = dtw(pose[std::size_t(k)], pose[std::size_t(medoid)], o);
+    const DtwResult r = dtw(pose[std::size_t(k)], pose[std::size_t(centre)], o);
     Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(T, D);
     Eigen::VectorXd n = Eigen::VectorXd::Zero(T);
     for (const auto& [i, j] : r.path) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "perspecta/errors.hpp"
@@ -51,6 +52,24 @@ TrajectoryComparison compare_trajectories(const Demonstration& a, const Demonstr
   const Eigen::MatrixXd ra = resample_normalised(sa, n), rb = resample_normalised(sb, n);
   c.rmse_time_normalised = std::sqrt((ra - rb).rowwise().squaredNorm().mean());
   return c;
+}
+
+int nearest_start(const std::vector<Demonstration>& candidates, const Eigen::RowVectorXd& start) {
+  if (candidates.empty()) throw InvalidInput("nearest_start: no candidate trajectories");
+  int best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const auto& c = candidates[k];
+    if (c.x.rows() == 0 || c.x.cols() != start.size())
+      throw InvalidInput("nearest_start: candidate '" + c.name + "' is empty or has " + std::to_string(c.x.cols()) +
+                         " columns for a start of " + std::to_string(start.size()));
+    const double d = (c.x.row(0) - start).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = int(k);
+    }
+  }
+  return best;
 }
 
 }  // namespace perspecta::learning

@@ -93,3 +93,23 @@ TEST(TrajectoryEvaluatorNode, MissingInputsAreClearErrors) {
   b.tick();
   EXPECT_THROW(b.finish(), InvalidInput);
 }
+
+TEST(TrajectoryMetrics, CandidatesAreMatchedByTheirStart) {
+  // Two modes 1 m apart; each reference must be scored against the one it starts next to.
+  const Trajectory near0 = curve(200, 0.0, 0, "mode 0"), near1 = curve(200, 1.0, 0, "mode 1");
+  const Metrics m = eval::trajectory_metrics(std::vector<Trajectory>{near0, near1},
+                                             {curve(200, 1.0, 0.2, "b"), curve(200, 0.0, -0.2, "a")}, {"x", "y"}, -1);
+  EXPECT_EQ(value(m, "candidate/b"), 1.0);
+  EXPECT_EQ(value(m, "candidate/a"), 0.0);
+  EXPECT_LT(value(m, "rmse_aligned"), 0.02);
+}
+
+TEST(TrajectoryEvaluator, EmptyCandidatesAreAClearError) {
+  perspecta::testing::Harness h(std::make_unique<eval::TrajectoryEvaluator>());
+  h.open();
+  auto refs = std::make_shared<TrajectorySet>();
+  refs->trajectories.push_back(curve(50, 0, 0));
+  h.push("candidates", std::make_shared<TrajectorySet>()).push("reference", refs);
+  h.tick();
+  EXPECT_THROW(h.finish(), InvalidInput);
+}

@@ -3,7 +3,8 @@
 //   rmse_aligned          root mean square point distance along the DTW alignment path
 //   dtw_distance          mean point distance along the DTW path (DTW distance / path length)
 //   rmse_time_normalised  root mean square point distance after linear time normalisation
-// each averaged over the references, and per reference as "<metric>/<reference name>".
+// each averaged over the references (a set of `candidates`: each reference against the one
+// starting nearest it), and per reference as "<metric>/<reference name>".
 // Distances are Euclidean over the compared columns, in their units (metres for positions).
 #pragma once
 
@@ -20,6 +21,10 @@ namespace perspecta::eval {
 // The metrics of `trajectory` against each reference, columns by name (empty: all).
 Metrics trajectory_metrics(const Trajectory& trajectory, const std::vector<Trajectory>& references,
                            const std::vector<std::string>& columns, double dtw_band);
+// Each reference against the candidate whose first sample is nearest the reference's
+// (the index is reported as "candidate/<reference name>" when there are several).
+Metrics trajectory_metrics(const std::vector<Trajectory>& candidates, const std::vector<Trajectory>& references,
+                           const std::vector<std::string>& columns, double dtw_band);
 
 class TrajectoryEvaluator : public Node {
  public:
@@ -33,7 +38,7 @@ class TrajectoryEvaluator : public Node {
   std::vector<std::string> columns_;
   double dtw_band_ = -1.0;
   std::shared_ptr<const Trajectory> trajectory_, reference_one_;
-  std::shared_ptr<const TrajectorySet> references_;
+  std::shared_ptr<const TrajectorySet> references_, candidates_;
   std::int64_t index_ = 0;
 };
 

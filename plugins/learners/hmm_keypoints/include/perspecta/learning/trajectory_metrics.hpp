@@ -2,6 +2,8 @@
 // units of their coordinates (used by eval.trajectory, the LASA experiment and tests).
 #pragma once
 
+#include <vector>
+
 #include "perspecta/learning/dtw.hpp"
 #include "perspecta/learning/observations.hpp"
 
@@ -24,5 +26,10 @@ TrajectoryComparison compare_trajectories(const Demonstration& a, const Demonstr
 
 // Linear resampling of x (rows at times t) at n evenly spaced fractions of its duration.
 Eigen::MatrixXd resample_normalised(const Demonstration& d, int n);
+
+// Index of the candidate whose first sample is nearest (Euclidean) to `start`: how a robot
+// picks the mode to reproduce from where the task starts. Throws InvalidInput for no
+// candidates, or one that is empty or has another number of columns.
+int nearest_start(const std::vector<Demonstration>& candidates, const Eigen::RowVectorXd& start);
 
 }  // namespace perspecta::learning

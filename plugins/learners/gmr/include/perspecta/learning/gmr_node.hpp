@@ -1,0 +1,51 @@
+// learner.gmr: Gaussian mixture regression as a trajectory-learner role (thin adapter).
+#pragma once
+
+#include "perspecta/learning/gmr.hpp"
+#include "perspecta/learning/trajectory_convert.hpp"
+#include "perspecta/roles/trajectory_learner.hpp"
+
+namespace perspecta {
+
+class GmrLearner : public TrajectoryLearner {
+ public:
+  Trajectory learn(const std::vector<Trajectory>& demos) override {
+    std::vector<learning::Demonstration> d;
+    for (const auto& t : demos) d.push_back(learning::to_demonstration(t));
+    learning::GmrOptions o;
+    o.gmm.components = components_;
+    o.gmm.max_iterations = iterations_;
+    o.gmm.ridge = ridge_;
+    o.alignment = learning::parse_phase_method(alignment_, "learner.gmr");
+    o.dtw_band = dtw_band_;
+    o.output_samples = output_samples_;
+    const std::vector<std::string> dims = demos.empty() ? std::vector<std::string>{} : demos.front().dims;
+    o.angle_columns = learning::angle_columns(dims);
+    return learning::to_trajectory(learning::learn_gmr(std::move(d), o).generalised, dims);
+  }
+
+ protected:
+  void configure(Spec& s) override {
+    s.describe(
+        "Generalised trajectory by Gaussian mixture regression (Calinon et al. 2007): the demonstrations put on a "
+        "common phase (DTW onto the medoid, or linear time), a GMM over (phase, pose) fitted by EM, the result "
+        "E[pose | phase].");
+    s.param(components_, "components", "Gaussian components", 8).range(1, 200);
+    s.param(iterations_, "em_iterations", "maximum EM iterations", 200).range(1, 100000);
+    s.param(ridge_, "ridge", "added to every covariance, as a fraction of each dimension's variance", 1e-4)
+        .range(1e-12, 1);
+    s.param(alignment_, "alignment", "how the demonstrations get a common phase", "dtw_to_medoid")
+        .choices({"dtw_to_medoid", "time_normalised"});
+    s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the medoid's length (-1: none)", -1.0)
+        .range(-1, 1);
+    s.param(output_samples_, "output_samples", "samples of the result (0: the reference demonstration's)", 0)
+        .range(0, 1000000);
+  }
+
+ private:
+  int components_ = 8, iterations_ = 200, output_samples_ = 0;
+  double ridge_ = 1e-4, dtw_band_ = -1.0;
+  std::string alignment_ = "dtw_to_medoid";
+};
+
+}  // namespace perspecta

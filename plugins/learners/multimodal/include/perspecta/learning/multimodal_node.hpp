@@ -1,0 +1,121 @@
+// learner.multimodal: the multi-modal front end as a node (thin adapter). Collects whole
+// demonstrations, clusters them into modes, learns one model per mode, and emits at the end
+// of the stream: `generalised` (the largest mode's trajectory), `modes` (every mode's),
+// `reproductions` (one per trajectory on `starts`: reproduced from its first sample) and
+// `aligned` (the demonstrations used). The modes and their members go to modes.yaml in the
+// node's run folder.
+#pragma once
+
+#include <fstream>
+#include <vector>
+
+#include "perspecta/learning/multimodal_learner.hpp"
+#include "perspecta/learning/trajectory_convert.hpp"
+#include "perspecta/messages/trajectory.hpp"
+#include "perspecta/node.hpp"
+
+namespace perspecta {
+
+class MultimodalLearner : public Node {
+ public:
+  static constexpr const char* kRole = "learner";
+
+  void setup(Spec& s) override {
+    s.describe(
+        "Multi-modal front end: demonstrations clustered into modes (average-linkage on DTW distances, cut at the "
+        "best mean silhouette if >= min_silhouette), one model per mode (dtw_mean, gmr or promp); reproduction from a "
+        "start picks the mode starting nearest and, for promp with start_sigma > 0, conditions it on the start.");
+    s.optional_input<Trajectory>("demonstration", "one whole demonstration");
+    s.optional_input<TrajectorySet>("demonstrations", "several whole demonstrations");
+    s.optional_input<TrajectorySet>("starts", "trajectories whose first samples are start positions to reproduce from");
+    s.output<Trajectory>("generalised", "the largest mode's generalised trajectory (end of stream)");
+    s.output<TrajectorySet>("modes", "every mode's generalised trajectory, largest first (end of stream)");
+    s.output<TrajectorySet>("reproductions", "one trajectory per start on 'starts' (end of stream)");
+    s.output<TrajectorySet>("aligned", "the demonstrations as used for learning (end of stream)");
+    s.param(model_, "model", "the model learned per mode", "gmr").choices({"dtw_mean", "gmr", "promp"});
+    s.param(min_silhouette_, "min_silhouette", "split into modes only if the best cut's mean silhouette reaches this",
+            0.5)
+        .range(0.01, 1);
+    s.param(max_modes_, "max_modes", "most modes (1: a single model)", 4).range(1, 100);
+    s.param(start_sigma_, "start_sigma",
+            "promp: condition on the start with this standard deviation (column units; 0: the mode's mean)", 0.0)
+        .range(0, 1e6);
+    s.param(components_, "components", "gmr: Gaussian components per mode", 8).range(1, 200);
+    s.param(basis_, "basis", "promp: basis functions", 20).range(2, 1000);
+    s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the longer sequence (-1: none)", -1.0)
+        .range(-1, 1);
+  }
+
+  void open(Context& c) override { modes_file_ = c.output_dir() / "modes.yaml"; }
+
+  void process(Context& c) override {
+    if (auto d = c.get_if<Trajectory>("demonstration")) demos_.push_back(*d);
+    if (auto ds = c.get_if<TrajectorySet>("demonstrations"))
+      for (const auto& d : ds->trajectories) demos_.push_back(d);
+    if (auto st = c.get_if<TrajectorySet>("starts"))
+      for (const auto& t : st->trajectories) starts_.push_back(t);
+  }
+
+  void finish(Context& c) override {
+    if (demos_.empty()) throw InvalidInput(c.node_name() + ": no demonstration reached the learner");
+    const std::vector<std::string> dims = demos_.front().dims;
+    learning::MultimodalOptions o;
+    o.modes.min_silhouette = min_silhouette_;
+    o.modes.max_modes = max_modes_;
+    o.modes.dtw_band = dtw_band_;
+    o.model = learning::parse_mode_model(model_, c.node_name());
+    o.gmr.gmm.components = components_;
+    o.gmr.dtw_band = dtw_band_;
+    o.promp.basis = basis_;
+    o.promp.dtw_band = dtw_band_;
+    o.start_sigma = start_sigma_;
+    o.angle_columns = learning::angle_columns(dims);
+    std::vector<learning::Demonstration> d;
+    for (const auto& t : demos_) d.push_back(learning::to_demonstration(t));
+    const learning::MultimodalResult r = learning::learn_multimodal(std::move(d), o);
+    TrajectorySet modes, reproductions, used;
+    modes.name = "modes";
+    for (const auto& g : r.generalised) modes.trajectories.push_back(learning::to_trajectory(g, dims));
+    reproductions.name = "reproductions";
+    for (const auto& s : starts_) {
+      if (s.samples.rows() == 0 || s.dims != dims)
+        throw InvalidInput(c.node_name() + ": start trajectory '" + s.name + "' is empty or has other columns");
+      Trajectory t = learning::to_trajectory(learning::reproduce_from_start(r, o, s.samples.row(0)), dims);
+      t.name = "from the start of " + s.name;
+      reproductions.trajectories.push_back(std::move(t));
+    }
+    used.name = "demonstrations";
+    used.trajectories = demos_;
+    write_modes(r);
+    c.emit("generalised", modes.trajectories.front());
+    c.emit("modes", std::move(modes));
+    c.emit("reproductions", std::move(reproductions));
+    c.emit("aligned", std::move(used));
+  }
+
+ private:
+  void write_modes(const learning::MultimodalResult& r) const {
+    std::ofstream out(modes_file_);
+    if (!out) throw RuntimeFailure(modes_file_.string() + ": cannot write");
+    out << "modes:\n";
+    for (const auto& m : r.modes.members) {
+      out << "  - members: [";
+      for (std::size_t i = 0; i < m.size(); ++i)
+        out << (i ? ", " : "") << '"' << demos_[std::size_t(m[i])].name << '"';
+      out << "]\n";
+    }
+    out << "silhouette: " << r.modes.silhouette << "\n";
+    out << "merge_distances: [";
+    for (std::size_t i = 0; i < r.modes.merge_distances.size(); ++i)
+      out << (i ? ", " : "") << r.modes.merge_distances[i];
+    out << "]\n";
+  }
+
+  std::string model_ = "gmr";
+  double min_silhouette_ = 0.5, start_sigma_ = 0.0, dtw_band_ = -1.0;
+  int max_modes_ = 4, components_ = 8, basis_ = 20;
+  std::vector<Trajectory> demos_, starts_;
+  std::filesystem::path modes_file_;
+};
+
+}  // namespace perspecta
