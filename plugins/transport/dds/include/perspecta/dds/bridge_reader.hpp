@@ -1,0 +1,91 @@
+// The reading end of a bridge: one DDS reader per part, reassembling messages either by
+// tick (the other part of a split graph) or by header stamp (ROS 2 peers).
+#pragma once
+
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perspecta/dds/codec.hpp"
+#include "perspecta/dds/domain.hpp"
+#include "perspecta/dds/qos.hpp"
+
+namespace perspecta::dds {
+
+// A sample deserialised into memory we own (kept while waiting for the other parts).
+class OwnedSample {
+ public:
+  explicit OwnedSample(const dds_topic_descriptor_t* d);
+  ~OwnedSample();
+  OwnedSample(const OwnedSample&) = delete;
+  OwnedSample& operator=(const OwnedSample&) = delete;
+  void* get() const { return p_; }
+
+ private:
+  const dds_topic_descriptor_t* d_;
+  void* p_;
+};
+
+struct ReaderOptions {
+  bool ticks = false;                  // the other end is a perspecta bridge writing tick markers
+  double wait_for_publisher_s = 10;    // no publisher matched by then: InvalidInput
+  double match_tolerance_s = 0.0;      // stamp mode: parts whose stamps differ this little belong together
+};
+
+struct Received {
+  MessagePtr message;                  // null: nothing for this tick (tick mode)
+  bool end = false;                    // the stream ended (end marker, or the publisher left)
+  bool finishing = false;              // tick mode: the message belongs to the finish tick
+  std::string note;                    // why the stream ended
+};
+
+class BridgeReader {
+ public:
+  BridgeReader(std::shared_ptr<Participant> p, const Codec& codec, const std::string& topic, const QosSettings& q,
+               ReaderOptions o);
+  ~BridgeReader();
+
+  // Waits for a publisher of every required part. Throws InvalidInput naming the topic for
+  // no publisher, a publisher of another type on the same topic, or incompatible QoS.
+  void wait_for_publisher();
+  // Tick mode: the message of `tick` (null if the writer had none), or the end.
+  // Stamp mode (`tick` ignored): the next complete message, or the end.
+  Received next(std::int64_t tick, bool finishing);
+
+  const std::string& topic() const { return topic_; }
+  std::int64_t received() const { return received_; }
+  std::int64_t lost() const { return lost_; }          // gaps in the messages' index
+  std::int64_t dropped() const { return dropped_; }    // stamp mode: parts without partners
+
+ private:
+  struct PartReader {
+    dds_entity_t topic = 0, reader = 0, condition = 0;
+    std::deque<std::unique_ptr<OwnedSample>> queue;
+    bool writer_left = false;          // an invalid sample said the writer is gone
+  };
+  void drain(PartReader& r, const Part& part);
+  bool wait(std::chrono::milliseconds d);
+  bool publisher_alive(std::size_t part) const;
+  void check_discovery() const;
+  Received tick_message(std::int64_t tick, bool finishing);
+  Received stamped_message();
+  MessagePtr decode_front(const std::vector<bool>& use);
+  void count(const Message& m);
+
+  std::shared_ptr<Participant> participant_;
+  const Codec& codec_;
+  std::string topic_;
+  ReaderOptions opt_;
+  QosSettings qos_;
+  std::vector<PartReader> parts_;
+  PartReader tick_;
+  dds_entity_t waitset_ = 0, publications_ = 0;
+  std::optional<std::pair<std::int64_t, bool>> pending_tick_;   // (tick, finishing)
+  bool ever_matched_ = false, ended_ = false;
+  std::int64_t received_ = 0, lost_ = 0, dropped_ = 0, last_index_ = -1;
+};
+
+}  // namespace perspecta::dds

@@ -1,0 +1,39 @@
+// The writing end of a bridge: one DDS writer per part of a message type, plus the
+// tick companion topic when the bridge joins two parts of a split graph.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "perspecta/dds/codec.hpp"
+#include "perspecta/dds/domain.hpp"
+#include "perspecta/dds/qos.hpp"
+
+namespace perspecta::dds {
+
+class BridgeWriter {
+ public:
+  // `topic` is the ROS 2 name ("/camera"); throws InvalidInput naming it for a bad name.
+  BridgeWriter(std::shared_ptr<Participant> p, const Codec& codec, const std::string& topic, const QosSettings& q,
+               bool ticks);
+  ~BridgeWriter();
+
+  // Blocks until `count` readers matched every part (InvalidInput naming the topic after `timeout_s`).
+  void wait_for_readers(int count, double timeout_s);
+  void write(const Message& m, const EncodeOptions& o, std::int64_t tick, bool finishing);
+  // The end of the stream (tick mode), then waits until readers acknowledged everything.
+  void finish(double timeout_s);
+  const std::string& topic() const { return topic_; }
+  std::int64_t written() const { return written_; }
+
+ private:
+  std::shared_ptr<Participant> participant_;
+  const Codec& codec_;
+  std::string topic_;
+  std::vector<dds_entity_t> topics_, writers_;
+  dds_entity_t tick_topic_ = 0, tick_writer_ = 0;
+  std::int64_t written_ = 0;
+};
+
+}  // namespace perspecta::dds

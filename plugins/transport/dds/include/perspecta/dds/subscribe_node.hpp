@@ -1,0 +1,35 @@
+// dds.subscribe: a source emitting the messages of a DDS topic, one per tick, from ROS 2
+// nodes (reassembled by header stamp) or from dds.publish in another perspecta process.
+#pragma once
+
+#include <memory>
+
+#include "perspecta/dds/bridge_params.hpp"
+#include "perspecta/dds/bridge_reader.hpp"
+#include "perspecta/node.hpp"
+
+namespace perspecta::dds {
+
+class DdsSubscribe : public Node {
+ public:
+  static constexpr const char* kRole = "sensor";
+
+  void setup(Spec& s) override;
+  void open(Context& c) override;
+  void process(Context& c) override;
+  void finish(Context& c) override;
+  void close() override;
+
+ private:
+  void emit(Context& c, const Received& r);
+
+  BridgeParams p_;
+  ReaderOptions ro_;
+  bool report_loss_ = false;
+  std::int64_t frames_ = 0;
+  std::shared_ptr<Participant> participant_;
+  std::unique_ptr<BridgeReader> reader_;
+  Context* ctx_ = nullptr;
+};
+
+}  // namespace perspecta::dds

@@ -1,0 +1,59 @@
+// perspecta.Image <-> sensor_msgs/msg/Image (colour), plus FrameInfo for the index.
+#include "perspecta/dds/codec.hpp"
+#include "perspecta/dds/image_encoding.hpp"
+#include "perspecta/dds/ros_time.hpp"
+#include "perspecta/messages/image_message.hpp"
+#include "perspecta_msgs.h"
+
+namespace perspecta::dds {
+
+namespace {
+
+class ImageCodec final : public Codec {
+ public:
+  std::string_view perspecta_type() const override { return ImageMessage::kType; }
+  const std::vector<Part>& parts() const override {
+    static const std::vector<Part> p = {
+        {"", "sensor_msgs/msg/Image", &sensor_msgs_msg_dds__Image__desc, true},
+        {"/frame_info", "perspecta_msgs/msg/FrameInfo", &perspecta_msgs_msg_dds__FrameInfo__desc, false}};
+    return p;
+  }
+  void encode(const Message& m, const EncodeOptions& o,
+              const std::function<void(std::size_t, const void*)>& write) const override {
+    const auto& im = static_cast<const ImageMessage&>(m);
+    Arena arena;
+    sensor_msgs_msg_dds__Image_ img{};
+    img.header.frame_id = borrow(im.name);
+    fill_color(img, im.image, o.color_encoding, arena);
+    perspecta_msgs_msg_dds__FrameInfo_ fi{};
+    fi.header = img.header;
+    fi.index = im.index;
+    fi.source = borrow(im.name);
+    put_pose(fi.t_r_k, Eigen::Isometry3d::Identity());
+    put_pose(fi.t_w_r, Eigen::Isometry3d::Identity());
+    write(0, &img);
+    write(1, &fi);
+  }
+  MessagePtr decode(const std::vector<const void*>& s, const std::string& topic) const override {
+    const auto& img = *static_cast<const sensor_msgs_msg_dds__Image_*>(s[0]);
+    auto out = std::make_shared<ImageMessage>();
+    out->image = read_color(img, topic);
+    out->name = img.header.frame_id ? img.header.frame_id : "";
+    if (s[1]) out->index = static_cast<const perspecta_msgs_msg_dds__FrameInfo_*>(s[1])->index;
+    return out;
+  }
+  std::int64_t stamp_ns(std::size_t part, const void* sample) const override {
+    if (part == 0) return nanoseconds_of(static_cast<const sensor_msgs_msg_dds__Image_*>(sample)->header.stamp);
+    return nanoseconds_of(static_cast<const perspecta_msgs_msg_dds__FrameInfo_*>(sample)->header.stamp);
+  }
+  std::int64_t index_of(const Message& m) const override { return static_cast<const ImageMessage&>(m).index; }
+};
+
+}  // namespace
+
+const Codec& image_codec() {
+  static const ImageCodec c;
+  return c;
+}
+
+}  // namespace perspecta::dds

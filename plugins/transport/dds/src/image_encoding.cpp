@@ -1,0 +1,134 @@
+#include "perspecta/dds/image_encoding.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "perspecta/errors.hpp"
+
+namespace perspecta::dds {
+
+namespace {
+
+void set_shape(sensor_msgs_msg_dds__Image_& out, int w, int h, std::uint32_t bytes_per_pixel, const char* enc) {
+  out.width = static_cast<std::uint32_t>(w);
+  out.height = static_cast<std::uint32_t>(h);
+  out.encoding = const_cast<char*>(enc);
+  out.is_bigendian = 0;
+  out.step = out.width * bytes_per_pixel;
+}
+
+// Checks a received image's geometry; returns the bytes per pixel of the encoding.
+void check_shape(const sensor_msgs_msg_dds__Image_& in, std::uint32_t bytes_per_pixel, const std::string& topic) {
+  const std::string enc = in.encoding ? in.encoding : "";
+  auto bad = [&](const std::string& why) {
+    return InvalidInput("topic '" + topic + "': malformed sensor_msgs/msg/Image (" + enc + ", " +
+                        std::to_string(in.width) + "x" + std::to_string(in.height) + "): " + why);
+  };
+  if (in.step < in.width * bytes_per_pixel)
+    throw bad("step " + std::to_string(in.step) + " is below width * " + std::to_string(bytes_per_pixel) +
+              " bytes per pixel");
+  if (std::uint64_t(in.data._length) != std::uint64_t(in.step) * in.height)
+    throw bad("data has " + std::to_string(in.data._length) + " bytes, expected step * height = " +
+              std::to_string(std::uint64_t(in.step) * in.height));
+  if (bytes_per_pixel > 1 && in.is_bigendian) throw bad("big-endian pixels are not supported");
+  if (in.width > 100000 || in.height > 100000) throw bad("implausible size");
+}
+
+}  // namespace
+
+void fill_color(sensor_msgs_msg_dds__Image_& out, const ColorImage& img, const std::string& encoding, Arena& arena) {
+  const std::size_t n = img.data.size();
+  if (encoding == "bgr8") {
+    set_shape(out, img.width, img.height, 3, "bgr8");
+    borrow(out.data, img.data.data(), n);
+  } else if (encoding == "rgb8") {
+    set_shape(out, img.width, img.height, 3, "rgb8");
+    std::uint8_t* p = arena.array<std::uint8_t>(n);
+    for (std::size_t i = 0; i + 2 < n; i += 3) {
+      p[i] = img.data[i + 2];
+      p[i + 1] = img.data[i + 1];
+      p[i + 2] = img.data[i];
+    }
+    borrow(out.data, p, n);
+  } else {
+    throw InvalidInput("colour encoding '" + encoding + "' is not supported (expected bgr8 or rgb8)");
+  }
+}
+
+void fill_depth(sensor_msgs_msg_dds__Image_& out, const DepthImage& img, const std::string& encoding, Arena& arena) {
+  const std::size_t n = img.data.size();
+  if (encoding == "32FC1") {
+    set_shape(out, img.width, img.height, 4, "32FC1");
+    borrow(out.data, reinterpret_cast<const std::uint8_t*>(img.data.data()), n * 4);
+  } else if (encoding == "16UC1") {
+    // ROS 2's depth convention for 16-bit images: millimetres, 0 = no reading.
+    set_shape(out, img.width, img.height, 2, "16UC1");
+    std::uint16_t* p = arena.array<std::uint16_t>(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double mm = std::round(double(img.data[i]) * 1000.0);
+      p[i] = std::isfinite(mm) && mm > 0 ? static_cast<std::uint16_t>(std::min(mm, 65535.0)) : 0;
+    }
+    borrow(out.data, reinterpret_cast<const std::uint8_t*>(p), n * 2);
+  } else {
+    throw InvalidInput("depth encoding '" + encoding + "' is not supported (expected 32FC1 or 16UC1)");
+  }
+}
+
+ColorImage read_color(const sensor_msgs_msg_dds__Image_& in, const std::string& topic) {
+  const std::string enc = in.encoding ? in.encoding : "";
+  if (enc != "bgr8" && enc != "rgb8")
+    throw InvalidInput("topic '" + topic + "': colour image encoding '" + enc + "' is not supported (expected bgr8 or rgb8)");
+  check_shape(in, 3, topic);
+  ColorImage img;
+  if (in.width == 0 || in.height == 0) return img;
+  img.width = int(in.width);
+  img.height = int(in.height);
+  img.data.resize(std::size_t(in.width) * in.height * 3);
+  const bool swap = enc == "rgb8";
+  for (std::uint32_t v = 0; v < in.height; ++v) {
+    const std::uint8_t* src = in.data._buffer + std::size_t(v) * in.step;
+    std::uint8_t* dst = img.row(int(v));
+    if (!swap) {
+      std::memcpy(dst, src, std::size_t(in.width) * 3);
+      continue;
+    }
+    for (std::uint32_t u = 0; u < in.width; ++u) {
+      dst[3 * u] = src[3 * u + 2];
+      dst[3 * u + 1] = src[3 * u + 1];
+      dst[3 * u + 2] = src[3 * u];
+    }
+  }
+  return img;
+}
+
+DepthImage read_depth(const sensor_msgs_msg_dds__Image_& in, const std::string& topic) {
+  const std::string enc = in.encoding ? in.encoding : "";
+  const bool mm = enc == "16UC1" || enc == "mono16";
+  if (!mm && enc != "32FC1")
+    throw InvalidInput("topic '" + topic + "': depth image encoding '" + enc + "' is not supported (expected 32FC1 or 16UC1)");
+  check_shape(in, mm ? 2 : 4, topic);
+  DepthImage img;
+  if (in.width == 0 || in.height == 0) return img;
+  img.width = int(in.width);
+  img.height = int(in.height);
+  img.data.resize(std::size_t(in.width) * in.height);
+  for (std::uint32_t v = 0; v < in.height; ++v) {
+    const std::uint8_t* src = in.data._buffer + std::size_t(v) * in.step;
+    float* dst = img.row(int(v));
+    if (mm) {
+      for (std::uint32_t u = 0; u < in.width; ++u) {
+        std::uint16_t d;
+        std::memcpy(&d, src + 2 * u, 2);
+        dst[u] = float(d) * 0.001f;
+      }
+    } else {
+      std::memcpy(dst, src, std::size_t(in.width) * 4);
+      // perspecta's convention: invalid depth is 0, never NaN or infinite.
+      for (std::uint32_t u = 0; u < in.width; ++u)
+        if (!std::isfinite(dst[u]) || dst[u] < 0) dst[u] = 0.f;
+    }
+  }
+  return img;
+}
+
+}  // namespace perspecta::dds

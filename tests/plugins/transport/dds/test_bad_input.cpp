@@ -1,0 +1,140 @@
+// Bad input at the bridges: a clear InvalidInput naming the topic, never a crash or a hang.
+#include <gtest/gtest.h>
+
+#include "perspecta/dds/domain.hpp"
+#include "perspecta/dds/publish_node.hpp"
+#include "perspecta/dds/subscribe_node.hpp"
+#include "perspecta/messages/metrics.hpp"
+#include "perspecta/messages/perception.hpp"
+#include "perspecta/testing/harness.hpp"
+#include "private_network.hpp"
+#include "ros2_msgs.h"
+
+using namespace perspecta;
+using perspecta::testing::Harness;
+
+namespace {
+
+Harness& network(Harness& h, const std::string& topic, const std::string& type) {
+  h.param("topic", topic.c_str()).param("type", type.c_str()).param("interface", "lo").param("multicast", false);
+  h.param("peers", ParamValue(std::vector<std::string>{"127.0.0.1"}));
+  return h;
+}
+
+// The InvalidInput's text, or "" if `f` did not throw one.
+template <class F>
+std::string invalid_input(F f) {
+  try {
+    f();
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(DdsBadInput, UnknownTypeNameNamesTopicAndListsTypes) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  Harness sub(std::make_unique<dds::DdsSubscribe>());
+  network(sub, "/bad/type", "perspecta.Nope");
+  const std::string e = invalid_input([&] { sub.open(); });
+  EXPECT_NE(e.find("'/bad/type'"), std::string::npos) << e;
+  EXPECT_NE(e.find("perspecta.Nope"), std::string::npos) << e;
+  EXPECT_NE(e.find("perspecta.RgbdFrame"), std::string::npos) << e;
+}
+
+TEST(DdsBadInput, TopicWithNoPublisherFailsAfterTheWait) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  Harness sub(std::make_unique<dds::DdsSubscribe>());
+  network(sub, "/bad/silent", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 0.3);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string e = invalid_input([&] { sub.open(); });
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_NE(e.find("'/bad/silent'"), std::string::npos) << e;
+  EXPECT_NE(e.find("no publisher"), std::string::npos) << e;
+}
+
+TEST(DdsBadInput, TypeMismatchBetweenPublisherAndSubscriberNamesBothTypes) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  Harness pub(std::make_unique<dds::DdsPublish>());
+  network(pub, "/bad/mismatch", "perspecta.Metrics").open();
+  Harness sub(std::make_unique<dds::DdsSubscribe>());
+  network(sub, "/bad/mismatch", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 2.0);
+  const std::string e = invalid_input([&] { sub.open(); });
+  EXPECT_NE(e.find("'/bad/mismatch'"), std::string::npos) << e;
+  EXPECT_NE(e.find("perspecta_msgs::msg::dds_::Metrics_"), std::string::npos) << e;
+  EXPECT_NE(e.find("perspecta_msgs/msg/PerceptionMatrix"), std::string::npos) << e;
+}
+
+TEST(DdsBadInput, BestEffortWriterDoesNotServeAReliableReader) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  Harness pub(std::make_unique<dds::DdsPublish>());
+  network(pub, "/bad/qos", "perspecta.Metrics").param("qos", "sensor_data").open();
+  Harness sub(std::make_unique<dds::DdsSubscribe>());
+  network(sub, "/bad/qos", "perspecta.Metrics").param("wait_for_publisher_s", 2.0);
+  const std::string e = invalid_input([&] { sub.open(); });
+  EXPECT_NE(e.find("'/bad/qos'"), std::string::npos) << e;
+  EXPECT_NE(e.find("reliability"), std::string::npos) << e;
+}
+
+TEST(DdsBadInput, MalformedImageSampleNamesTopicAndWhatIsWrong) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  dds::NetworkSettings n;
+  n.interface = "lo";
+  n.multicast = false;
+  n.peers = {"127.0.0.1"};
+  n.lease_s = 1.0;   // as the node's (liveliness_s 1)
+  auto participant = dds::Participant::get(n, nullptr);
+  const dds_entity_t topic = dds_create_topic(participant->handle(), &sensor_msgs_msg_dds__Image__desc, "rt/bad/image",
+                                              nullptr, nullptr);
+  ASSERT_GT(topic, 0);
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  const dds_entity_t writer = dds_create_writer(participant->handle(), topic, q, nullptr);
+  dds_delete_qos(q);
+  ASSERT_GT(writer, 0);
+
+  Harness sub(std::make_unique<dds::DdsSubscribe>());
+  network(sub, "/bad/image", "perspecta.Image").param("wait_for_publisher_s", 2.0).open();
+  std::vector<std::uint8_t> pixels(100, 7);
+  sensor_msgs_msg_dds__Image_ img{};
+  img.header.frame_id = const_cast<char*>("x");
+  img.width = 10;
+  img.height = 10;   // 10x10 bgr8 needs 300 bytes
+  img.step = 30;
+  img.encoding = const_cast<char*>("bgr8");
+  img.data._buffer = pixels.data();
+  img.data._length = img.data._maximum = 100;
+  ASSERT_EQ(dds_write(writer, &img), 0);
+  const std::string e = invalid_input([&] { sub.tick(); });
+  EXPECT_NE(e.find("'/bad/image'"), std::string::npos) << e;
+  EXPECT_NE(e.find("data has 100 bytes, expected step * height = 300"), std::string::npos) << e;
+
+  img.encoding = const_cast<char*>("yuv422");
+  ASSERT_EQ(dds_write(writer, &img), 0);
+  const std::string e2 = invalid_input([&] { sub.tick(); });
+  EXPECT_NE(e2.find("'/bad/image'"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("yuv422"), std::string::npos) << e2;
+  dds_delete(writer);
+  dds_delete(topic);
+}
+
+TEST(DdsBadInput, PublishingAnotherTypeThanDeclaredNamesTheTopic) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  Harness pub(std::make_unique<dds::DdsPublish>());
+  network(pub, "/bad/declared", "perspecta.Metrics").open();
+  pub.push("in", std::make_shared<PerceptionMatrix>());
+  const std::string e = invalid_input([&] { pub.tick(); });
+  EXPECT_NE(e.find("'/bad/declared'"), std::string::npos) << e;
+  EXPECT_NE(e.find("perspecta.PerceptionMatrix"), std::string::npos) << e;
+}
+
+TEST(DdsBadInput, BadTopicNameIsRefusedAtOpen) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  Harness pub(std::make_unique<dds::DdsPublish>());
+  network(pub, "camera", "perspecta.RgbdFrame");
+  const std::string e = invalid_input([&] { pub.open(); });
+  EXPECT_NE(e.find("'camera'"), std::string::npos) << e;
+  EXPECT_NE(e.find("must start with '/'"), std::string::npos) << e;
+}

@@ -1,0 +1,140 @@
+// Several processes in a network namespace of the test's own (loopback, Cyclone bound to
+// lo, multicast off, peer 127.0.0.1): 640x480 RGB-D frames at 30 Hz between dds_peer
+// processes, with a subscriber killed and restarted, a publisher killed, and packet loss.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "peer_process.hpp"
+#include "perspecta/testing/temp_dir.hpp"
+#include "private_network.hpp"
+
+using perspecta::dds::testing::PeerProcess;
+
+namespace {
+
+std::vector<std::string> peer(std::vector<std::string> args) {
+  args.insert(args.begin(), DDS_PEER_PATH);
+  return args;
+}
+
+std::filesystem::path dir_for(const std::string& name) { return perspecta::testing::fresh_test_dir("dds", name); }
+
+std::string describe(const PeerProcess& p) { return "stdout:\n" + p.out() + "\nstderr:\n" + p.err(); }
+
+// Drops `per_mille` of the UDP packets leaving any socket of this namespace.
+bool drop_packets(int per_mille) {
+  const std::string cmd =
+      "nft add table inet perspecta_loss && "
+      "nft add chain inet perspecta_loss output '{ type filter hook output priority 0; }' && "
+      "nft add rule inet perspecta_loss output meta l4proto udp numgen random mod 1000 lt " +
+      std::to_string(per_mille) + " counter drop";
+  return std::system(cmd.c_str()) == 0;
+}
+
+long dropped_by_nft() {
+  FILE* p = popen("nft list table inet perspecta_loss", "r");
+  if (!p) return -1;
+  char buf[512];
+  std::string out;
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  const auto at = out.find("packets ");
+  return at == std::string::npos ? -1 : std::atol(out.c_str() + at + 8);
+}
+
+}  // namespace
+
+TEST(DdsMultiProcess, ThreeHundredFramesAt30HzReliableLoseNothing) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  const auto dir = dir_for("reliable300");
+  PeerProcess sub(peer({"subscribe", "--topic", "/cam"}), dir, "sub");
+  PeerProcess pub(peer({"publish", "--topic", "/cam", "--frames", "300", "--rate", "30", "--subscribers", "1"}), dir, "pub");
+  ASSERT_EQ(pub.wait(60), 0) << describe(pub);
+  ASSERT_EQ(sub.wait(20), 0) << describe(sub);
+  const auto r = sub.result();
+  ASSERT_FALSE(r.is_null()) << describe(sub);
+  EXPECT_EQ(r["received"], 300) << describe(sub);
+  EXPECT_EQ(r["exact"], 300);
+  EXPECT_EQ(r["dds_lost"], 0);
+  EXPECT_EQ(r["first_index"], 0);
+  // 300 frames at 30 Hz take 10 s; the publisher's pace is its own, not the subscriber's.
+  EXPECT_NEAR(pub.result()["duration_s"].get<double>(), 10.0, 1.0) << describe(pub);
+}
+
+TEST(DdsMultiProcess, KilledSubscriberIsReplacedWithoutStallingThePublisher) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  const auto dir = dir_for("kill_sub");
+  auto first = std::make_unique<PeerProcess>(peer({"subscribe", "--topic", "/cam"}), dir, "sub1");
+  PeerProcess pub(peer({"publish", "--topic", "/cam", "--frames", "180", "--rate", "30", "--subscribers", "1"}), dir, "pub");
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  first->kill9();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  PeerProcess second(peer({"subscribe", "--topic", "/cam"}), dir, "sub2");
+  ASSERT_EQ(pub.wait(30), 0) << describe(pub);
+  ASSERT_EQ(second.wait(20), 0) << describe(second);
+  const auto p = pub.result(), s = second.result();
+  // The publisher kept its 30 Hz: 180 frames in 6 s, no write held up by the dead reader.
+  EXPECT_NEAR(p["duration_s"].get<double>(), 6.0, 0.6) << describe(pub);
+  EXPECT_LT(p["max_gap_ms"].get<double>(), 250.0) << describe(pub);
+  // The new subscriber's first frame within 1 s of its start, and every frame after it.
+  EXPECT_GT(s["received"].get<int>(), 60) << describe(second);
+  EXPECT_LT(s["first_ms"].get<double>(), 1000.0) << describe(second);
+  EXPECT_EQ(s["received"], s["exact"]);
+}
+
+TEST(DdsMultiProcess, KilledPublisherEndsTheSubscribersStreamAfterTheLease) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  const auto dir = dir_for("kill_pub");
+  PeerProcess sub(peer({"subscribe", "--topic", "/cam", "--liveliness", "1"}), dir, "sub");
+  PeerProcess pub(peer({"publish", "--topic", "/cam", "--frames", "100000", "--rate", "30", "--liveliness", "1",
+                        "--subscribers", "1"}),
+                  dir, "pub");
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const auto killed = std::chrono::steady_clock::now();
+  pub.kill9();
+  ASSERT_EQ(sub.wait(10), 0) << describe(sub);
+  const double after = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  EXPECT_LT(after, 4.0) << "the subscriber took " << after << " s to notice";
+  EXPECT_GT(sub.result()["received"].get<int>(), 30) << describe(sub);
+  EXPECT_NE(sub.err().find("is gone (no liveliness within"), std::string::npos) << describe(sub);
+  EXPECT_NE(sub.err().find("'/cam'"), std::string::npos) << describe(sub);
+}
+
+TEST(DdsMultiProcess, HalfAPercentPacketLossReliableLosesNothingBestEffortCountsGaps) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  ASSERT_TRUE(drop_packets(5)) << "nft could not add the loss rule";
+  const auto dir = dir_for("loss");
+  {
+    PeerProcess sub(peer({"subscribe", "--topic", "/reliable"}), dir, "sub_rel");
+    PeerProcess pub(peer({"publish", "--topic", "/reliable", "--frames", "150", "--rate", "30", "--subscribers", "1"}),
+                    dir, "pub_rel");
+    ASSERT_EQ(pub.wait(60), 0) << describe(pub);
+    ASSERT_EQ(sub.wait(20), 0) << describe(sub);
+    const auto r = sub.result();
+    EXPECT_EQ(r["received"], 150) << describe(sub);
+    EXPECT_EQ(r["exact"], 150);
+    EXPECT_EQ(r["dds_lost"], 0);
+  }
+  const long dropped_reliable = dropped_by_nft();
+  EXPECT_GT(dropped_reliable, 0) << "the rule dropped nothing: the test proved nothing";
+  {
+    PeerProcess sub(peer({"subscribe", "--topic", "/besteffort", "--qos", "sensor_data"}), dir, "sub_be");
+    PeerProcess pub(peer({"publish", "--topic", "/besteffort", "--qos", "sensor_data", "--frames", "150", "--rate", "30",
+                          "--subscribers", "1"}),
+                    dir, "pub_be");
+    ASSERT_EQ(pub.wait(60), 0) << describe(pub);
+    ASSERT_EQ(sub.wait(20), 0) << describe(sub);
+    const auto r = sub.result();
+    const double received = r["received"].get<double>();
+    const double lost = r["dds_lost"].get<double>();
+    // Every frame is either received (and exact) or counted as a gap in the index; a
+    // frame of ~26 UDP datagrams survives 0.5% loss with probability ~0.88.
+    EXPECT_EQ(r["received"], r["exact"]);
+    EXPECT_GT(lost, 0) << describe(sub);
+    EXPECT_LE(received + lost, 150);
+    EXPECT_GE(received + lost, 140) << "frames lost at the ends are not gaps; " << describe(sub);
+    EXPECT_GT(received, 100) << describe(sub);
+    std::cerr << "best effort under 0.5% loss: " << received << " received, " << lost << " lost\n";
+  }
+}
