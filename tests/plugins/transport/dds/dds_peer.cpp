@@ -87,7 +87,7 @@ int subscribe(const Args& a) {
   if (a.frames > 0) sub.param("frames", ParamValue(a.frames));
   sub.open();
   double first_ms = -1;
-  std::int64_t exact = 0, received = 0, first_index = -1;
+  std::int64_t exact = 0, received = 0, first_index = -1, last_index = -1;
   while (sub.tick()) {
     MessagePtr m = sub.output_message("out");
     if (!m) continue;
@@ -97,13 +97,14 @@ int subscribe(const Args& a) {
       first_index = f.index;
     }
     ++received;
+    last_index = f.index;
     if (f.content_hash() == dds::testing::test_frame(f.index)->content_hash()) ++exact;
   }
   std::string log;
   sub.finish();
   const auto loss = sub.output<Metrics>("loss");
   nlohmann::json out{{"event", "done"}, {"received", received}, {"exact", exact}, {"first_ms", first_ms},
-                     {"first_index", first_index},
+                     {"first_index", first_index}, {"last_index", last_index},
                      {"seconds", std::chrono::duration<double>(Clock::now() - t0).count()}};
   if (loss)
     for (const auto& [k, v] : loss->values) out[k] = v;
