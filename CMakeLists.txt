@@ -53,6 +53,7 @@ if(PERSPECTA_BUILD_TESTS)
 endif()
 
 add_subdirectory(sdk)
+add_subdirectory(formats)
 if(PERSPECTA_BUILD_CORE)
   add_subdirectory(core)
 endif()

@@ -3,6 +3,7 @@ if(PERSPECTA_BUILD_CORE)
   add_subdirectory(core)
 endif()
 add_subdirectory(integration)
+add_subdirectory(formats/mcap)
 file(GLOB PERSPECTA_PLUGIN_TEST_LISTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/plugins
      ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*/*/CMakeLists.txt)
 list(SORT PERSPECTA_PLUGIN_TEST_LISTS)
