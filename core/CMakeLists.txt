@@ -3,6 +3,7 @@ add_subdirectory(ab)
 
 add_library(perspecta_core STATIC
   src/ab_runner.cpp
+  src/cli/bag_command.cpp
   src/commands.cpp
   src/describe.cpp
   src/diagnostics.cpp
@@ -11,7 +12,8 @@ add_library(perspecta_core STATIC
   src/plugin_registry.cpp)
 target_include_directories(perspecta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(perspecta_core PUBLIC perspecta_sdk perspecta_ab yaml-cpp Boost::filesystem TBB::tbb CLI11::CLI11
-                                     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+                                     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+                                     PRIVATE perspecta_rosbag2)
 target_compile_definitions(perspecta_core PRIVATE
   PERSPECTA_BUILD_PLUGIN_DIR="${PERSPECTA_PLUGIN_OUTPUT_DIR}"
   PERSPECTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

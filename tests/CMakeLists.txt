@@ -4,6 +4,7 @@ if(PERSPECTA_BUILD_CORE)
 endif()
 add_subdirectory(integration)
 add_subdirectory(formats/mcap)
+add_subdirectory(formats/rosbag2)
 file(GLOB PERSPECTA_PLUGIN_TEST_LISTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/plugins
      ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*/*/CMakeLists.txt)
 list(SORT PERSPECTA_PLUGIN_TEST_LISTS)

@@ -16,6 +16,7 @@
 #include "perspecta/core/executor.hpp"
 #include "perspecta/core/graph.hpp"
 #include "perspecta/version.hpp"
+#include "cli/bag_command.hpp"
 
 namespace perspecta::core {
 
@@ -117,6 +118,9 @@ int run_cli(int argc, char** argv) {
   compare->add_option("run_b", run_b, "other run directory")->required()->check(CLI::ExistingDirectory);
   compare->add_option("--out", out_dir, "report folder (default <run_b>/compare)");
 
+  BagCommand bag_command;
+  add_bag_command(app, bag_command);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -124,6 +128,7 @@ int run_cli(int argc, char** argv) {
     return code == 0 ? kOk : kInvalid;
   }
   seed_given = seed_opt->count() > 0 || ab_seed_opt->count() > 0;
+  if (bag_command.info->parsed()) return run_bag_command(bag_command);
 
   try {
     if (plugins->parsed()) {

@@ -28,9 +28,10 @@ std::optional<Summary> read_summary(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw McapError(path, 0, "cannot open");
   const auto size = static_cast<std::uint64_t>(in.tellg());
+  if (size < 8 || std::memcmp(read_range(in, path, 0, 8).data(), kMagic, 8) != 0) {
+    throw McapError(path, 0, "bad magic: not an MCAP file (expected 89 4D 43 41 50 30 0D 0A)");
+  }
   if (size < 8 + kFooterRecord + 8) throw McapError(path, 0, "file of " + std::to_string(size) + " bytes is too short for an MCAP file");
-  const Bytes head = read_range(in, path, 0, 8);
-  if (std::memcmp(head.data(), kMagic, 8) != 0) throw McapError(path, 0, "bad magic: not an MCAP file");
   const std::uint64_t footer_at = size - 8 - kFooterRecord;
   const Bytes tail = read_range(in, path, footer_at, kFooterRecord + 8);
   if (std::memcmp(tail.data() + kFooterRecord, kMagic, 8) != 0) {

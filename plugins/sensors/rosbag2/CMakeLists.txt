@@ -1,0 +1,5 @@
+add_library(rosbag2_player_algo STATIC ros_image.cpp transform_buffer.cpp rgbd_frame_assembler.cpp rosbag2_player.cpp)
+target_include_directories(rosbag2_player_algo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rosbag2_player_algo PUBLIC perspecta_sdk perspecta_rosbag2)
+
+perspecta_add_plugin(sensors_rosbag2 SOURCES node.cpp LIBRARIES rosbag2_player_algo)

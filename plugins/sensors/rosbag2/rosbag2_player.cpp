@@ -1,0 +1,103 @@
+#include "perspecta/sensors/rosbag2_player.hpp"
+
+#include "perspecta/errors.hpp"
+
+namespace perspecta::sensors {
+
+void Rosbag2Player::configure(Spec& s) {
+  s.describe(
+      "Plays a ROS 2 bag (a folder with metadata.yaml, or one .mcap / .db3 file): sensor_msgs/msg/Image "
+      "(rgb8, bgr8, mono8 colour; 16UC1, 32FC1 depth), CameraInfo and tf2_msgs/msg/TFMessage assembled into "
+      "RGB-D frames paired by header stamp, with T_R_K and T_W_R from TF. CDR is decoded from the definitions "
+      "the bag carries (built-in ones for the types above otherwise); other topics are listed and skipped.");
+  s.param(bag_, "bag", "the bag folder, .mcap or .db3 file", "").required().input_path();
+  s.param(rgb_topic_, "rgb_topic", "colour image topic registered to depth (empty: depth only)",
+          "/camera/color/image_raw");
+  s.param(depth_topic_, "depth_topic", "depth image topic", "/camera/depth/image_raw");
+  s.param(info_topic_, "camera_info_topic", "CameraInfo topic of the depth image", "/camera/depth/camera_info");
+  s.param(tf_topic_, "tf_topic", "dynamic transforms", "/tf");
+  s.param(tf_static_topic_, "tf_static_topic", "static transforms", "/tf_static");
+  s.param(robot_frame_, "robot_frame", "TF frame of the robot root R", "base_link");
+  s.param(camera_frame_, "camera_frame", "TF frame of the depth camera (empty: the depth image's frame_id)", "");
+  s.param(camera_frame_is_optical_, "camera_frame_is_optical",
+          "the camera frame is optical (x right, y down, z forward), as ROS image frames are", true);
+  s.param(world_frame_, "world_frame", "TF frame of the world W for T_W_R (empty: no world pose)", "");
+  s.param(max_difference_s_, "max_difference_s", "largest colour / depth stamp difference paired (s)", 0.02)
+      .range(0, 10);
+  s.param(depth_scale_m_, "depth_scale_m", "metres per 16UC1 depth unit", 0.001).range(1e-9, 1e3);
+  s.param(max_frames_, "max_frames", "number of frames played (0 = all)", 0).range(0, 1e9);
+  s.param(sequence_, "sequence", "sequence number written into every frame", 0).range(0, 1e6);
+}
+
+void Rosbag2Player::open(Context& c) {
+  try {
+    reader_ = std::make_unique<rosbag2::BagReader>(bag_);
+  } catch (const std::exception& e) {
+    throw InvalidInput(std::string("sensor.rosbag2: ") + e.what());
+  }
+  const std::pair<const std::string*, const char*> wanted[] = {
+      {&rgb_topic_, "sensor_msgs/msg/Image"}, {&depth_topic_, "sensor_msgs/msg/Image"},
+      {&info_topic_, "sensor_msgs/msg/CameraInfo"}};
+  used_topics_.clear();
+  for (const auto& [topic, type] : wanted) {
+    if (topic->empty()) continue;
+    std::size_t index;
+    try {
+      index = reader_->topic_index(*topic);
+    } catch (const std::exception& e) {
+      throw InvalidInput(std::string("sensor.rosbag2: ") + e.what());
+    }
+    const auto& info = reader_->topics()[index];
+    if (cdr::MessageRegistry::normalise_type(info.type) != type) {
+      throw InvalidInput("sensor.rosbag2: " + bag_ + ": topic '" + *topic + "' has type '" + info.type + "', expected " + type);
+    }
+    used_topics_.insert(index);
+  }
+  for (std::size_t i = 0; i < reader_->topics().size(); ++i) {
+    const auto& t = reader_->topics()[i];
+    if (t.name == tf_topic_ || t.name == tf_static_topic_) {
+      used_topics_.insert(i);
+    } else if (!used_topics_.count(i)) {
+      c.log("sensor.rosbag2: skipping topic " + t.name + " (" + t.type +
+            (reader_->has_definition(t.type) ? ")" : ", no message definition)"));
+    }
+  }
+  AssemblerOptions o;
+  o.rgb_topic = rgb_topic_;
+  o.depth_topic = depth_topic_;
+  o.camera_info_topic = info_topic_;
+  o.tf_topic = tf_topic_;
+  o.tf_static_topic = tf_static_topic_;
+  o.robot_frame = robot_frame_;
+  o.camera_frame = camera_frame_;
+  o.camera_frame_is_optical = camera_frame_is_optical_;
+  o.world_frame = world_frame_;
+  o.max_difference_s = max_difference_s_;
+  o.depth_scale_m = depth_scale_m_;
+  assembler_.emplace(o, bag_);
+  played_ = 0;
+}
+
+std::shared_ptr<const RgbdFrame> Rosbag2Player::grab(Context&) {
+  if (max_frames_ > 0 && played_ >= max_frames_) return nullptr;
+  while (auto m = reader_->next()) {
+    if (!used_topics_.count(m->topic)) continue;
+    cdr::Value value;
+    try {
+      value = reader_->decode(*m);
+    } catch (const std::exception& e) {
+      throw InvalidInput(std::string("sensor.rosbag2: ") + e.what());
+    }
+    if (auto f = assembler_->feed(reader_->topics()[m->topic].name, value)) {
+      f->index = played_++;
+      f->sequence = sequence_;
+      return f;
+    }
+  }
+  if (played_ == 0 && !assembler_->has_camera_info()) {
+    throw InvalidInput("sensor.rosbag2: " + bag_ + ": no CameraInfo on '" + info_topic_ + "' before the end of the bag");
+  }
+  return nullptr;
+}
+
+}  // namespace perspecta::sensors

@@ -1,0 +1,2 @@
+perspecta_add_test(test_sensors_rosbag2 SOURCES test_bag_writer.cpp test_rosbag2_player.cpp
+  LIBRARIES rosbag2_player_algo perspecta_mcap perspecta_cdr PkgConfig::PERSPECTA_SQLITE3)
