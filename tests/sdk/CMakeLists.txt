@@ -1,4 +1,5 @@
 perspecta_add_test(test_sdk SOURCES test_params.cpp test_harness.cpp test_messages.cpp)
+perspecta_add_test(test_sdk_data_text SOURCES test_data_text.cpp)
 
 # The example plugin in sdk/examples/, built against the *installed* SDK and run by the
 # installed `perspecta` from a YAML config.

@@ -1,13 +1,7 @@
-# demos.lasa: LASA handwriting .mat files (libmatio).
-find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
-  pkg_check_modules(MATIO IMPORTED_TARGET matio)
-endif()
-if(NOT MATIO_FOUND)
-  message(STATUS "learners/lasa_reader: libmatio not found (apt-get install libmatio-dev); demos.lasa not built")
-  return()
-endif()
-add_library(lasa_reader_algo STATIC src/lasa.cpp)
+# demos.lasa: LASA handwriting .mat files, read by the project's own bounded MAT-file
+# reader (src/mat5.cpp; libmatio crashed on corrupt files, issue 16).
+find_package(ZLIB REQUIRED)
+add_library(lasa_reader_algo STATIC src/mat5.cpp src/lasa.cpp)
 target_include_directories(lasa_reader_algo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(lasa_reader_algo PUBLIC perspecta_sdk PRIVATE PkgConfig::MATIO)
+target_link_libraries(lasa_reader_algo PUBLIC perspecta_sdk PRIVATE ZLIB::ZLIB)
 perspecta_add_plugin(learners_lasa_reader SOURCES node.cpp LIBRARIES lasa_reader_algo)

@@ -1,6 +1,8 @@
 #include "perspecta/sensors/biwi_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <limits>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -9,6 +11,7 @@
 #include <sstream>
 
 #include "perspecta/errors.hpp"
+#include "perspecta/data_text.hpp"
 
 namespace perspecta::sensors {
 namespace fs = std::filesystem;
@@ -127,6 +130,10 @@ BiwiPose read_biwi_pose(const fs::path& file) {
 Intrinsics read_biwi_calibration(const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw InvalidInput(file.string() + ": no such file");
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (ec || size > 65536)
+    throw InvalidInput(file.string() + ": " + std::to_string(size) +
+                       " bytes; a Biwi depth.cal is a few hundred bytes of text (27 numbers)");
   std::ifstream in(file);
   std::vector<double> v;
   std::string tok;
@@ -137,7 +144,7 @@ Intrinsics read_biwi_calibration(const fs::path& file) {
       if (used != tok.size()) throw std::invalid_argument(tok);
       v.push_back(x);
     } catch (const std::exception&) {
-      throw InvalidInput(file.string() + ": '" + tok + "' is not a number (expected a Biwi depth.cal)");
+      throw InvalidInput(file.string() + ": " + quoted_text(tok) + " is not a number (expected a Biwi depth.cal)");
     }
   }
   // 9 intrinsics, 4 distortion, 9 rotation, 3 translation, 2 size.
@@ -145,16 +152,32 @@ Intrinsics read_biwi_calibration(const fs::path& file) {
     throw InvalidInput(file.string() + ": " + std::to_string(v.size()) +
                        " numbers; depth.cal holds 27 (3x3 intrinsics, 4 distortion, 3x3 rotation, 3 translation, "
                        "width height)");
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw InvalidInput(file.string() + ": value " + std::to_string(i + 1) + " of 27 is not finite (NaN or infinite)");
+  const double w = v[25], h = v[26];
+  if (!(w >= 1 && w <= 8192 && h >= 1 && h <= 8192) || w != std::floor(w) || h != std::floor(h))
+    throw InvalidInput(file.string() + ": image size " + std::to_string(w) + " x " + std::to_string(h) +
+                       " is not two whole numbers in 1..8192 (the last two numbers of depth.cal)");
   Intrinsics K;
   K.fx = v[0];
   K.cx = v[2];
   K.fy = v[4];
   K.cy = v[5];
-  K.width = int(v[25]);
-  K.height = int(v[26]);
-  if (!(K.fx > 0) || !(K.fy > 0) || K.width <= 0 || K.height <= 0 || v[1] != 0 || v[3] != 0 || v[6] != 0 || v[7] != 0 ||
-      v[8] != 1)
-    throw InvalidInput(file.string() + ": not a pinhole matrix [fx 0 cx; 0 fy cy; 0 0 1] with a positive size");
+  K.width = int(w);
+  K.height = int(h);
+  if (!(K.fx > 0) || !(K.fy > 0) || v[1] != 0 || v[3] != 0 || v[6] != 0 || v[7] != 0 || v[8] != 1)
+    throw InvalidInput(file.string() + ": not a pinhole matrix [fx 0 cx; 0 fy cy; 0 0 1] with fx, fy > 0 (got fx " +
+                       std::to_string(K.fx) + ", fy " + std::to_string(K.fy) + ")");
+  // A principal point outside the image and focal lengths far from any depth camera's
+  // (Kinect: ~575 px at 640 wide) mean a corrupt calibration, not an unusual one.
+  if (K.cx < 0 || K.cx > K.width || K.cy < 0 || K.cy > K.height)
+    throw InvalidInput(file.string() + ": principal point (" + std::to_string(K.cx) + ", " + std::to_string(K.cy) +
+                       ") is outside the " + std::to_string(K.width) + "x" + std::to_string(K.height) + " image");
+  if (K.fx < 0.05 * K.width || K.fx > 50.0 * K.width || K.fy < 0.05 * K.width || K.fy > 50.0 * K.width)
+    throw InvalidInput(file.string() + ": focal lengths fx " + std::to_string(K.fx) + ", fy " + std::to_string(K.fy) +
+                       " px are implausible for a " + std::to_string(K.width) +
+                       " px wide image (expected 0.05 to 50 times the width)");
   return K;
 }
 
@@ -193,10 +216,18 @@ std::vector<BiwiFrameFiles> list_biwi_frames(const fs::path& path) {
     const std::string name = f.filename().string();
     if (!std::regex_match(name, m, depth_name)) return false;
     BiwiFrameFiles b;
-    b.number = std::stoi(m[1].str());
+    const std::string digits = m[1].str();
+    long long number = 0;
+    const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), number);
+    if (err != std::errc() || end != digits.data() + digits.size() || number > std::numeric_limits<int>::max())
+      throw InvalidInput(f.string() + ": frame number " + digits + " is out of range (at most " +
+                         std::to_string(std::numeric_limits<int>::max()) + ")");
+    b.number = int(number);
     b.depth = f;
-    const fs::path pose = f.parent_path() / ("frame_" + m[1].str() + "_pose.bin");
-    if (fs::is_regular_file(pose, ec)) b.pose = pose;
+    // The pose file is optional: its absence is no error (own error code, not the listing's).
+    std::error_code pose_ec;
+    const fs::path pose = f.parent_path() / ("frame_" + digits + "_pose.bin");
+    if (fs::is_regular_file(pose, pose_ec)) b.pose = pose;
     frames.push_back(std::move(b));
     return true;
   };
@@ -206,8 +237,10 @@ std::vector<BiwiFrameFiles> list_biwi_frames(const fs::path& path) {
     return frames;
   }
   if (!fs::is_directory(path, ec)) throw InvalidInput(path.string() + ": no such file or folder");
-  for (const auto& e : fs::directory_iterator(path, ec))
-    if (e.is_regular_file(ec)) add(e.path());
+  for (const auto& e : fs::directory_iterator(path, ec)) {
+    std::error_code entry_ec;
+    if (e.is_regular_file(entry_ec)) add(e.path());
+  }
   if (ec) throw InvalidInput(path.string() + ": cannot list the folder: " + ec.message());
   if (frames.empty())
     throw InvalidInput(path.string() + ": no Biwi frames (files named frame_NNNNN_depth.bin) in this folder");

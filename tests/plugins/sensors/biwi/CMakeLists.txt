@@ -1,1 +1,1 @@
-perspecta_add_test(test_sensors_biwi SOURCES test_biwi.cpp LIBRARIES biwi_algo)
+perspecta_add_test(test_sensors_biwi SOURCES test_biwi.cpp test_biwi_hostile.cpp LIBRARIES biwi_algo)
