@@ -22,6 +22,14 @@ set(PERSPECTA_PLUGINS "" CACHE STRING "Only these plugin folders (area/name;...)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (scripts/test --sanitize
+# builds the whole suite this way in build-sanitize; issue 16).
+option(PERSPECTA_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(PERSPECTA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
