@@ -6,23 +6,14 @@
 #include <map>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
+#include "perspecta/data_text.hpp"
 #include "perspecta/errors.hpp"
+#include "perspecta/sensors/image_files.hpp"
 
 namespace perspecta::sensors {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::ifstream open_text(const fs::path& file, const char* what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InvalidInput(file.string() + ": missing (" + what + ")");
-  std::ifstream in(file);
-  if (!in) throw InvalidInput(file.string() + ": cannot open for reading");
-  return in;
-}
 
 std::vector<std::string> fields_of(const std::string& line) {
   std::vector<std::string> out;
@@ -31,55 +22,17 @@ std::vector<std::string> fields_of(const std::string& line) {
   return out;
 }
 
-cv::Mat imread_checked(const fs::path& file, int flags, const char* expected) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InvalidInput(file.string() + ": image file missing");
-  if (fs::file_size(file, ec) == 0) throw InvalidInput(file.string() + ": empty image file (0 bytes)");
-  cv::Mat m;
-  try {
-    m = cv::imread(file.string(), flags);
-  } catch (const cv::Exception& e) {
-    throw InvalidInput(file.string() + ": cannot decode " + expected + ": " + e.what());
-  }
-  if (m.empty()) throw InvalidInput(file.string() + ": cannot decode " + expected + " (corrupt or truncated image)");
-  return m;
-}
-
-DepthImage read_depth(const fs::path& file, double units_per_metre) {
-  const cv::Mat m = imread_checked(file, cv::IMREAD_UNCHANGED, "a 16-bit depth image");
-  if (m.type() != CV_16UC1)
-    throw InvalidInput(file.string() + ": depth image must be 16-bit single channel (millimetres)");
-  DepthImage d(m.cols, m.rows, 0.0f);
-  const float scale = float(1.0 / units_per_metre);
-  for (int v = 0; v < m.rows; ++v) {
-    const std::uint16_t* src = m.ptr<std::uint16_t>(v);
-    float* dst = d.row(v);
-    for (int u = 0; u < m.cols; ++u) dst[u] = float(src[u]) * scale;
-  }
-  return d;
-}
-
-ColorImage read_color(const fs::path& file) {
-  cv::Mat m = imread_checked(file, cv::IMREAD_COLOR, "a colour image");  // always 8-bit BGR
-  ColorImage c(m.cols, m.rows);
-  for (int v = 0; v < m.rows; ++v) std::copy_n(m.ptr<std::uint8_t>(v), std::size_t(m.cols) * 3, c.row(v));
-  return c;
-}
-
 }  // namespace
 
 std::vector<IclFramePair> read_icl_match(const fs::path& match_file) {
-  std::ifstream in = open_text(match_file, "the depth/colour pairing");
+  TextLines in(match_file, "the depth/colour pairing");
   std::vector<IclFramePair> out;
   std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
+  while (in.next(line)) {
     const auto f = fields_of(line);
     if (f.empty() || f[0][0] == '#') continue;
     if (f.size() != 2)
-      throw InvalidInput(match_file.string() + ":" + std::to_string(n) +
-                         ": expected 'depth/NNNNN.png color/NNNNN.jpg', got '" + line + "'");
+      throw InvalidInput(in.where() + ": expected 'depth/NNNNN.png color/NNNNN.jpg', got " + quoted_text(line));
     out.push_back({match_file.parent_path() / f[0], match_file.parent_path() / f[1]});
   }
   if (out.empty()) throw InvalidInput(match_file.string() + ": no depth/colour pairs");
@@ -110,13 +63,11 @@ std::vector<IclFramePair> pair_icl_folders(const fs::path& folder) {
 }
 
 std::vector<Eigen::Isometry3d> read_log_trajectory(const fs::path& log_file) {
-  std::ifstream in = open_text(log_file, "the camera trajectory");
+  TextLines in(log_file, "the camera trajectory");
   std::vector<Eigen::Isometry3d> poses;
   std::string line;
-  int n = 0;
   auto next_fields = [&](std::vector<std::string>& f) {
-    while (std::getline(in, line)) {
-      ++n;
+    while (in.next(line)) {
       f = fields_of(line);
       if (!f.empty()) return true;
     }
@@ -124,25 +75,23 @@ std::vector<Eigen::Isometry3d> read_log_trajectory(const fs::path& log_file) {
   };
   std::vector<std::string> f;
   while (next_fields(f)) {
-    const int header_line = n;
+    const int header_line = in.number();
     if (f.size() != 3)
-      throw InvalidInput(log_file.string() + ":" + std::to_string(n) + ": expected a line of three integers, got '" +
-                         line + "'");
+      throw InvalidInput(in.where() + ": expected a line of three integers, got " + quoted_text(line));
     Eigen::Matrix4d M;
     for (int r = 0; r < 4; ++r) {
       if (!next_fields(f))
-        throw InvalidInput(log_file.string() + ":" + std::to_string(n) + ": truncated: the pose after line " +
+        throw InvalidInput(in.where() + ": truncated: the pose after line " +
                            std::to_string(header_line) + " has " + std::to_string(r) + " of 4 rows");
       if (f.size() != 4)
-        throw InvalidInput(log_file.string() + ":" + std::to_string(n) + ": expected 4 numbers, got '" + line + "'");
+        throw InvalidInput(in.where() + ": expected 4 numbers, got " + quoted_text(line));
       for (int c = 0; c < 4; ++c) {
         try {
           std::size_t used = 0;
           M(r, c) = std::stod(f[std::size_t(c)], &used);
           if (used != f[std::size_t(c)].size() || !std::isfinite(M(r, c))) throw std::invalid_argument("");
         } catch (const std::exception&) {
-          throw InvalidInput(log_file.string() + ":" + std::to_string(n) + ": '" + f[std::size_t(c)] +
-                             "' is not a number");
+          throw InvalidInput(in.where() + ": " + quoted_text(f[std::size_t(c)]) + " is not a number");
         }
       }
     }
@@ -179,8 +128,8 @@ std::shared_ptr<RgbdFrame> IclNuimReader::read(std::size_t i) const {
   const IclFramePair& p = pairs_.at(i);
   auto f = std::make_shared<RgbdFrame>();
   f->index = std::int64_t(i);
-  f->depth = read_depth(p.depth, opt_.depth_scale);
-  f->rgb = read_color(p.color);
+  f->depth = read_depth_png(p.depth, opt_.depth_scale);
+  f->rgb = read_color_image(p.color);
   if (f->rgb.width != f->depth.width || f->rgb.height != f->depth.height)
     throw InvalidInput(p.color.string() + ": colour image is " + std::to_string(f->rgb.width) + "x" +
                        std::to_string(f->rgb.height) + " but its depth " + p.depth.string() + " is " +

@@ -56,7 +56,7 @@ std::shared_ptr<const RgbdFrame> PcdPlayer::grab(Context& c) {
   if (cloud.organized()) {
     Intrinsics K;
     if (intrinsics_.empty()) {
-      const IntrinsicsFit fit = estimate_intrinsics(cloud);
+      const IntrinsicsFit fit = estimate_intrinsics(cloud, file.string());
       if (fit.rms_px > max_fit_rms_px_) {
         char buf[64];
         std::snprintf(buf, sizeof(buf), "%.3f", fit.rms_px);

@@ -2,16 +2,19 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/exceptions.h>
 #include <pcl/io/pcd_io.h>
 
+#include "perspecta/data_text.hpp"
 #include "perspecta/errors.hpp"
 
 namespace perspecta::sensors {
@@ -147,6 +150,7 @@ PcdHeader read_pcd_header(const fs::path& file) {
     }
   }
   h.data_offset = offset;
+  h.header_lines = n;
   if (!seen_fields) bad(file, 0, "the header has no FIELDS line");
   if (sizes.size() != h.fields.size() || types.size() != h.fields.size())
     bad(file, 0,
@@ -171,7 +175,18 @@ PcdHeader read_pcd_header(const fs::path& file) {
             std::to_string(h.height));
   // The data must be there for binary files (PCL would otherwise read past the end).
   const std::size_t remaining = file_size > h.data_offset ? std::size_t(file_size - h.data_offset) : 0;
+  if (h.point_bytes() != 0 && h.points > std::numeric_limits<std::size_t>::max() / 16 / h.point_bytes())
+    bad(file, 0, "POINTS " + std::to_string(h.points) + " x " + std::to_string(h.point_bytes()) +
+                     " bytes per point is beyond any file");
   const std::size_t expected = h.points * h.point_bytes();
+  std::size_t values = 0;
+  for (const auto& f : h.fields) values += std::size_t(f.count);
+  // ascii: every value takes at least one character and one separator.
+  if (h.data == "ascii" && h.points > 0 && (remaining + 1) / 2 / values < h.points)
+    bad(file, 0,
+        "truncated: " + std::to_string(h.points) + " points of " + std::to_string(values) +
+            " ascii values need at least " + std::to_string(h.points * values * 2 - 1) + " bytes, the file has " +
+            std::to_string(remaining) + " after the header");
   if (h.data == "binary" && remaining < expected)
     bad(file, 0,
         "truncated: binary data needs " + std::to_string(expected) + " bytes after the header, the file has " +
@@ -189,12 +204,83 @@ PcdHeader read_pcd_header(const fs::path& file) {
       bad(file, 0,
           "corrupt: uncompressed size " + std::to_string(sizes2[1]) + " bytes, the header implies " +
               std::to_string(expected));
+    // LZF writes at least 3 bytes for every 264 it produces (its longest back reference).
+    if (std::size_t(sizes2[1]) > std::size_t(sizes2[0]) * 88 + 8)
+      bad(file, 0,
+          "corrupt: " + std::to_string(sizes2[0]) + " compressed bytes cannot hold the " + std::to_string(sizes2[1]) +
+              " bytes the header implies (LZF expands at most 88 times)");
     if (std::size_t(sizes2[0]) > remaining - 8)
       bad(file, 0,
           "truncated: compressed data of " + std::to_string(sizes2[0]) + " bytes, the file holds " +
               std::to_string(remaining - 8) + " after the header");
   }
   return h;
+}
+
+namespace {
+
+// One value of an ascii PCD line, parsed as its field's TYPE and SIZE.
+bool ascii_value_ok(std::string_view tok, const PcdField& f) {
+  if (!tok.empty() && tok[0] == '+') tok.remove_prefix(1);
+  const char* b = tok.data();
+  const char* e = tok.data() + tok.size();
+  if (f.type == 'F') {
+    double v = 0;
+    const auto r = std::from_chars(b, e, v);
+    return r.ec == std::errc() && r.ptr == e;  // nan and inf are valid PCD floats
+  }
+  if (f.type == 'U') {
+    std::uint64_t v = 0;
+    const auto r = std::from_chars(b, e, v);
+    return r.ec == std::errc() && r.ptr == e && (f.size == 8 || v < (std::uint64_t(1) << (8 * f.size)));
+  }
+  std::int64_t v = 0;
+  const auto r = std::from_chars(b, e, v);
+  const std::int64_t half = f.size == 8 ? 0 : std::int64_t(1) << (8 * f.size - 1);
+  return r.ec == std::errc() && r.ptr == e && (f.size == 8 || (v >= -half && v < half));
+}
+
+}  // namespace
+
+void check_pcd_ascii_data(const fs::path& file, const PcdHeader& h) {
+  std::vector<const PcdField*> per_value;
+  for (const auto& f : h.fields)
+    for (int c = 0; c < f.count; ++c) per_value.push_back(&f);
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(std::streamoff(h.data_offset));
+  if (!in) bad(file, 0, "cannot read the ascii data");
+  std::string line;
+  int n = h.header_lines;
+  std::size_t points = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    std::size_t k = 0, i = 0;
+    while (true) {
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+      if (i == line.size()) break;
+      std::size_t j = i;
+      while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+      const std::string_view tok(line.data() + i, j - i);
+      if (k < per_value.size() && !ascii_value_ok(tok, *per_value[k]))
+        bad(file, n,
+            "value " + std::to_string(k + 1) + " " + quoted_text(tok) + " is not a number of field '" +
+                per_value[k]->name + "' (TYPE " + per_value[k]->type + ", SIZE " + std::to_string(per_value[k]->size) +
+                ")");
+      ++k;
+      i = j;
+    }
+    if (k == 0) continue;  // blank line
+    if (points == h.points) bad(file, n, "more data lines than the header's " + std::to_string(h.points) + " POINTS");
+    if (k != per_value.size())
+      bad(file, n,
+          std::to_string(k) + " values, the header declares " + std::to_string(per_value.size()) +
+              " per point (FIELDS x COUNT)");
+    ++points;
+  }
+  if (points != h.points)
+    bad(file, 0,
+        "truncated: the ascii data holds " + std::to_string(points) + " points, the header declares " +
+            std::to_string(h.points));
 }
 
 namespace {
@@ -227,6 +313,7 @@ PointCloud load_pcd_cloud(const fs::path& file) {
   const PcdHeader h = read_pcd_header(file);
   for (const char* c : {"x", "y", "z"})
     if (!h.has_field(c)) bad(file, 0, std::string("no field '") + c + "' (fields x y z are needed)");
+  if (h.data == "ascii") check_pcd_ascii_data(file, h);  // PCL only warns about malformed lines
   pcl::PCLPointCloud2 blob;
   int rc = -1;
   try {
@@ -287,10 +374,10 @@ std::vector<fs::path> list_pcd_files(const fs::path& path) {
   return files;
 }
 
-IntrinsicsFit estimate_intrinsics(const PointCloud& cloud) {
+IntrinsicsFit estimate_intrinsics(const PointCloud& cloud, const std::string& what) {
   if (!cloud.organized() || cloud.width < 2 || std::size_t(cloud.width) * cloud.height != cloud.points.size())
-    throw InvalidInput("estimate_intrinsics: the cloud is not organized (width " + std::to_string(cloud.width) +
-                       ", height " + std::to_string(cloud.height) + ")");
+    throw InvalidInput(what + ": the cloud is not organized (width " + std::to_string(cloud.width) +
+                       ", height " + std::to_string(cloud.height) + "; pinhole intrinsics need at least 2 columns)");
   // Two passes: means, then centred sums (numerically stable least squares).
   double sa = 0, su = 0, sb = 0, sv = 0;
   std::size_t m = 0;
@@ -307,7 +394,7 @@ IntrinsicsFit estimate_intrinsics(const PointCloud& cloud) {
     sa += a, su += u, sb += b, sv += v;
     ++m;
   });
-  if (m < 10) throw InvalidInput("estimate_intrinsics: only " + std::to_string(m) + " valid points (need 10)");
+  if (m < 10) throw InvalidInput(what + ": only " + std::to_string(m) + " valid points (need 10)");
   const double ma = sa / m, mu = su / m, mb = sb / m, mv = sv / m;
   double saa = 0, sau = 0, sbb = 0, sbv = 0;
   each([&](double a, double u, double b, double v) {
@@ -315,7 +402,7 @@ IntrinsicsFit estimate_intrinsics(const PointCloud& cloud) {
     sbb += (b - mb) * (b - mb), sbv += (b - mb) * (v - mv);
   });
   if (!(saa > 0) || !(sbb > 0))
-    throw InvalidInput("estimate_intrinsics: the valid points span no horizontal or vertical angle");
+    throw InvalidInput(what + ": the valid points span no horizontal or vertical angle");
   IntrinsicsFit fit;
   fit.intrinsics.fx = sau / saa;
   fit.intrinsics.cx = mu - fit.intrinsics.fx * ma;

@@ -7,24 +7,13 @@
 #include <sstream>
 #include <tuple>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
+#include "perspecta/data_text.hpp"
 #include "perspecta/errors.hpp"
 
 namespace perspecta::sensors {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::ifstream open_text(const fs::path& file, const char* what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec))
-    throw InvalidInput(file.string() + ": missing (" + what + " of a TUM RGB-D folder)");
-  std::ifstream in(file);
-  if (!in) throw InvalidInput(file.string() + ": cannot open for reading");
-  return in;
-}
 
 // Splits a line into whitespace-separated fields; false for blank and '#' lines.
 bool fields_of(const std::string& line, std::vector<std::string>& out) {
@@ -47,72 +36,18 @@ bool to_double(const std::string& s, double& v) {
   }
 }
 
-void check_image_file(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InvalidInput(file.string() + ": image file missing");
-  if (fs::file_size(file, ec) == 0) throw InvalidInput(file.string() + ": empty image file (0 bytes)");
-}
-
-cv::Mat imread_checked(const fs::path& file, int flags, const char* expected) {
-  check_image_file(file);
-  cv::Mat m;
-  try {
-    m = cv::imread(file.string(), flags);
-  } catch (const cv::Exception& e) {
-    throw InvalidInput(file.string() + ": cannot decode " + expected + ": " + e.what());
-  }
-  if (m.empty()) throw InvalidInput(file.string() + ": cannot decode " + expected + " (corrupt or truncated image)");
-  return m;
-}
-
 }  // namespace
 
-DepthImage read_depth_png(const fs::path& file, double units_per_metre) {
-  const cv::Mat m = imread_checked(file, cv::IMREAD_UNCHANGED, "a 16-bit depth image");
-  if (m.type() != CV_16UC1)
-    throw InvalidInput(file.string() + ": depth image must be 16-bit single channel, got " +
-                       std::to_string(m.channels()) + " channel(s) of " +
-                       (m.depth() == CV_8U    ? "8-bit"
-                        : m.depth() == CV_16U ? "16-bit"
-                                              : "other") +
-                       " values");
-  DepthImage d(m.cols, m.rows, 0.0f);
-  const float scale = float(1.0 / units_per_metre);
-  for (int v = 0; v < m.rows; ++v) {
-    const std::uint16_t* src = m.ptr<std::uint16_t>(v);
-    float* dst = d.row(v);
-    for (int u = 0; u < m.cols; ++u) dst[u] = float(src[u]) * scale;  // 0 stays 0 = invalid
-  }
-  return d;
-}
-
-ColorImage read_color_image(const fs::path& file) {
-  cv::Mat m = imread_checked(file, cv::IMREAD_UNCHANGED, "a colour image");
-  if (m.depth() != CV_8U) throw InvalidInput(file.string() + ": colour image must have 8-bit channels");
-  if (m.channels() == 1)
-    cv::cvtColor(m, m, cv::COLOR_GRAY2BGR);
-  else if (m.channels() == 4)
-    cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
-  else if (m.channels() != 3)
-    throw InvalidInput(file.string() + ": colour image has " + std::to_string(m.channels()) + " channels");
-  ColorImage c(m.cols, m.rows);
-  for (int v = 0; v < m.rows; ++v) std::copy_n(m.ptr<std::uint8_t>(v), std::size_t(m.cols) * 3, c.row(v));
-  return c;
-}
-
 std::vector<TumStampedFile> read_tum_file_list(const fs::path& list_file) {
-  std::ifstream in = open_text(list_file, "the timestamped image list");
+  TextLines in(list_file, "the timestamped image list of a TUM RGB-D folder");
   std::vector<TumStampedFile> out;
   std::string line;
   std::vector<std::string> f;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
+  while (in.next(line)) {
     if (!fields_of(line, f)) continue;
     double t = 0;
     if (f.size() != 2 || !to_double(f[0], t))
-      throw InvalidInput(list_file.string() + ":" + std::to_string(n) + ": expected 'timestamp filename', got '" +
-                         line + "'");
+      throw InvalidInput(in.where() + ": expected 'timestamp filename', got " + quoted_text(line));
     out.push_back({t, list_file.parent_path() / f[1]});
   }
   if (out.empty()) throw InvalidInput(list_file.string() + ": no 'timestamp filename' lines");
@@ -120,24 +55,21 @@ std::vector<TumStampedFile> read_tum_file_list(const fs::path& list_file) {
 }
 
 std::vector<TumPose> read_tum_groundtruth(const fs::path& file) {
-  std::ifstream in = open_text(file, "the ground-truth trajectory");
+  TextLines in(file, "the ground-truth trajectory of a TUM RGB-D folder");
   std::vector<TumPose> out;
   std::string line;
   std::vector<std::string> f;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
+  while (in.next(line)) {
     if (!fields_of(line, f)) continue;
     double v[8];
     bool ok = f.size() == 8;
     for (std::size_t i = 0; ok && i < 8; ++i) ok = to_double(f[i], v[i]);
     if (!ok)
-      throw InvalidInput(file.string() + ":" + std::to_string(n) +
-                         ": expected 'timestamp tx ty tz qx qy qz qw', got '" + line + "'");
+      throw InvalidInput(in.where() + ": expected 'timestamp tx ty tz qx qy qz qw', got " + quoted_text(line));
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     const double norm = q.norm();
     if (std::fabs(norm - 1.0) > 1e-2)
-      throw InvalidInput(file.string() + ":" + std::to_string(n) + ": quaternion norm " + std::to_string(norm) +
+      throw InvalidInput(in.where() + ": quaternion norm " + std::to_string(norm) +
                          " is not 1");
     q.normalize();
     out.push_back({v[0], Eigen::Vector3d(v[1], v[2], v[3]), q});

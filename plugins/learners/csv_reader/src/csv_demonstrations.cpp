@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "perspecta/data_text.hpp"
 #include "perspecta/errors.hpp"
 
 namespace perspecta::learning {
@@ -33,14 +34,16 @@ std::vector<std::string> split(const std::string& line) {
 
 Trajectory read_csv_demonstration(const std::filesystem::path& file, const CsvDemoOptions& o) {
   const std::string fname = file.string();
-  std::ifstream in(file);
-  if (!in) throw InvalidInput(fname + ": cannot open CSV demonstration");
   if (!(o.scale > 0) || !std::isfinite(o.scale)) throw InvalidInput(fname + ": scale must be positive");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InvalidInput(fname + ": cannot open CSV demonstration (no such file)");
+  TextLines in(file, "CSV demonstration");  // every line checked to be UTF-8
   std::string line;
   int lineno = 0;
   std::vector<std::string> header;
-  while (std::getline(in, line)) {
-    ++lineno;
+  while (in.next(line)) {
+    lineno = in.number();
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     header = split(t);
@@ -71,7 +74,7 @@ Trajectory read_csv_demonstration(const std::filesystem::path& file, const CsvDe
   } else {
     for (const auto& name : o.columns) {
       const int c = find(name);
-      if (c < 0) throw InvalidInput(fname + ": no column '" + name + "' (columns: " + list() + ")");
+      if (c < 0) throw InvalidInput(fname + ": no column " + quoted_text(name) + " (columns: " + quoted_text(list(), 400) + ")");
       cols.push_back(c);
       names.push_back(name);
     }
@@ -80,8 +83,8 @@ Trajectory read_csv_demonstration(const std::filesystem::path& file, const CsvDe
 
   std::vector<std::vector<double>> rows;
   std::vector<double> times;
-  while (std::getline(in, line)) {
-    ++lineno;
+  while (in.next(line)) {
+    lineno = in.number();
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     const std::vector<std::string> f = split(t);
@@ -95,14 +98,15 @@ Trajectory read_csv_demonstration(const std::filesystem::path& file, const CsvDe
       errno = 0;
       v[k] = std::strtod(f[k].c_str(), &end);
       if (f[k].empty() || end != f[k].c_str() + f[k].size() || errno == ERANGE || !std::isfinite(v[k]))
-        throw InvalidInput(where + ": column '" + header[k] + "': '" + f[k] + "' is not a finite number");
+        throw InvalidInput(where + ": column " + quoted_text(header[k]) + ": " + quoted_text(f[k]) +
+                           " is not a finite number");
     }
     std::vector<double> r;
     for (int c : cols) r.push_back(v[std::size_t(c)] * o.scale);
     rows.push_back(std::move(r));
     times.push_back(tcol >= 0 ? v[std::size_t(tcol)] : double(rows.size() - 1) / o.rate_hz);
     if (times.size() > 1 && !(times.back() > times[times.size() - 2]))
-      throw InvalidInput(where + ": time " + f[std::size_t(std::max(tcol, 0))] + " does not increase");
+      throw InvalidInput(where + ": time " + quoted_text(f[std::size_t(std::max(tcol, 0))]) + " does not increase");
   }
   if (rows.empty()) throw InvalidInput(fname + ": no data rows after the header");
   Trajectory tr;

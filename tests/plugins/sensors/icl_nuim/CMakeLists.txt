@@ -1,2 +1,2 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
-perspecta_add_test(test_sensors_icl_nuim SOURCES test_icl_nuim.cpp LIBRARIES icl_nuim_algo opencv_core opencv_imgcodecs)
+perspecta_add_test(test_sensors_icl_nuim SOURCES test_icl_nuim.cpp test_icl_hostile.cpp LIBRARIES icl_nuim_algo opencv_core opencv_imgcodecs)

@@ -1,1 +1,1 @@
-perspecta_add_test(test_sensors_pcd_player SOURCES test_pcd_player.cpp LIBRARIES pcd_player_algo)
+perspecta_add_test(test_sensors_pcd_player SOURCES test_pcd_player.cpp test_pcd_hostile.cpp LIBRARIES pcd_player_algo)

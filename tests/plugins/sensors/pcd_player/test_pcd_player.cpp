@@ -217,7 +217,7 @@ TEST(PcdReaderErrors, TruncatedAsciiData) {
   const fs::path f = write_text(d / "t.pcd",
                                 "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\nHEIGHT 1\n"
                                 "POINTS 4\nDATA ascii\n0 0 1\n0 0 1\n");
-  expect_invalid([&] { load_pcd_cloud(f); }, {"t.pcd", "PCL could not read"});
+  expect_invalid([&] { load_pcd_cloud(f); }, {"t.pcd", "truncated"});
 }
 
 TEST(PcdReaderErrors, MissingPathAndEmptyFolder) {

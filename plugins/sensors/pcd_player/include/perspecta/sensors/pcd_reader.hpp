@@ -34,13 +34,20 @@ struct PcdHeader {
   std::vector<double> viewpoint;  // tx ty tz qw qx qy qz (read, not applied)
   std::string data;               // ascii, binary or binary_compressed
   std::size_t data_offset = 0;    // byte where the data starts
+  int header_lines = 0;           // lines up to and including DATA
   std::size_t point_bytes() const;
   bool has_field(const std::string& name) const;
 };
 
-// Parses and checks the header (and, for binary data, that the file is long enough).
+// Parses and checks the header, and that the data the header declares can be in the file
+// (binary: long enough; binary_compressed: sizes LZF can produce; ascii: at least 2 bytes per
+// value), so that nothing is allocated for points a file cannot hold.
 // Throws InvalidInput naming the file, the header line and the problem.
 PcdHeader read_pcd_header(const std::filesystem::path& file);
+// Checks ascii data line by line: one line per point, exactly the header's number of values
+// (FIELDS x COUNT) per line, each a number of its field's TYPE and SIZE (floats may be nan).
+// Throws InvalidInput naming the file and the line.
+void check_pcd_ascii_data(const std::filesystem::path& file, const PcdHeader& header);
 
 // Loads a PCD file with fields x y z (and optionally rgb or rgba) into frame K.
 // Organized clouds keep their width x height grid, invalid points as NaN.
@@ -56,8 +63,8 @@ struct IntrinsicsFit {
   double rms_px = 0.0;     // residual of the fit
   std::size_t points = 0;  // valid points used
 };
-// Throws InvalidInput when the cloud is not organized or has too few valid points.
-IntrinsicsFit estimate_intrinsics(const PointCloud& organized_K);
+// Throws InvalidInput "<what>: ..." when the cloud is not organized or has too few valid points.
+IntrinsicsFit estimate_intrinsics(const PointCloud& organized_K, const std::string& what = "estimate_intrinsics");
 
 // Depth image (z of the optical frame, metres, 0 where invalid) and BGR colour of an
 // organized cloud, with the given intrinsics. Throws InvalidInput if not organized.

@@ -16,6 +16,7 @@
 
 #include "perspecta/geometry.hpp"
 #include "perspecta/messages/rgbd_frame.hpp"
+#include "perspecta/sensors/image_files.hpp"  // read_depth_png, read_color_image
 
 namespace perspecta::sensors {
 
@@ -76,12 +77,6 @@ class TumRgbdReader {
   std::vector<TumPose> groundtruth_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
 };
-
-// Shared with the other image readers of this plugin.
-// 16-bit single-channel PNG (or any 16-bit image OpenCV reads) divided by `units_per_metre`.
-DepthImage read_depth_png(const std::filesystem::path& file, double units_per_metre);
-// 8-bit colour image as BGR (grey images are expanded).
-ColorImage read_color_image(const std::filesystem::path& file);
 
 // World pose of the robot root from the world pose of the optical frame.
 Eigen::Isometry3d robot_pose_from_optical_pose(const Eigen::Isometry3d& T_W_optical, const Eigen::Isometry3d& T_R_K);

@@ -1,0 +1,146 @@
+// sensor.pcd_player on the hostile PCD files of issue 16 (items 8, 9 and 11), each made
+// here from PCL's real clouds in ../shared/data/pcl-clouds.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "perspecta/data_text.hpp"
+#include "perspecta/errors.hpp"
+#include "perspecta/messages.hpp"
+#include "perspecta/sensors/pcd_player.hpp"
+#include "perspecta/sensors/pcd_reader.hpp"
+#include "perspecta/testing/data.hpp"
+#include "perspecta/testing/harness.hpp"
+#include "perspecta/testing/peak_memory.hpp"
+#include "perspecta/testing/temp_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace perspecta;
+using namespace perspecta::sensors;
+using perspecta::testing::expect_invalid;
+
+std::string slurp(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+fs::path write(const std::string& name, const std::string& bytes) {
+  static const fs::path dir = perspecta::testing::fresh_test_dir("pcd-hostile", "files");
+  const fs::path f = dir / name;
+  std::ofstream(f, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  return f;
+}
+// `text` with the first occurrence of `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+void expect_within_refusal_budget(std::size_t file_bytes) {
+  EXPECT_LE(perspecta::testing::peak_rss_bytes(), perspecta::testing::refusal_memory_budget(file_bytes));
+}
+
+// sac_plane_test.pcd: ascii, 3283 points of x y z normal_x normal_y normal_z curvature.
+#define PERSPECTA_PLANE(text)                                   \
+  PERSPECTA_REQUIRE_DATA(pcl_dir, "pcl-clouds");                \
+  const std::string text = slurp(pcl_dir / "sac_plane_test.pcd"); \
+  ASSERT_NE(text.find("DATA ascii\n"), std::string::npos)
+
+std::size_t data_start(const std::string& text) { return text.find("DATA ascii\n") + 11; }
+
+}  // namespace
+
+TEST(PcdHostile, TheRealAsciiCloudPasses) {
+  PERSPECTA_PLANE(text);
+  const fs::path f = write("plane.pcd", text);
+  EXPECT_NO_THROW(check_pcd_ascii_data(f, read_pcd_header(f)));
+  EXPECT_EQ(load_pcd_cloud(f).size(), 3283u);
+}
+
+TEST(PcdHostile, NonNumericTokenIsRefusedNamingTheLine) {
+  PERSPECTA_PLANE(text);
+  // The 3rd value of the 5th data line becomes "abc"; and a value with trailing garbage.
+  std::string t = text;
+  std::size_t line = data_start(t);
+  for (int i = 0; i < 4; ++i) line = t.find('\n', line) + 1;
+  const std::size_t third = t.find(' ', t.find(' ', line) + 1) + 1;
+  const std::string bad = t.substr(0, third) + "abc" + t.substr(t.find(' ', third));
+  const fs::path f = write("abc.pcd", bad);
+  const int header_lines = read_pcd_header(f).header_lines;
+  expect_invalid([&] { load_pcd_cloud(f); },
+                 {f.string() + ":" + std::to_string(header_lines + 5), "value 3 'abc'", "field 'z'"});
+  const std::string suffix = t.substr(0, third) + "1.5x" + t.substr(t.find(' ', third));
+  const fs::path g = write("suffix.pcd", suffix);
+  expect_invalid([&] { load_pcd_cloud(g); }, {g.string(), "'1.5x'"});
+  // Invalid UTF-8 in the data: quoted as \xNN, the message stays UTF-8.
+  const fs::path u = write("utf8.pcd", t.substr(0, third) + "\xff\xfe" + t.substr(t.find(' ', third)));
+  try {
+    load_pcd_cloud(u);
+    FAIL() << "accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_FALSE(invalid_utf8_at(e.what())) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\\xFF\\xFE"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PcdHostile, ShortLineAndCountMismatchAreRefused) {
+  PERSPECTA_PLANE(text);
+  // The last value of the first data line removed.
+  std::string t = text;
+  const std::size_t first = data_start(t);
+  const std::size_t eol = t.find('\n', first);
+  const std::size_t last_space = t.rfind(' ', eol - 1);
+  const fs::path f = write("short.pcd", t.substr(0, last_space) + t.substr(eol));
+  expect_invalid([&] { load_pcd_cloud(f); }, {f.string(), "6 values, the header declares 7"});
+  // COUNT 2 for curvature: 8 values per point declared, 7 on every line.
+  const fs::path g = write("count.pcd", replaced(text, "COUNT 1 1 1 1 1 1 1", "COUNT 1 1 1 1 1 1 2"));
+  expect_invalid([&] { load_pcd_cloud(g); }, {g.string(), "7 values, the header declares 8"});
+  // One point too many, and the last 100 lines missing.
+  const fs::path h = write("extra.pcd", text + "0 0 1 0 0 1 0\n");
+  expect_invalid([&] { load_pcd_cloud(h); }, {h.string(), "more data lines"});
+  std::size_t cut = text.size() - 1;
+  for (int i = 0; i < 100; ++i) cut = text.rfind('\n', cut - 1);
+  const fs::path k = write("cut.pcd", text.substr(0, cut + 1));
+  expect_invalid([&] { load_pcd_cloud(k); }, {k.string(), "holds 3183 points, the header declares 3283"});
+}
+
+TEST(PcdHostile, AsciiDeclaring10To8PointsIsRefusedBeforeAllocating) {
+  PERSPECTA_PLANE(text);
+  std::string t = replaced(text, "WIDTH 3283", "WIDTH 100000000");
+  t = replaced(t, "POINTS 3283", "POINTS 100000000");
+  const fs::path f = write("huge_ascii.pcd", t);
+  expect_invalid([&] { load_pcd_cloud(f); }, {f.string(), "truncated", "100000000 points"});
+  expect_within_refusal_budget(t.size());
+}
+
+TEST(PcdHostile, CompressedFileDeclaring250MPointsIsRefusedBeforeAllocating) {
+  PERSPECTA_REQUIRE_DATA(pcl_dir, "pcl-clouds");
+  // five_people.pcd cut to 50 KB, its header and size fields rewritten to 250 M points of
+  // 16 bytes (4,000,000,000 bytes, which the 32-bit uncompressed-size field can hold).
+  const fs::path real = pcl_dir / "five_people.pcd";
+  const PcdHeader h = read_pcd_header(real);
+  std::string t = slurp(real).substr(0, 50 * 1024);
+  std::string header = t.substr(0, h.data_offset);
+  header = replaced(header, "WIDTH 640", "WIDTH 15625000");
+  header = replaced(header, "HEIGHT 480", "HEIGHT 16");
+  header = replaced(header, "POINTS 307200", "POINTS 250000000");
+  std::string body = t.substr(h.data_offset);
+  const std::uint32_t sizes[2] = {std::uint32_t(body.size() - 8), 4000000000u};
+  std::memcpy(&body[0], sizes, sizeof(sizes));
+  const fs::path f = write("huge_compressed.pcd", header + body);
+  expect_invalid([&] { load_pcd_cloud(f); }, {f.string(), "cannot hold", "LZF"});
+  expect_within_refusal_budget(header.size() + body.size());
+}
+
+TEST(PcdHostile, OneColumnOrganizedCloudNamesTheFileWhenFittingIntrinsics) {
+  PERSPECTA_PLANE(text);
+  std::string t = replaced(text, "WIDTH 3283", "WIDTH 1");
+  t = replaced(t, "HEIGHT 1", "HEIGHT 3283");
+  const fs::path f = write("column.pcd", t);
+  perspecta::testing::Harness h(std::make_unique<PcdPlayer>(), "pcd");
+  h.param("path", f.string()).open();
+  expect_invalid([&] { h.tick(); }, {f.string(), "not organized", "width 1"});
+}
