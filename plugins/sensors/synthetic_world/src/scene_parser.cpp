@@ -184,6 +184,29 @@ class Reader {
     }
     return v;
   }
+  // Scene positions and sizes (metres) far outside any room are refused: they make
+  // rendering and tracing unbounded (issue 16). `limit` bounds every component.
+  static constexpr double kMaxCoordinateM = 100.0;
+  std::optional<std::vector<double>> coordinates(const YAML::Node& n, const std::string& path,
+                                                 std::initializer_list<std::size_t> sizes,
+                                                 double limit = kMaxCoordinateM, const char* unit = "m") {
+    auto v = numbers(n, path, sizes);
+    if (!v) return std::nullopt;
+    for (std::size_t i = 0; i < v->size(); ++i)
+      if (std::abs((*v)[i]) > limit) {
+        std::ostringstream o;
+        o << (*v)[i] << " is far outside any room (accepted: -" << limit << " to " << limit << " " << unit << ")";
+        error(n[i], index(path, i), o.str());
+        return std::nullopt;
+      }
+    return v;
+  }
+  std::optional<Eigen::Vector3d> place3(const YAML::Node& n, const std::string& path,
+                                        double limit = kMaxCoordinateM, const char* unit = "m") {
+    auto v = coordinates(n, path, {3}, limit, unit);
+    if (!v) return std::nullopt;
+    return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+  }
   std::optional<Eigen::Vector3d> vec3(const YAML::Node& n, const std::string& path) {
     auto v = numbers(n, path, {3});
     if (!v) return std::nullopt;
@@ -300,13 +323,13 @@ void motion(Reader& r, const YAML::Node& n, const std::string& path, Motion& out
       Keyframe f;
       if (!k["frame"]) r.error(k, p, "missing 'frame'");
       r.integer(k, p, "frame", f.frame, 0);
-      if (k["position"]) f.position = r.vec3(k["position"], Reader::join(p, "position"));
+      if (k["position"]) f.position = r.place3(k["position"], Reader::join(p, "position"));
       if (k["ypr_deg"]) f.ypr = r.ypr_deg(k["ypr_deg"], Reader::join(p, "ypr_deg"));
       if (k["gaze_target"]) {
         if (!allow_gaze)
           r.error(k["gaze_target"], Reader::join(p, "gaze_target"), "only a person's head has a gaze target");
         else
-          f.gaze_target = r.vec3(k["gaze_target"], Reader::join(p, "gaze_target"));
+          f.gaze_target = r.place3(k["gaze_target"], Reader::join(p, "gaze_target"));
       }
       if (f.ypr && f.gaze_target) r.error(k, p, "give either 'ypr_deg' or 'gaze_target', not both");
       if (!out.keyframes.empty() && f.frame <= out.keyframes.back().frame)
@@ -331,7 +354,7 @@ void motion(Reader& r, const YAML::Node& n, const std::string& path, Motion& out
       if (type == "linear") {
         m.kind = ScriptedMotion::Kind::linear;
         if (s["velocity"])
-          if (auto v = r.vec3(s["velocity"], Reader::join(p, "velocity"))) m.velocity = *v;
+          if (auto v = r.place3(s["velocity"], Reader::join(p, "velocity"), 10.0, "m/s")) m.velocity = *v;
         if (s["angular_velocity_deg"])
           if (auto v = r.ypr_deg(s["angular_velocity_deg"], Reader::join(p, "angular_velocity_deg")))
             m.angular_velocity = *v;
@@ -349,7 +372,8 @@ void motion(Reader& r, const YAML::Node& n, const std::string& path, Motion& out
         if (m.channel < 0 && s["channel"])
           r.error(s["channel"], Reader::join(p, "channel"), "unknown channel '" + ch + "' (x, y, z, yaw, pitch, roll)");
         if (!s["amplitude"]) r.error(s, p, "missing 'amplitude' (metres, or degrees for angles)");
-        r.real(s, p, "amplitude", m.amplitude);
+        r.real(s, p, "amplitude", m.amplitude, -Reader::kMaxCoordinateM, Reader::kMaxCoordinateM,
+               "-100 to 100 (m, or degrees for angles)");
         if (m.channel >= 3) m.amplitude = deg2rad(m.amplitude);
         r.positive(s, p, "period_s", m.period_s);
         r.angle_deg(s, p, "phase_deg", m.phase);
@@ -379,8 +403,8 @@ void frame_range(Reader& r, const YAML::Node& m, const std::string& path, FrameR
 void pose(Reader& r, const YAML::Node& m, const std::string& path, PoseSpec& out, bool on_table, bool allow_gaze) {
   if (const YAML::Node p = m["position"]) {
     if (on_table) {
-      if (auto v = r.numbers(p, Reader::join(path, "position"), {2, 3})) out.position = {(*v)[0], (*v)[1], 0};
-    } else if (auto v = r.vec3(p, Reader::join(path, "position"))) {
+      if (auto v = r.coordinates(p, Reader::join(path, "position"), {2, 3})) out.position = {(*v)[0], (*v)[1], 0};
+    } else if (auto v = r.place3(p, Reader::join(path, "position"))) {
       out.position = *v;
     }
   } else {
@@ -390,7 +414,7 @@ void pose(Reader& r, const YAML::Node& m, const std::string& path, PoseSpec& out
     if (auto v = r.ypr_deg(m["ypr_deg"], Reader::join(path, "ypr_deg"))) out.ypr = *v;
   if (allow_gaze && m["gaze_target"]) {
     if (m["ypr_deg"]) r.error(m["gaze_target"], Reader::join(path, "gaze_target"), "give either 'ypr_deg' or 'gaze_target', not both");
-    out.gaze_target = r.vec3(m["gaze_target"], Reader::join(path, "gaze_target"));
+    out.gaze_target = r.place3(m["gaze_target"], Reader::join(path, "gaze_target"));
   }
   if (const YAML::Node mo = m["motion"]) motion(r, mo, Reader::join(path, "motion"), out.motion, allow_gaze);
 }
@@ -414,9 +438,9 @@ void camera(Reader& r, const YAML::Node& n, CameraSpec& c) {
     const std::string mp = p + ".mount";
     if (r.map(m, mp, {"height_m", "tilt_deg", "forward_m", "yaw_deg"})) {
       double h = 0.575, tilt = deg2rad(26.0), fwd = 0, yaw = 0;
-      r.real(m, mp, "height_m", h);
+      r.real(m, mp, "height_m", h, -Reader::kMaxCoordinateM, Reader::kMaxCoordinateM, "-100 to 100 m");
       r.angle_deg(m, mp, "tilt_deg", tilt);
-      r.real(m, mp, "forward_m", fwd);
+      r.real(m, mp, "forward_m", fwd, -Reader::kMaxCoordinateM, Reader::kMaxCoordinateM, "-100 to 100 m");
       r.angle_deg(m, mp, "yaw_deg", yaw);
       c.T_R_K = camera_mount(h, tilt, fwd, yaw);
     }
@@ -426,7 +450,7 @@ void camera(Reader& r, const YAML::Node& n, CameraSpec& c) {
     if (r.map(t, tp, {"position", "ypr_deg"})) {
       Eigen::Vector3d pos = Eigen::Vector3d::Zero(), ypr = Eigen::Vector3d::Zero();
       if (t["position"])
-        if (auto v = r.vec3(t["position"], tp + ".position")) pos = *v;
+        if (auto v = r.place3(t["position"], tp + ".position")) pos = *v;
       if (t["ypr_deg"])
         if (auto v = r.ypr_deg(t["ypr_deg"], tp + ".ypr_deg")) ypr = *v;
       c.T_R_K = pose_from_ypr(pos, ypr[0], ypr[1], ypr[2]);
@@ -494,7 +518,7 @@ void head(Reader& r, const YAML::Node& n, const std::string& p, HeadSpec& h, con
       r.error(n, p, "model: obj needs 'file'");
     else
       h.obj_file = r.file_path(n["file"], Reader::join(p, "file"));
-    r.positive(n, p, "scale", h.obj_scale);
+    r.real(n, p, "scale", h.obj_scale, 1e-9, 1e4, "must be > 0 and at most 10000");
     if (n["ypr_deg"])
       if (auto v = r.ypr_deg(n["ypr_deg"], Reader::join(p, "ypr_deg"))) h.obj_ypr = *v;
   } else {
@@ -553,7 +577,7 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
     if (r.map(n, p, {"root_height_m", "position", "yaw_deg", "motion"})) {
       r.real(n, p, "root_height_m", s.robot.root_height_m, 0, 10, "0 to 10 m");
       if (n["position"])
-        if (auto v = r.numbers(n["position"], p + ".position", {2})) s.robot.x = (*v)[0], s.robot.y = (*v)[1];
+        if (auto v = r.coordinates(n["position"], p + ".position", {2})) s.robot.x = (*v)[0], s.robot.y = (*v)[1];
       r.angle_deg(n, p, "yaw_deg", s.robot.yaw);
       if (n["motion"]) motion(r, n["motion"], p + ".motion", s.robot.motion, false);
     }
@@ -566,9 +590,9 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
     } else if (r.map(n, p, {"enabled", "centre", "size", "floor", "walls"})) {
       r.boolean(n, p, "enabled", s.room.enabled);
       if (n["centre"])
-        if (auto v = r.numbers(n["centre"], p + ".centre", {2})) s.room.centre = {(*v)[0], (*v)[1]};
+        if (auto v = r.coordinates(n["centre"], p + ".centre", {2})) s.room.centre = {(*v)[0], (*v)[1]};
       if (n["size"])
-        if (auto v = r.vec3(n["size"], p + ".size")) {
+        if (auto v = r.place3(n["size"], p + ".size")) {
           if (v->minCoeff() <= 0)
             r.error(n["size"], p + ".size", "sizes must be > 0");
           else
@@ -587,9 +611,9 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
     t.appearance.color = {70, 110, 150};   // wood, BGR
     if (r.map(n, p, {"centre", "size", "yaw_deg", "top_thickness_m", "leg_width_m", "color", "texture"})) {
       if (n["centre"])
-        if (auto v = r.numbers(n["centre"], p + ".centre", {2})) t.centre = {(*v)[0], (*v)[1]};
+        if (auto v = r.coordinates(n["centre"], p + ".centre", {2})) t.centre = {(*v)[0], (*v)[1]};
       if (n["size"])
-        if (auto v = r.vec3(n["size"], p + ".size")) {
+        if (auto v = r.place3(n["size"], p + ".size")) {
           if (v->minCoeff() <= 0)
             r.error(n["size"], p + ".size", "sizes must be > 0");
           else
@@ -616,7 +640,7 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
       r.text(n, p, "name", b.name);
       if (!n["size"])
         r.error(n, p, "missing 'size' ([x, y, z], metres)");
-      else if (auto v = r.vec3(n["size"], p + ".size")) {
+      else if (auto v = r.place3(n["size"], p + ".size")) {
         if (v->minCoeff() <= 0)
           r.error(n["size"], p + ".size", "sizes must be > 0");
         else
@@ -655,7 +679,7 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
       if (shape == "box") {
         o.shape = Shape::box;
         if (!n["size"]) r.error(n, p, "shape: box needs 'size' ([x, y, z], metres)");
-        else if (auto v = r.vec3(n["size"], p + ".size")) {
+        else if (auto v = r.place3(n["size"], p + ".size")) {
           if (v->minCoeff() <= 0) r.error(n["size"], p + ".size", "sizes must be > 0");
           else o.size = *v;
         }
@@ -663,19 +687,19 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
       } else if (shape == "cylinder") {
         o.shape = Shape::cylinder;
         if (!n["radius"] || !n["height"]) r.error(n, p, "shape: cylinder needs 'radius' and 'height' (metres)");
-        r.positive(n, p, "radius", o.radius);
-        r.positive(n, p, "height", o.height);
+        r.real(n, p, "radius", o.radius, 1e-9, Reader::kMaxCoordinateM, "must be > 0 and at most 100 m");
+        r.real(n, p, "height", o.height, 1e-9, Reader::kMaxCoordinateM, "must be > 0 and at most 100 m");
         unused({"size", "mesh", "scale"});
       } else if (shape == "sphere") {
         o.shape = Shape::sphere;
         if (!n["radius"]) r.error(n, p, "shape: sphere needs 'radius' (metres)");
-        r.positive(n, p, "radius", o.radius);
+        r.real(n, p, "radius", o.radius, 1e-9, Reader::kMaxCoordinateM, "must be > 0 and at most 100 m");
         unused({"size", "height", "mesh", "scale"});
       } else if (shape == "mesh") {
         o.shape = Shape::mesh;
         if (!n["mesh"]) r.error(n, p, "shape: mesh needs 'mesh' (an OBJ file)");
         else o.mesh_file = r.file_path(n["mesh"], p + ".mesh");
-        r.positive(n, p, "scale", o.mesh_scale);
+        r.real(n, p, "scale", o.mesh_scale, 1e-9, 1e4, "must be > 0 and at most 10000");
         unused({"size", "radius", "height"});
       } else if (n["shape"]) {
         r.error(n["shape"], p + ".shape", "unknown shape '" + shape + "' (box, cylinder, sphere, mesh)");

@@ -1,4 +1,4 @@
 if(NOT TARGET synthetic_world_algo)
   return()
 endif()
-perspecta_add_test(test_scene_generator SOURCES test_scene_generator.cpp LIBRARIES synthetic_world_algo)
+perspecta_add_test(test_scene_generator SOURCES test_scene_generator.cpp test_scene_ranges.cpp LIBRARIES synthetic_world_algo)
