@@ -5,6 +5,7 @@ add_library(perspecta_sdk SHARED
   src/harness.cpp
   src/messages_json.cpp
   src/node_instance.cpp
+  src/occlusion_trace_params.cpp
   src/params.cpp
   src/point_cloud.cpp
   src/spec.cpp)

@@ -191,7 +191,9 @@ void VisibilityMatrix::to_json(json& out) const {
     json row = json::array();
     for (int i = 0; i < objects; ++i) {
       const auto& t = at(j, i);
-      row.push_back(json{{"visible", t.visible}, {"end_K", vec(t.end_K)}});
+      json trace{{"visible", t.visible}, {"end_K", vec(t.end_K)}};
+      if (t.unknown) trace["unknown"] = true;   // absent when false: earlier output unchanged
+      row.push_back(std::move(trace));
     }
     rows.push_back(row);
   }
@@ -206,6 +208,7 @@ void VisibilityMatrix::hash(Hasher& h) const {
     hash_mat(h, t.from_K);
     hash_mat(h, t.to_K);
     hash_mat(h, t.end_K);
+    if (t.unknown) h.add_value(t.unknown);   // only when set: earlier hashes unchanged
   }
 }
 

@@ -1,7 +1,5 @@
 # occlusion.field_of_view: Algorithm 1 inside the person's field of view.
-if(NOT TARGET voxel_traversal_algo)
-  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../voxel_traversal ${CMAKE_CURRENT_BINARY_DIR}/voxel_traversal)
-endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/../grid_tracing.cmake)
 add_library(field_of_view_algo STATIC field_of_view_tracer.cpp)
 target_include_directories(field_of_view_algo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(field_of_view_algo PUBLIC voxel_traversal_algo)

@@ -22,7 +22,9 @@ VoxelKey key_of(const Eigen::Vector3d& p, double inv_leaf) {
 
 TargetVoxels::TargetVoxels(const VoxelGrid& grid, const Eigen::Vector3d& centre, double radius,
                            const Eigen::Vector3d& up, double support_layer_m) {
-  if (!(radius > 0) || !centre.allFinite() || radius / grid.leaf() > 200 || grid.empty()) return;
+  if (!(radius > 0) || !centre.allFinite() || radius / grid.leaf() > 200 || grid.empty() ||
+      !grid.key_in_range(centre))
+    return;
   // The occupied voxels of the sphere's box, read brick by brick (empty bricks skipped).
   const double inv = 1.0 / grid.leaf();
   const VoxelKey lo = key_of(centre - Eigen::Vector3d::Constant(radius), inv);
@@ -48,7 +50,7 @@ TargetVoxels::TargetVoxels(const VoxelGrid& grid, const Eigen::Vector3d& centre,
 
 TargetVoxels::TargetVoxels(const Occupied& occupied, double leaf, const Eigen::Vector3d& centre, double radius,
                            const Eigen::Vector3d& up, double support_layer_m) {
-  if (!(radius > 0) || !centre.allFinite() || radius / leaf > 200) return;
+  if (!(radius > 0) || !centre.allFinite() || radius / leaf > 200 || centre.cwiseAbs().maxCoeff() / leaf > 1e9) return;
   const double inv = 1.0 / leaf;
   const VoxelKey lo = key_of(centre - Eigen::Vector3d::Constant(radius), inv);
   const VoxelKey hi = key_of(centre + Eigen::Vector3d::Constant(radius), inv);
@@ -119,6 +121,38 @@ void TargetVoxels::compute(const std::vector<VoxelKey>& occupied, double leaf, c
 
 bool TargetVoxels::contains(const VoxelKey& k) const { return std::binary_search(keys_.begin(), keys_.end(), pack(k)); }
 
+bool clip_segment_to_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& lo,
+                         const Eigen::Vector3d& hi, Eigen::Vector3d& a_in, Eigen::Vector3d& b_in, bool& a_inside,
+                         bool& b_inside) {
+  // Parametrised from the end nearer the origin: a far end (1e300 m) would otherwise round
+  // the near end's parameter to 0 or 1.
+  const bool from_b = b.cwiseAbs().maxCoeff() < a.cwiseAbs().maxCoeff();
+  const Eigen::Vector3d& c = from_b ? b : a;
+  const Eigen::Vector3d u = (from_b ? a : b) - c;
+  if (!u.allFinite()) return false;
+  double t0 = 0.0, t1 = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    if (u[i] == 0.0) {
+      if (c[i] < lo[i] || c[i] > hi[i]) return false;
+      continue;
+    }
+    double e = (lo[i] - c[i]) / u[i], x = (hi[i] - c[i]) / u[i];
+    if (e > x) std::swap(e, x);
+    t0 = std::max(t0, e);
+    t1 = std::min(t1, x);
+    if (t0 > t1) return false;
+  }
+  const Eigen::Vector3d p0 = t0 > 0.0 ? Eigen::Vector3d(c + t0 * u) : c;
+  const Eigen::Vector3d p1 = t1 < 1.0 ? Eigen::Vector3d(c + t1 * u) : Eigen::Vector3d(c + u);
+  a_in = from_b ? p1 : p0;
+  b_in = from_b ? p0 : p1;
+  a_inside = from_b ? t1 >= 1.0 : t0 <= 0.0;
+  b_inside = from_b ? t0 <= 0.0 : t1 >= 1.0;
+  if (a_inside) a_in = a;
+  if (b_inside) b_in = b;
+  return true;
+}
+
 TraceResult trace_line(const VoxelGrid& grid, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                        double target_radius, const TraceParams& params, const Eigen::Vector3d& up) {
   if (!std::isfinite(target_radius)) {
@@ -141,17 +175,29 @@ TraceResult trace_line(const VoxelGrid& grid, const Eigen::Vector3d& from, const
   }
   const double xi = grid.leaf();
   const Eigen::Vector3d d = to - from;
-  const double length = d.norm();
+  const double length = d.stableNorm();   // no overflow for far ends
   const double reach2 = params.delta_m * params.delta_m;
   const double clear2 = params.head_clearance_m * params.head_clearance_m;
   if (own && own->empty()) own = nullptr;
 
-  VoxelKey v = grid.key(from);        // O_V: current voxel
-  const VoxelKey target = grid.key(to);
   if (length == 0.0) {
-    r.end = grid.centre(v);
+    r.end = grid.key_in_range(from) ? grid.centre(grid.key(from)) : from;
     return r;
   }
+  // Voxels outside the grid's bounds are free: only the part of the segment inside them
+  // (with two voxels of slack) is walked, so a far end (1e300 m) costs nothing and the
+  // answer is the same as walking it all (issue 16). `start` is where the walk begins.
+  Eigen::Vector3d start = from, stop = to;
+  bool from_inside = true, target_inside = true;
+  const Eigen::Vector3d box_lo = (grid.min_key().cast<double>().array() - 2.0).matrix() * xi;
+  const Eigen::Vector3d box_hi = (grid.max_key().cast<double>().array() + 3.0).matrix() * xi;
+  if (grid.empty() || !clip_segment_to_box(from, to, box_lo, box_hi, start, stop, from_inside, target_inside)) {
+    r.end = grid.key_in_range(to) ? grid.centre(grid.key(to)) : to;   // nothing occupied on it
+    return r;
+  }
+  VoxelKey v = grid.key(start);       // O_V: current voxel
+  const VoxelKey target = grid.key(stop);
+  const double walk_length = (to - start).stableNorm();   // from start to the target
   // Algorithm 1: direction, step, tMax (parameter of the next boundary), tDelta.
   const Eigen::Vector3d dir = d / length;
   int step[3];
@@ -162,11 +208,11 @@ TraceResult trace_line(const VoxelGrid& grid, const Eigen::Vector3d& from, const
     per_t[i] = std::abs(dir[i]) / xi;
     if (dir[i] < 0.0) {
       step[i] = -1;
-      t_max[i] = (c - xi / 2 - from[i]) / dir[i];
+      t_max[i] = (c - xi / 2 - start[i]) / dir[i];
       t_delta[i] = -xi / dir[i];
     } else if (dir[i] > 0.0) {
       step[i] = 1;
-      t_max[i] = (c + xi / 2 - from[i]) / dir[i];
+      t_max[i] = (c + xi / 2 - start[i]) / dir[i];
       t_delta[i] = xi / dir[i];
     } else {
       step[i] = 0;
@@ -180,12 +226,15 @@ TraceResult trace_line(const VoxelGrid& grid, const Eigen::Vector3d& from, const
                              std::abs(target.z() - v.z()) + 3;
   // Before t_near no voxel centre can lie within δ of the target (nor be its voxel): the
   // distance checks start there, and empty bricks may be crossed in one go until then.
-  const double t_near = length - params.delta_m - 2.0 * xi;
+  const double t_near = walk_length - params.delta_m - 2.0 * xi;
   // The walk runs in coordinates relative to the grid's first brick.
   const VoxelKey lo = grid.min_key();
   int rel[3] = {v.x() - lo.x(), v.y() - lo.y(), v.z() - lo.z()};
   double t_cur = 0.0;   // where the ray entered the current voxel
+  // Voxels before the grid's bounds are counted as visited (as the whole walk would).
   std::int64_t visited = 0;
+  if (!from_inside && grid.key_in_range(from)) visited = (grid.key(from) - v).cwiseAbs().cast<std::int64_t>().sum();
+  const std::int64_t skipped = visited;
   // Crosses the empty cell of side 2^shift voxels holding the current voxel, up to its
   // last voxel along the ray (or up to t_near): every boundary before the cell's exit
   // face is crossed at once.
@@ -218,7 +267,7 @@ TraceResult trace_line(const VoxelGrid& grid, const Eigen::Vector3d& from, const
     const int z0 = z & 4;
     return ((m[z0] | m[z0 + 1] | m[z0 + 2] | m[z0 + 3]) & rows & cols) == 0;
   };
-  while (visited <= total) {
+  while (visited - skipped <= total) {
     // Arithmetic shifts: the floor of negative coordinates too (outside the grid: empty).
     if (t_cur < t_near) {
       // Far from the target: cross empty space at the coarsest empty level.
@@ -250,7 +299,7 @@ TraceResult trace_line(const VoxelGrid& grid, const Eigen::Vector3d& from, const
       // Near the target: every voxel, as Algorithm 1 does.
       const VoxelKey cur(rel[0] + lo.x(), rel[1] + lo.y(), rel[2] + lo.z());
       const Eigen::Vector3d c = grid.centre(cur);
-      if (cur == target || (c - to).squaredNorm() < reach2) {   // within δ: visible
+      if ((target_inside && cur == target) || (c - to).squaredNorm() < reach2) {   // within δ: visible
         r.end = c;
         r.steps = std::int32_t(visited + 1);
         return r;

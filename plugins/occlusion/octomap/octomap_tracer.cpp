@@ -77,23 +77,33 @@ TraceResult OctomapOccupancy::trace(const Eigen::Vector3d& from, const Eigen::Ve
     r.end = from;
     return r;
   }
-  const double length = (to - from).norm();
+  const double length = (to - from).stableNorm();   // no overflow for far ends
   const auto key_of = [this](const Eigen::Vector3d& p) {
     return VoxelKey(int(std::floor(p.x() / leaf_)), int(std::floor(p.y() / leaf_)), int(std::floor(p.z() / leaf_)));
   };
-  const VoxelKey target = key_of(to);
   if (length == 0.0) {
     r.end = to;
     return r;
   }
+  // The tree holds no leaf beyond its key range (2^15 leaves from the origin): the walk
+  // starts where the segment enters that cube, and a target outside it is never a voxel
+  // (issue 16: a far end terminates at once, with the answer of the whole segment).
+  const Eigen::Vector3d bound = Eigen::Vector3d::Constant(32000.0 * leaf_);
+  Eigen::Vector3d start = from, stop = to;
+  bool from_inside = true, target_inside = true;
+  if (!std::isfinite(length) || !clip_segment_to_box(from, to, -bound, bound, start, stop, from_inside, target_inside)) {
+    r.end = to;
+    return r;   // the segment misses the tree: nothing occupied on it
+  }
+  const VoxelKey target = target_inside ? key_of(to) : VoxelKey(std::numeric_limits<int>::min(), 0, 0);
   const Eigen::Vector3d dir = (to - from) / length;
-  Eigen::Vector3d origin = from;
+  Eigen::Vector3d origin = start;
   // Each restart leaves one head voxel behind; the clearance bounds how many there are.
   const int max_restarts = int(std::ceil(2 * params.head_clearance_m / leaf_)) * 3 + 8;
   for (int restart = 0; restart <= max_restarts; ++restart) {
     ++r.steps;
     Eigen::Vector3d end;
-    const double remaining = length + params.delta_m + leaf_ - (origin - from).dot(dir);
+    const double remaining = (stop - origin).stableNorm() + params.delta_m + leaf_;
     if (!cast_ray(origin, dir, remaining, end)) {
       r.end = to;
       return r;   // nothing occupied up to the target
@@ -101,7 +111,7 @@ TraceResult OctomapOccupancy::trace(const Eigen::Vector3d& from, const Eigen::Ve
     r.end = end;
     const VoxelKey k = key_of(end);
     // Reached: the target's voxel, within δ, past the target, or the object's own surface.
-    if (k == target || (end - to).norm() < params.delta_m || (end - from).dot(dir) >= length) return r;
+    if (k == target || (end - to).norm() < params.delta_m || (end - to).dot(dir) >= 0.0) return r;
     if ((end - from).norm() >= params.head_clearance_m) {
       r.visible = own && own->contains(k);
       return r;

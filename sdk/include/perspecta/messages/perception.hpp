@@ -21,6 +21,9 @@ struct LineOfSight {
   Eigen::Vector3d from_K = Eigen::Vector3d::Zero();
   Eigen::Vector3d to_K = Eigen::Vector3d::Zero();
   Eigen::Vector3d end_K = Eigen::Vector3d::Zero();   // where the trace stopped
+  // Part of the line runs through space the sensor never observed (occlusion.surface_march);
+  // `visible` assumes that space free. S stays binary for the paper's P; this flag beside it.
+  bool unknown = false;
 };
 
 // S: visibility of object i from head j. Stored head-major: at(j, i).

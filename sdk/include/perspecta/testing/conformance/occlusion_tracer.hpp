@@ -20,7 +20,11 @@
 // - the object's own surface points do not occlude it;
 // - no heads or no objects give an empty matrix with the right dimensions and ids;
 // - NaN points are ignored; a NaN head or object is bad input (InvalidInput);
-// - T_R_K is applied to the objects; the result is deterministic.
+// - T_R_K is applied to the objects; the result is deterministic;
+// - bad input has a defined answer, never a hang or crash (issue 12, issue 16): ends at
+//   1e300 m terminate at once with the answer of the whole segment, a zero-length line
+//   is visible, a head inside a closed box sees nothing outside it, an object far outside
+//   the cloud is visible when nothing lies between.
 #pragma once
 
 #include <cmath>
@@ -277,6 +281,61 @@ TEST_P(OcclusionTracerConformance, IsDeterministic) {
   auto b = run(c, one_head(), wall_objects());
   ASSERT_TRUE(a && b);
   EXPECT_EQ(a->content_hash(), b->content_hash());
+}
+
+TEST_P(OcclusionTracerConformance, FarEndsTerminateWithTheAnswerOfTheWholeSegment) {
+  Objects o;
+  o.objects.push_back(make_object(1, "far_behind_wall", {1e300, 0.0, 0.0}));
+  o.objects.push_back(make_object(2, "far_beside_wall", {1e300, 1e300, 0.0}));
+  o.objects.push_back(make_object(3, "far_right", {1e12, -1e12, -1e11}));
+  auto m = run(wall_cloud(), one_head(), o);
+  ASSERT_TRUE(m);
+  EXPECT_FALSE(m->visible(0, 0)) << "the wall lies between";
+  EXPECT_TRUE(m->visible(0, 1)) << "nothing lies between";
+  EXPECT_TRUE(m->visible(0, 2)) << "nothing lies between";
+  HeadPoses far;
+  far.heads.push_back(make_head(4, {1e300, 0, 0}, {-1, 0, 0}));
+  Objects near;
+  near.objects.push_back(make_object(5, "before_wall", {0.5, 0.0, 0.0}));
+  auto f = run(wall_cloud(), far, near);
+  ASSERT_TRUE(f);
+  EXPECT_FALSE(f->visible(0, 0)) << "a line from 1e300 m through the wall";
+}
+
+TEST_P(OcclusionTracerConformance, ZeroLengthLineIsVisible) {
+  Objects o;
+  o.objects.push_back(make_object(1, "at_the_nose", {0.0, 0.0, 0.0}));
+  auto m = run(wall_cloud(), one_head(), o);
+  ASSERT_TRUE(m);
+  EXPECT_TRUE(m->visible(0, 0));
+  EXPECT_TRUE(m->at(0, 0).end_K.allFinite());
+}
+
+TEST_P(OcclusionTracerConformance, HeadInsideAClosedBoxSeesNothingOutside) {
+  PointCloud c;
+  // A closed 0.6 m box around the head (walls 0.3 m from the nose tip, beyond the clearance).
+  for (double s : {-0.3, 0.3}) {
+    add_wall_x(c, s, -0.3, 0.3, -0.3, 0.3);
+    for (double u = -0.3; u <= 0.3 + 1e-9; u += 0.005)
+      for (double v = -0.3; v <= 0.3 + 1e-9; v += 0.005) {
+        c.points.emplace_back(float(u), float(s), float(v));
+        c.points.emplace_back(float(u), float(v), float(s));
+      }
+  }
+  c.width = int(c.points.size());
+  auto m = run(c, one_head(), wall_objects());
+  ASSERT_TRUE(m);
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(m->visible(0, i)) << m->object_labels[std::size_t(i)];
+}
+
+TEST_P(OcclusionTracerConformance, ObjectFarOutsideTheCloudIsVisibleWhenNothingLiesBetween) {
+  Objects o;
+  o.objects.push_back(make_object(1, "outside", {6.0, 4.0, 2.0}));
+  o.objects.push_back(make_object(2, "outside_behind_wall", {6.0, 0.0, 0.0}));
+  auto m = run(wall_cloud(), one_head(), o);
+  ASSERT_TRUE(m);
+  EXPECT_TRUE(m->visible(0, 0));
+  EXPECT_FALSE(m->visible(0, 1));
 }
 
 #endif  // PERSPECTA_CONFORMANCE_HELPERS_ONLY

@@ -36,6 +36,8 @@ class VoxelGrid {
   VoxelKey key(const Eigen::Vector3d& p) const {
     return {floor_int(p.x() * inv_leaf_), floor_int(p.y() * inv_leaf_), floor_int(p.z() * inv_leaf_)};
   }
+  // True when key(p) is representable (|p / ξ| well inside int range).
+  bool key_in_range(const Eigen::Vector3d& p) const { return (p.array().abs() * inv_leaf_ < double(1 << 30)).all(); }
   // Centre of a voxel (Algorithm 1's VoxelTo3D).
   Eigen::Vector3d centre(const VoxelKey& k) const { return (k.cast<double>().array() + 0.5).matrix() * leaf_; }
 

@@ -8,31 +8,13 @@
 #include <Eigen/Core>
 
 #include "perspecta/occlusion/voxel_grid.hpp"
+#include "perspecta/roles/occlusion_trace_params.hpp"
 
 namespace perspecta::occlusion {
 
-// What Algorithm 1 leaves implicit, made explicit.
-struct TraceParams {
-  // δ: the target counts as reached once the current voxel's centre is within δ of it
-  // (the target's own voxel always counts).
-  double delta_m = 0.03;
-  // The trace starts at the nose tip, whose own face voxels are occupied: occupied voxels
-  // whose centre lies within this distance of the start are the person's head, not an
-  // occluder.
-  double head_clearance_m = 0.08;
-  // The target object's own voxels count as reaching it (they are its visible surface).
-  // They are the occupied voxels inside its bounding sphere (radius + target_margin_m)
-  // connected to those nearest its centre (see TargetVoxels).
-  bool use_target_radius = true;
-  double target_margin_m = 0.02;
-  // Objects stand on tables: the lowest layer of occupied voxels inside the bounding
-  // sphere (this thick, at least two leaves) is the support. It may belong to the object
-  // but does not connect it to its neighbours (a box standing 5 cm behind a bottle shares
-  // the table with it, not the bottle's surface).
-  double support_layer_m = 0.03;
-
-  double own_radius(double target_radius) const { return use_target_radius ? target_radius + target_margin_m : 0.0; }
-};
+// What Algorithm 1 leaves implicit (δ, head clearance, the target's own surface): the
+// occlusion role's shared rules (perspecta/roles/occlusion_trace_params.hpp).
+using perspecta::TraceParams;
 
 // The voxels of the target object itself: occupied voxels within `radius` of the centre,
 // 26-connected (through occupied voxels inside the sphere, not through the support layer)
@@ -67,6 +49,13 @@ struct TraceResult {
   Eigen::Vector3d end = Eigen::Vector3d::Zero();   // centre of the voxel where the trace stopped
   std::int32_t steps = 0;                          // voxels visited
 };
+
+// Clips the segment [a, b] to the box [lo, hi]: false when it misses the box; else the
+// clipped ends and whether a and b themselves lie inside. Precise for far ends (1e300 m):
+// computed from the end nearer the origin.
+bool clip_segment_to_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& lo,
+                         const Eigen::Vector3d& hi, Eigen::Vector3d& a_in, Eigen::Vector3d& b_in, bool& a_inside,
+                         bool& b_inside);
 
 // Traces from `from` to `to` (metres, the grid's frame). Visible once a voxel within δ of
 // the target, the target's own voxel or one of `own` (may be null) is entered; occluded

@@ -11,17 +11,13 @@
 
 namespace perspecta::occlusion {
 
-// Declares the parameters every tracer of this area shares (leaf size, δ, head clearance,
-// target radius handling, range bound), bound to `p`, `leaf_m` and `max_range_m`.
+// The role's shared parameters (declare_trace_params in the SDK) plus the grid's: leaf
+// size ξ and the range bound, bound to `leaf_m` and `max_range_m`.
 void declare_trace_params(Spec& s, TraceParams& p, double& leaf_m, double& max_range_m);
-
-// The cloud's frame as the tracer sees it: queries arrive in K; clouds in K or R.
-// Returns T_cloud_K (identity for "K", T_R_K for "R"); throws InvalidInput otherwise.
-Eigen::Isometry3d cloud_from_K(const PointCloud& cloud, const std::string& who);
-// Throws InvalidInput when a query's ends or radius are not finite.
-void check_query(const SightQuery& q, const std::string& who);
-// The robot's vertical (z of R) in the cloud's frame: supports of objects lie below them.
-Eigen::Vector3d cloud_up(const PointCloud& cloud);
+using perspecta::check_query;
+using perspecta::cloud_from_K;
+using perspecta::cloud_up;
+using perspecta::declare_trace_params;
 
 // The target objects' own voxels for one prepared cloud: trace_all traces every head to
 // every object, and the voxels depend on the object only. Cleared by prepare().

@@ -1,0 +1,53 @@
+// Ω as the camera saw it: the nearest depth of the cloud's points per pixel of a virtual
+// pinhole camera at the camera body K (x forward, y left, z up). Clouds from one frame
+// (sensor output) or from several (mapping.cloud_map, in K or R) are projected the same
+// way; points behind the camera or outside the field of view are not represented.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace perspecta::occlusion {
+
+struct RangeImageParams {
+  // Angular size of a pixel at the image centre. Coarser than the sensor (Kinect: 1.9 mrad)
+  // so every pixel of an observed surface holds a point.
+  double pixel_rad = 0.0025;
+  double half_fov_h_rad = 0.70;   // about 40 degrees: the sensor's 31 degrees and a margin
+  double half_fov_v_rad = 0.56;   // about 32 degrees (sensor: 24.6)
+  double near_m = 0.05;           // points closer along x are ignored
+};
+
+class RangeImage {
+ public:
+  static constexpr float kNone = std::numeric_limits<float>::infinity();   // no point in the pixel
+
+  explicit RangeImage(const RangeImageParams& p = {});
+
+  // Rebuilds from points in frame K (T_K_cloud maps them there). Non-finite points are
+  // skipped; single-pixel holes between measured pixels take the farther neighbour.
+  void build(const Eigen::Vector3f* points, std::size_t count, const Eigen::Isometry3d& T_K_cloud);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double focal() const { return f_; }
+  double cx() const { return cx_; }
+  double cy() const { return cy_; }
+  const RangeImageParams& params() const { return p_; }
+  std::size_t filled() const { return filled_; }
+
+  // Depth (x in K) of the nearest point in pixel (u, v); kNone when none. No bounds check.
+  float depth(int u, int v) const { return depth_[std::size_t(v) * std::size_t(width_) + std::size_t(u)]; }
+
+ private:
+  RangeImageParams p_;
+  int width_ = 0, height_ = 0;
+  double f_ = 0, cx_ = 0, cy_ = 0;
+  std::vector<float> depth_;
+  std::size_t filled_ = 0;
+};
+
+}  // namespace perspecta::occlusion

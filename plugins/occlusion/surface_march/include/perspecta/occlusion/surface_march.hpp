@@ -1,0 +1,48 @@
+// Level-1 line of sight against the observed surface (issue 12): the segment is marched
+// pixel by pixel through the range image of Ω. It is blocked where it passes from in
+// front of the measured surface to behind it (or back) at a place where that surface is
+// continuous; where the measured depth jumps between the two sides (a silhouette) the
+// line passes an edge, not a wall. Space behind the measured surface (the camera's
+// shadows), pixels without a measurement and directions outside the image are
+// unobserved: the line is assumed free there and flagged `unknown` when it runs through
+// more than unknown_min_m of it.
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "perspecta/occlusion/range_image.hpp"
+
+namespace perspecta::occlusion {
+
+struct SurfaceMarchParams {
+  // The line is "on" the surface (neither in front nor behind) within τ(D) = tau_const +
+  // tau_quad D² of the measured depth D: the depth noise band (the Kinect model's axial
+  // sigma and disparity quantisation at 3 sigma).
+  double tau_const_m = 0.015;
+  double tau_quad_per_m = 0.012;
+  // The surface is continuous between neighbouring samples when their depths differ by at
+  // most J(D) = jump_const + jump_quad D² (slanted surfaces and noise stay below it).
+  double jump_const_m = 0.03;
+  double jump_quad_per_m = 0.015;
+  // A line with more unobserved length than this is flagged unknown.
+  double unknown_min_m = 0.05;
+};
+
+struct MarchResult {
+  bool visible = true;
+  bool unknown = false;
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();   // the crossing, or the target when visible
+  std::int32_t samples = 0;
+  double unobserved_m = 0;
+};
+
+// Marches the segment a -> b (frame K): the part of a line of sight that is judged (the
+// person's and the target's own zones are left out by the caller). Non-finite input:
+// visible, nothing marched. At most one sample per pixel the segment crosses in the
+// image, so far ends cost no more than near ones.
+MarchResult march_line(const RangeImage& image, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                       const SurfaceMarchParams& params);
+
+}  // namespace perspecta::occlusion

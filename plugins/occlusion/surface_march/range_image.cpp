@@ -1,0 +1,59 @@
+#include "perspecta/occlusion/range_image.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "perspecta/errors.hpp"
+
+namespace perspecta::occlusion {
+
+RangeImage::RangeImage(const RangeImageParams& p) : p_(p) {
+  if (!(p.pixel_rad >= 1e-4 && p.pixel_rad <= 0.05))
+    throw InvalidInput("range image: pixel_rad must be 1e-4 to 0.05 rad, got " + std::to_string(p.pixel_rad));
+  if (!(p.half_fov_h_rad > 0.01 && p.half_fov_h_rad < 1.5 && p.half_fov_v_rad > 0.01 && p.half_fov_v_rad < 1.5))
+    throw InvalidInput("range image: half fields of view must be 0.01 to 1.5 rad");
+  if (!(p.near_m > 0 && p.near_m < 10))
+    throw InvalidInput("range image: near_m must be > 0 and < 10 m, got " + std::to_string(p.near_m));
+  f_ = 1.0 / p.pixel_rad;
+  width_ = 2 * int(std::ceil(f_ * std::tan(p.half_fov_h_rad)));
+  height_ = 2 * int(std::ceil(f_ * std::tan(p.half_fov_v_rad)));
+  cx_ = width_ / 2.0;
+  cy_ = height_ / 2.0;
+  depth_.assign(std::size_t(width_) * std::size_t(height_), kNone);
+}
+
+void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const Eigen::Isometry3d& T_K_cloud) {
+  std::fill(depth_.begin(), depth_.end(), kNone);
+  filled_ = 0;
+  const bool identity = T_K_cloud.matrix().isIdentity(0.0);
+  const Eigen::Matrix3f R = T_K_cloud.linear().cast<float>();
+  const Eigen::Vector3f t = T_K_cloud.translation().cast<float>();
+  const float f = float(f_), cx = float(cx_), cy = float(cy_), near = float(p_.near_m);
+  const float w = float(width_), h = float(height_);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3f p = identity ? points[i] : Eigen::Vector3f(R * points[i] + t);
+    if (!(p.x() > near) || !std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
+    const float inv = 1.0f / p.x();
+    // Pixel (u, v) covers [u, u + 1) x [v, v + 1): u = cx - f y / x (y left), v = cy - f z / x.
+    const float u = cx - f * p.y() * inv, v = cy - f * p.z() * inv;
+    if (!(u >= 0.0f && u < w && v >= 0.0f && v < h)) continue;
+    float& d = depth_[std::size_t(v) * std::size_t(width_) + std::size_t(u)];
+    if (d == kNone) ++filled_;
+    d = std::min(d, p.x());
+  }
+  // Single-pixel holes between two measured pixels (a cloud slightly sparser than the
+  // pixels) take the farther neighbour: a hole is not a wall, and silhouettes do not grow.
+  const auto fill = [&](std::size_t i, std::size_t step) {
+    float& d = depth_[i];
+    const float a = depth_[i - step], b = depth_[i + step];
+    if (d == kNone && a != kNone && b != kNone) d = std::max(a, b), ++filled_;
+  };
+  const std::size_t W = std::size_t(width_);
+  for (std::size_t v = 0; v < std::size_t(height_); ++v)
+    for (std::size_t u = 1; u + 1 < W; ++u) fill(v * W + u, 1);
+  for (std::size_t v = 1; v + 1 < std::size_t(height_); ++v)
+    for (std::size_t u = 0; u < W; ++u) fill(v * W + u, W);
+}
+
+}  // namespace perspecta::occlusion

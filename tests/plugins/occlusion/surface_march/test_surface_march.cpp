@@ -1,0 +1,121 @@
+// The surface march (occlusion.surface_march): crossings of a continuous surface block,
+// edges do not, unobserved space is flagged, the person's and the target's own zones.
+#define PERSPECTA_CONFORMANCE_HELPERS_ONLY
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "perspecta/occlusion/surface_march.hpp"
+#include "perspecta/occlusion/surface_march_tracer.hpp"
+#include "perspecta/testing/conformance/occlusion_tracer.hpp"
+
+using namespace perspecta;
+using namespace perspecta::occlusion;
+using perspecta::testing::conformance::add_wall_x;
+using perspecta::testing::conformance::make_head;
+
+namespace {
+// A board at x = 1.5 (y in [-0.2, 0.2], z in [-0.3, 0.1]) in front of a far wall at x = 3,
+// seen by the camera at the origin of K.
+RangeImage board_scene() {
+  PointCloud c;
+  add_wall_x(c, 1.5, -0.2, 0.2, -0.3, 0.1, 0.003);
+  add_wall_x(c, 3.0, -1.5, 1.5, -1.2, 0.8, 0.006);
+  RangeImage img;
+  img.build(c.points.data(), c.points.size(), Eigen::Isometry3d::Identity());
+  return img;
+}
+}  // namespace
+
+TEST(SurfaceMarch, CrossingTheBoardBlocksAndEndsOnIt) {
+  const RangeImage img = board_scene();
+  // From beside the camera, behind the board's shadow to in front of it: through the board.
+  const MarchResult r = march_line(img, {2.2, 0.05, -0.1}, {0.8, -0.05, -0.1}, {});
+  EXPECT_FALSE(r.visible);
+  EXPECT_NEAR(r.end.x(), 1.5, 0.05);
+}
+
+TEST(SurfaceMarch, PassingBesideTheBoardsEdgeIsVisible) {
+  const RangeImage img = board_scene();
+  // 3 cm beside the edge at y = 0.2 where the line crosses x = 1.5.
+  const MarchResult r = march_line(img, {2.2, 0.23, -0.1}, {0.8, 0.23, -0.1}, {});
+  EXPECT_TRUE(r.visible);
+  EXPECT_TRUE(r.unknown) << "part of the line lies in the board's shadow";
+  // 3 cm above the top edge.
+  EXPECT_TRUE(march_line(img, {2.2, 0.0, 0.13}, {0.8, 0.0, 0.13}, {}).visible);
+  // 3 cm inside the edges: blocked.
+  EXPECT_FALSE(march_line(img, {2.2, 0.17, -0.1}, {0.8, 0.17, -0.1}, {}).visible);
+  EXPECT_FALSE(march_line(img, {2.2, 0.0, 0.07}, {0.8, 0.0, 0.07}, {}).visible);
+}
+
+TEST(SurfaceMarch, ALineInFrontOfEverythingIsVisibleAndObserved) {
+  const RangeImage img = board_scene();
+  const MarchResult r = march_line(img, {1.2, 0.5, 0.0}, {1.0, -0.5, -0.2}, {});
+  EXPECT_TRUE(r.visible);
+  EXPECT_FALSE(r.unknown);
+  EXPECT_NEAR(r.unobserved_m, 0.0, 1e-9);
+}
+
+TEST(SurfaceMarch, OutsideTheImageIsUnobservedAndAssumedFree) {
+  const RangeImage img = board_scene();
+  const MarchResult behind_camera = march_line(img, {-1.0, 0.0, 0.0}, {-2.0, 0.5, 0.0}, {});
+  EXPECT_TRUE(behind_camera.visible);
+  EXPECT_TRUE(behind_camera.unknown);
+  EXPECT_NEAR(behind_camera.unobserved_m, std::sqrt(1.25), 1e-9);
+  // An empty image: everything unobserved.
+  RangeImage empty;
+  empty.build(nullptr, 0, Eigen::Isometry3d::Identity());
+  EXPECT_EQ(empty.filled(), 0u);
+  const MarchResult e = march_line(empty, {2.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {});
+  EXPECT_TRUE(e.visible);
+  EXPECT_TRUE(e.unknown);
+}
+
+TEST(SurfaceMarch, FarEndsCostNoMoreThanTheImage) {
+  const RangeImage img = board_scene();
+  const MarchResult far = march_line(img, {1e300, 0.0, -1e299}, {0.8, 0.0, -0.1}, {});
+  EXPECT_FALSE(far.visible) << "through the board";
+  EXPECT_LE(far.samples, img.width() + img.height());
+  // Non-finite input: visible, nothing marched.
+  const double nan = std::nan("");
+  EXPECT_EQ(march_line(img, {nan, 0, 0}, {1, 0, 0}, {}).samples, 0);
+}
+
+TEST(SurfaceMarchTracer, OnlyTheJudgedPartCounts) {
+  // The board is 0.1 m in front of the nose tip: inside the person's body zone.
+  PointCloud c;
+  add_wall_x(c, 1.5, -0.2, 0.2, -0.3, 0.1, 0.003);
+  SurfaceMarchTracer t;
+  t.prepare(c);
+  SightQuery q;
+  const HeadPose h = make_head(0, {1.6, 0.0, -0.1}, {-1, 0, 0});
+  q.from_K = h.nose_K();
+  q.to_K = {0.6, 0.0, -0.1};
+  q.T_K_H = h.T_K_H;
+  EXPECT_TRUE(t.trace(q).visible);
+  q.from_K = {2.2, 0.0, -0.1};
+  q.T_K_H.translation() = q.from_K;
+  EXPECT_FALSE(t.trace(q).visible);
+}
+
+TEST(JudgedPart, SkipsTheHeadTheBodyAndTheTargetsZone) {
+  TraceParams p;
+  SightQuery q;
+  const HeadPose h = make_head(0, {2.0, 0.0, 0.4}, {-1.0, 0.0, -0.6});
+  q.from_K = h.nose_K();
+  q.to_K = {1.0, 0.0, -0.2};
+  q.target_radius = 0.05;
+  q.T_K_H = h.T_K_H;
+  const double length = (q.to_K - q.from_K).norm();
+  const JudgedPart j = judged_part(q, Eigen::Vector3d::UnitZ(), p, 0.25, deg2rad(120));
+  EXPECT_FALSE(j.through_own_head);
+  // The body cylinder (0.25 m about the centre 0.1 m behind the nose) is left after 0.15 m
+  // horizontally; the target zone is 0.07 m.
+  const double horizontal = std::hypot(q.to_K.x() - q.from_K.x(), q.to_K.y() - q.from_K.y());
+  EXPECT_NEAR(j.begin_m, 0.15 / horizontal * length, 1e-9);
+  EXPECT_NEAR(j.end_m, 0.07, 1e-9);
+  EXPECT_FALSE(j.empty(length));
+  // Backwards from the nose: through the person's own head.
+  q.to_K = q.from_K + Eigen::Vector3d(1.0, 0.0, 0.1);
+  EXPECT_TRUE(judged_part(q, Eigen::Vector3d::UnitZ(), p, 0.25, deg2rad(120)).through_own_head);
+}
