@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "../core/cli_runner.hpp"
@@ -18,9 +19,11 @@ const fs::path kConfigs = fs::path(PERSPECTA_SOURCE_DIR) / "configs";
 
 std::vector<fs::path> user_configs() {
   std::vector<fs::path> out;
-  if (fs::is_directory(kConfigs))
-    for (const auto& e : fs::directory_iterator(kConfigs))
-      if (e.path().extension() == ".yaml") out.push_back(e.path());
+  // configs/ and configs/experiments/ hold graphs (configs/scenes/ holds scenes).
+  for (const fs::path& dir : {kConfigs, kConfigs / "experiments"})
+    if (fs::is_directory(dir))
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".yaml") out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -41,6 +44,7 @@ TEST_P(UserConfig, DrawsAsDot) {
 
 std::string name_of(const ::testing::TestParamInfo<fs::path>& info) {
   std::string s = info.param.stem().string();
+  if (info.param.parent_path().filename() == "experiments") s = "experiments_" + s;
   for (char& c : s)
     if (!isalnum(static_cast<unsigned char>(c))) c = '_';
   return s;
@@ -166,3 +170,21 @@ TEST(Docs, PluginReferenceMatchesTheBuiltPlugins) {
       << "docs/plugins.md is out of date: regenerate it with\n  build/bin/perspecta describe --markdown > docs/plugins.md";
 }
 }  // namespace
+
+TEST(Experiments, LasaConfigReproducesTheGShapeRowOfTheLasaTable) {
+  // configs/experiments/lasa_learning.yaml through `perspecta ab` gives the same numbers as
+  // tools/lasa_experiment (docs/learning.md, GShape row; deterministic learners).
+  if (!fs::is_directory(perspecta::data_path("lasa-handwriting")))
+    GTEST_SKIP() << "needs " << perspecta::data_path("lasa-handwriting").string();
+  const auto dir = perspecta_test::temp_dir("lasa_ab");
+  const auto r = run_perspecta("ab " + (kConfigs / "experiments" / "lasa_learning.yaml").string() + " --quiet --out " +
+                                   (dir / "ab").string(),
+                               false);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto report = nlohmann::json::parse(slurp(dir / "ab" / "report" / "report.json"));
+  const auto& v = report["final_metrics"]["evaluate.rmse_aligned"]["values"];
+  const std::map<std::string, double> mm = {{"hmm_keypoints", 2.13}, {"dtw_mean", 2.09},       {"gmr", 2.06},
+                                            {"promp", 2.10},         {"multimodal_gmr", 2.06}, {"promp_from_start", 4.12},
+                                            {"multimodal_promp_from_start", 4.12}};
+  for (const auto& [variant, want] : mm) EXPECT_NEAR(1000 * v[variant].get<double>(), want, 0.006) << variant;
+}

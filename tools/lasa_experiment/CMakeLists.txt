@@ -7,3 +7,6 @@ if(TARGET hmm_keypoints_algo AND TARGET lasa_reader_algo AND TARGET trajectory_s
   target_link_libraries(lasa_experiment PRIVATE lasa_evaluation trajectory_sink_algo CLI11::CLI11)
   target_compile_definitions(lasa_experiment PRIVATE PERSPECTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+if(TARGET lasa_evaluation AND PERSPECTA_BUILD_TESTS AND COMMAND perspecta_add_test)
+  perspecta_add_test(test_lasa_table SOURCES test_lasa_table.cpp LIBRARIES lasa_evaluation)
+endif()

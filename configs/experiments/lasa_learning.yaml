@@ -1,0 +1,50 @@
+# Paper B §V on the LASA handwriting data (issue 15, item 4): 5 demonstrations of one shape
+# in, the 2 others held out. Every learner is a variant on the same recorded
+# demonstrations; eval.trajectory compares its output with the held-out demonstrations
+# (rmse_aligned: RMS point distance along the DTW path, metres).
+#
+#   perspecta ab configs/experiments/lasa_learning.yaml
+#
+# Variants:
+#   hmm_keypoints                the paper's pipeline (LBG 128, Bakis HMM, key points, DTW, spline)
+#   dtw_mean                     baseline: the mean of the demonstrations DTW-aligned to their medoid
+#   gmr                          Gaussian mixture regression over the DTW phase (8 components)
+#   promp                        the mean of a ProMP (20 basis functions) over the DTW phase
+#   multimodal_gmr               modes clustered first, GMR per mode, each held-out demonstration
+#                                scored against the mode that starts nearest it
+#   promp_from_start             one ProMP conditioned on each held-out demonstration's start
+#   multimodal_promp_from_start  modes, a ProMP per mode, the nearest mode conditioned on the start
+# The "from start" variants use the held-out start (where the robot is when it reproduces
+# the task), nothing else of the held-out demonstrations.
+# Another shape: copy this file and change demos.file (a sweep may not change a source:
+# sources are recorded once). tools/lasa_experiment runs the same learners on all 20
+# shapes (docs/learning.md).
+perspecta: 1
+description: LASA GShape, 5 demonstrations in, 2 held out; the paper's HMM pipeline, the DTW mean, GMR, ProMP, multi-modal
+seed: 1
+nodes:
+  demos:
+    plugin: demos.lasa
+    params: { file: "${PERSPECTA_DATA}/lasa-handwriting/GShape.mat", demonstrations: [0, 1, 2, 3, 4] }
+  learner:
+    plugin: learner.hmm_keypoints
+    inputs: { demonstrations: demos.demonstrations }
+  evaluate:
+    plugin: eval.trajectory
+    inputs: { trajectory: learner.generalised, reference: demos.held_out }
+variants:
+  hmm_keypoints: { learner: { plugin: learner.hmm_keypoints } }
+  dtw_mean:      { learner: { plugin: learner.dtw_mean } }
+  gmr:           { learner: { plugin: learner.gmr } }
+  promp:         { learner: { plugin: learner.promp } }
+  multimodal_gmr:
+    learner: { plugin: learner.multimodal, params: { model: gmr } }
+    evaluate: { inputs: { candidates: learner.modes } }
+  promp_from_start:
+    learner: { plugin: learner.multimodal, params: { model: promp, max_modes: 1, start_sigma: 0.0001 },
+               inputs: { starts: demos.held_out } }
+    evaluate: { inputs: { candidates: learner.reproductions } }
+  multimodal_promp_from_start:
+    learner: { plugin: learner.multimodal, params: { model: promp, start_sigma: 0.0001 },
+               inputs: { starts: demos.held_out } }
+    evaluate: { inputs: { candidates: learner.reproductions } }
