@@ -11,12 +11,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string folder_name(const std::string& variant) {
-  std::string s;
-  for (char c : variant) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '=' || c == '.') ? c : '_';
-  return s;
-}
-
 // A source's identity: its plugin and resolved parameters.
 std::string source_signature(const Graph::Node& n) {
   std::string s = n.plugin.kind;
@@ -27,8 +21,14 @@ std::string source_signature(const Graph::Node& n) {
 
 }  // namespace
 
-AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o) {
-  std::vector<std::string> variants = o.variants.empty() ? variant_names(cfg) : o.variants;
+std::string variant_folder(const std::string& variant) {
+  std::string s;
+  for (char c : variant) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '=' || c == '.') ? c : '_';
+  return s;
+}
+
+std::vector<GraphConfig> validated_variants(const GraphConfig& cfg, PluginRegistry& registry,
+                                            const std::vector<std::string>& variants) {
   if (variants.empty())
     throw ConfigErrors({Diagnostic{cfg.file.string(), 0, 0, "variants",
                                    "the config defines no variants to compare (add 'variants:' or 'sweep:')"}});
@@ -47,6 +47,29 @@ AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOption
                            "only the nodes downstream of them");
     }
   }
+  return configs;
+}
+
+AbResult write_ab_report(const GraphConfig& cfg, const AbOptions& o,
+                         const std::vector<std::pair<std::string, std::string>>& dirs, std::int64_t frames) {
+  ab::RunMetrics metrics = ab::load_run_directories(dirs);
+  ab::ReportOptions ro;
+  ro.out_dir = (o.out_dir / "report").string();
+  ro.title = "A/B comparison: " + (cfg.file.empty() ? std::string("config") : cfg.file.filename().string());
+  ro.compare.baseline = o.baseline;
+  ab::ReportFiles files = ab::write_report(metrics, ro);
+  AbResult res;
+  res.report_markdown = files.markdown;
+  for (const auto& d : dirs) res.variants.push_back(d.first);
+  res.frames = frames;
+  res.inputs_identical = ab::check_input_hashes(metrics).identical;
+  return res;
+}
+
+AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o) {
+  const std::vector<std::string> variants = o.variants.empty() ? variant_names(cfg) : o.variants;
+  const std::vector<GraphConfig> configs = validated_variants(cfg, registry, variants);
+  Graph base = build_graph(cfg, registry);
 
   fs::create_directories(o.out_dir);
   // 1. Record the sources' output once.
@@ -74,7 +97,7 @@ AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOption
   for (std::size_t i = 0; i < variants.size(); ++i) {
     Graph g = build_graph(configs[i], registry);
     RunOptions opt;
-    opt.out_dir = o.out_dir / "variants" / folder_name(variants[i]);
+    opt.out_dir = o.out_dir / "variants" / variant_folder(variants[i]);
     opt.seed = o.seed;
     opt.parallel = o.parallel;
     opt.replay = &recording;
@@ -92,18 +115,7 @@ AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOption
     dirs.emplace_back(variants[i], opt.out_dir.string());
   }
   // 3. Pair by frame, test, plot, write the report.
-  ab::RunMetrics metrics = ab::load_run_directories(dirs);
-  ab::ReportOptions ro;
-  ro.out_dir = (o.out_dir / "report").string();
-  ro.title = "A/B comparison: " + (cfg.file.empty() ? std::string("config") : cfg.file.filename().string());
-  ro.compare.baseline = o.baseline;
-  ab::ReportFiles files = ab::write_report(metrics, ro);
-  AbResult res;
-  res.report_markdown = files.markdown;
-  res.variants = variants;
-  res.frames = std::int64_t(recording.size());
-  res.inputs_identical = ab::check_input_hashes(metrics).identical;
-  return res;
+  return write_ab_report(cfg, o, dirs, std::int64_t(recording.size()));
 }
 
 }  // namespace perspecta::core

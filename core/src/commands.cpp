@@ -13,6 +13,7 @@
 #include "perspecta/ab/run_directory.hpp"
 #include "perspecta/core/ab_runner.hpp"
 #include "perspecta/core/describe.hpp"
+#include "perspecta/core/distributed.hpp"
 #include "perspecta/core/executor.hpp"
 #include "perspecta/core/graph.hpp"
 #include "perspecta/version.hpp"
@@ -116,6 +117,8 @@ int run_cli(int argc, char** argv) {
   compare->add_option("run_a", run_a, "baseline run directory")->required()->check(CLI::ExistingDirectory);
   compare->add_option("run_b", run_b, "other run directory")->required()->check(CLI::ExistingDirectory);
   compare->add_option("--out", out_dir, "report folder (default <run_b>/compare)");
+  DistributedOptions dist;   // run --process, launch, ab --jobs (core/src/distributed.cpp)
+  add_distributed_options(app, run, ab, config, dist);
 
   try {
     app.parse(argc, argv);
@@ -180,6 +183,7 @@ int run_cli(int argc, char** argv) {
     if (!variant.empty()) cfg = apply_variant(cfg, variant);
     const std::vector<ParamOverride> overrides = parse_overrides(sets);
 
+    if (dist.launch->parsed()) return run_launch(config, cfg, dist, plugin_paths);
     if (validate->parsed()) {
       Graph g = build_graph(cfg, reg, overrides);
       std::size_t variants_checked = 0;
@@ -213,7 +217,14 @@ int run_cli(int argc, char** argv) {
       o.parallel = !serial;
       o.progress = !quiet && isatty(STDERR_FILENO);
       for (int i = 0; i < argc; ++i) o.argv.push_back(argv[i]);
-      AbResult res = run_ab(cfg, reg, o);
+      if (dist.list_variants) {
+        for (const auto& v : variant_names(cfg)) std::cout << v << "\n";
+        return kOk;
+      }
+      if (!dist.merge.empty()) o.out_dir = dist.merge;
+      AbResult res = !dist.merge.empty() ? merge_ab_runs(cfg, o)
+                     : dist.jobs > 1     ? run_ab_jobs(config, cfg, reg, o, dist.jobs, plugin_paths)
+                                         : run_ab(cfg, reg, o);
       std::cout << "perspecta ab: " << res.variants.size() << " variants on " << res.frames << " recorded frames ("
                 << (res.inputs_identical ? "identical input in every variant" : "INPUT DIFFERED between variants")
                 << "); report " << res.report_markdown.string() << "\n";
@@ -223,9 +234,11 @@ int run_cli(int argc, char** argv) {
       // The whole config must be valid, variants included, before anything runs.
       if (variant.empty())
         for (const auto& v : variant_names(cfg)) build_graph(apply_variant(cfg, v), reg);
-      Graph g = build_graph(cfg, reg, overrides);
+      ProcessPlan plan;
+      Graph g = dist.process.empty() ? build_graph(cfg, reg, overrides)
+                                     : build_process_graph(cfg, reg, overrides, dist, &plan);
       RunOptions opt;
-      opt.out_dir = out_dir.empty() ? default_run_dir(config) : fs::path(out_dir);
+      opt.out_dir = out_dir.empty() ? default_run_dir(config) / dist.process : fs::path(out_dir);
       if (frames >= 0) opt.frames = frames;
       else if (g.frames) opt.frames = g.frames;
       opt.seed = seed_given ? seed : g.seed.value_or(0);
@@ -236,6 +249,7 @@ int run_cli(int argc, char** argv) {
       for (int i = 0; i < argc; ++i) opt.argv.push_back(argv[i]);
       Executor ex(g, opt);
       RunResult r = ex.run();
+      if (!dist.process.empty()) record_peers(r.out_dir / "run.json", plan, dist.bridges);
       if (!r.ok) {
         std::cerr << "perspecta run: " << (r.failed_node.empty() ? "" : "node '" + r.failed_node + "' failed: ")
                   << r.error << "\n  (what completed is in " << (r.out_dir / "run.json").string() << ")\n";

@@ -18,7 +18,7 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {"perspecta", "description", "nodes", "variants",
                                            "sweep",     "plugin_path", "seed",  "frames"};
-const std::vector<std::string> kNodeKeys = {"plugin", "inputs", "params", "description"};
+const std::vector<std::string> kNodeKeys = {"plugin", "inputs", "params", "description", "process"};
 const std::vector<std::string> kSweepKeys = {"node", "param", "values"};
 
 Where where(const YAML::Node& n) {
@@ -183,6 +183,10 @@ GraphConfig parse_graph(const std::string& text, const fs::path& file) {
       } else {
         n.plugin = p.Scalar();
         n.plugin_at = where(p);
+      }
+      if (auto pr = body["process"]) {   // split graphs: core/src/process_split.cpp
+        if (pr.IsScalar() && !pr.Scalar().empty()) n.process = pr.Scalar();
+        else c.add(pr, path + ".process", "expected the name of a process, got " + node_kind(pr));
       }
       if (auto in = body["inputs"]) {
         if (!in.IsMap()) {

@@ -33,4 +33,14 @@ struct AbResult {
 // patches a source node, RuntimeFailure naming the variant and node when a run fails.
 AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& options);
 
+// The pieces of run_ab that `ab --jobs` (core/src/ab_jobs.cpp) shares:
+// the variants' configs, each validated, none patching a source (throws as run_ab);
+std::vector<GraphConfig> validated_variants(const GraphConfig& cfg, PluginRegistry& registry,
+                                            const std::vector<std::string>& variants);
+// a variant's folder name under <out>/variants;
+std::string variant_folder(const std::string& variant);
+// the report over (variant, run directory) pairs, written to <out>/report.
+AbResult write_ab_report(const GraphConfig& cfg, const AbOptions& o,
+                         const std::vector<std::pair<std::string, std::string>>& dirs, std::int64_t frames);
+
 }  // namespace perspecta::core

@@ -34,6 +34,7 @@ struct NodeConfig {
   std::vector<InputRef> inputs;
   std::map<std::string, YAML::Node> params;   // raw values, typed against the spec later
   std::map<std::string, Where> param_at;
+  std::string process;        // the part of a split graph it runs in ("" = the default part)
 };
 
 struct GraphConfig {
