@@ -1,0 +1,123 @@
+#include "perspecta/sinks/mcap_sink.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "perspecta/errors.hpp"
+#include "perspecta/messages.hpp"
+#include "perspecta/sinks/foxglove_json.hpp"
+
+namespace perspecta::sinks {
+
+void McapSink::setup(Spec& s) {
+  s.describe(
+      "Writes a run into one MCAP file (chunked, lz4 or zstd, with message indexes and summary) that Foxglove "
+      "opens as it is: colour and depth (foxglove.RawImage), calibration (foxglove.CameraCalibration), the "
+      "frames W, R, K, K_optical and every H_j (foxglove.FrameTransforms), the cloud (foxglove.PointCloud), "
+      "heads with gaze arrows, objects and lines of sight green / red (foxglove.SceneUpdate), each person's "
+      "rendered view, P and metrics (JSON). See docs/foxglove.md.");
+  s.optional_input<RgbdFrame>("frame", "camera frame: /camera/rgb, /camera/depth, /camera/calibration, /tf");
+  s.optional_input<PointCloud>("cloud", "the frame's cloud or the map: /cloud");
+  s.optional_input<HeadPoses>("heads", "the people (frame K): /scene and /tf (H<id>)");
+  s.optional_input<Objects>("objects", "the objects (frame R): /scene");
+  s.optional_input<VisibilityMatrix>("visibility", "lines of sight (frame K): /scene");
+  s.optional_input<ImageSet>("views", "each person's rendered view: /views/<name>");
+  s.optional_input<PerceptionMatrix>("perception", "P: /perception");
+  s.optional_input<Metrics>("metrics", "metrics: /metrics");
+  s.optional_input<Metrics>("metrics2", "more metrics: /metrics2");
+  s.param(path_, "path", "output file (default: run.mcap in the node's run folder)", "").output_path();
+  s.param(compression_, "compression", "chunk compression", "zstd").choices({"zstd", "lz4", "none"});
+  s.param(chunk_kb_, "chunk_kb", "uncompressed chunk size (KiB)", 1024).range(1, 1 << 20);
+}
+
+void McapSink::open(Context& c) {
+  close();
+  file_ = path_.empty() ? c.output_dir() / "run.mcap" : std::filesystem::path(path_);
+  std::error_code ec;
+  if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path(), ec);
+  mcap::WriterOptions o;
+  o.compression = compression_ == "none" ? "" : compression_;
+  o.chunk_size = std::uint64_t(chunk_kb_) * 1024;
+  try {
+    writer_ = std::make_unique<mcap::Writer>(file_.string(), mcap::Header{"", "perspecta sink.mcap"}, o);
+  } catch (const std::exception& e) {
+    throw InvalidInput(c.node_name() + ": " + e.what());
+  }
+  channel_of_topic_.clear();
+  schema_ids_.clear();
+  schema_of_topic_.clear();
+  sequence_ = 0;
+  ticks_ = 0;
+}
+
+void McapSink::write_json(const std::string& topic, const std::string& schema, const nlohmann::json& message, double stamp) {
+  auto channel = channel_of_topic_.find(topic);
+  if (channel == channel_of_topic_.end()) {
+    auto schema_id = schema_ids_.find(schema);
+    if (schema_id == schema_ids_.end()) {
+      const auto id = static_cast<std::uint16_t>(schema_ids_.size() + 1);
+      const std::string text = schema.rfind("foxglove.", 0) == 0
+                                   ? foxglove_schema(schema)
+                                   : nlohmann::json{{"title", schema}, {"type", "object"}}.dump();
+      writer_->add_schema({id, schema, "jsonschema", mcap::Bytes(text.begin(), text.end())});
+      schema_id = schema_ids_.emplace(schema, id).first;
+    }
+    const auto id = static_cast<std::uint16_t>(channel_of_topic_.size() + 1);
+    writer_->add_channel({id, schema_id->second, topic, "json", {}});
+    channel = channel_of_topic_.emplace(topic, id).first;
+    schema_of_topic_[topic] = schema;
+  }
+  const std::string bytes = message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  const auto ns = static_cast<std::uint64_t>(std::max(0.0, stamp) * 1e9 + 0.5);
+  writer_->add_message(channel->second, sequence_++, ns, ns, reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                       bytes.size());
+}
+
+void McapSink::process(Context& c) {
+  const auto frame = c.get_if<RgbdFrame>("frame");
+  const auto cloud = c.get_if<PointCloud>("cloud");
+  const auto heads = c.get_if<HeadPoses>("heads");
+  const auto objects = c.get_if<Objects>("objects");
+  const auto visibility = c.get_if<VisibilityMatrix>("visibility");
+  // Log time: the frame's stamp; without a frame (or a stamp), the tick at 30 Hz.
+  const double stamp = frame && frame->stamp > 0 ? frame->stamp : double(ticks_) / 30.0;
+  ++ticks_;
+  if (frame) {
+    if (!frame->rgb.empty()) write_json("/camera/rgb", "foxglove.RawImage", raw_image(frame->rgb, stamp, "K_optical"), stamp);
+    if (!frame->depth.empty()) {
+      write_json("/camera/depth", "foxglove.RawImage", raw_depth_image(frame->depth, stamp, "K_optical"), stamp);
+    }
+    write_json("/camera/calibration", "foxglove.CameraCalibration", camera_calibration(frame->intrinsics, stamp), stamp);
+  }
+  if (frame || heads) write_json("/tf", "foxglove.FrameTransforms", frame_transforms(frame.get(), heads.get(), stamp), stamp);
+  if (cloud) write_json("/cloud", "foxglove.PointCloud", point_cloud(*cloud, stamp), stamp);
+  if (heads || objects || visibility) {
+    write_json("/scene", "foxglove.SceneUpdate", scene_update(heads.get(), objects.get(), visibility.get(), stamp), stamp);
+  }
+  if (const auto views = c.get_if<ImageSet>("views")) {
+    for (std::size_t k = 0; k < views->images.size() && k < views->names.size(); ++k) {
+      write_json("/views/" + views->names[k], "foxglove.RawImage", raw_image(views->images[k], stamp, "K_optical"), stamp);
+    }
+  }
+  for (const auto& [port, topic] : {std::pair{"perception", "/perception"}, std::pair{"metrics", "/metrics"},
+                                     std::pair{"metrics2", "/metrics2"}}) {
+    if (const MessagePtr m = c.get_message(port)) {
+      nlohmann::json j;
+      m->to_json(j);
+      write_json(topic, std::string(m->type_name()), j, stamp);
+    }
+  }
+}
+
+void McapSink::finish(Context& c) {
+  try {
+    if (writer_) writer_->close();
+  } catch (const std::exception& e) {
+    throw RuntimeFailure(c.node_name() + ": " + e.what());
+  }
+  c.log("sink.mcap: wrote " + file_.string() + " (" + std::to_string(sequence_) + " messages on " +
+        std::to_string(channel_of_topic_.size()) + " channels)");
+}
+
+void McapSink::close() { writer_.reset(); }
+
+}  // namespace perspecta::sinks

@@ -1,0 +1,116 @@
+// sink.mcap on hand-made messages: channels, chunking and compression, and every Foxglove
+// message valid against @foxglove/schemas' JSON schemas.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../../../support/node_client.hpp"
+#include "perspecta/mcap/stream_reader.hpp"
+#include "perspecta/mcap/summary_reader.hpp"
+#include "perspecta/messages.hpp"
+#include "perspecta/sinks/foxglove_json.hpp"
+#include "perspecta/sinks/mcap_sink.hpp"
+#include "perspecta/testing/harness.hpp"
+#include "perspecta/testing/temp_dir.hpp"
+
+namespace fs = std::filesystem;
+using namespace perspecta;
+
+namespace {
+
+void feed_tick(perspecta::testing::Harness& h, int i) {
+  auto f = std::make_shared<RgbdFrame>();
+  f->index = i;
+  f->stamp = 10.0 + i / 30.0;
+  f->rgb = ColorImage(8, 6, 100);
+  f->depth = DepthImage(8, 6, 1.5f);
+  f->intrinsics = {6, 6, 3.5, 2.5, 8, 6};
+  f->T_R_K = camera_mount(0.575, deg2rad(26));
+  f->has_world_pose = true;
+  auto cloud = std::make_shared<PointCloud>(cloud_from_frame(*f));
+  auto heads = std::make_shared<HeadPoses>();
+  HeadPose hp;
+  hp.id = 3;
+  hp.centre_K = {2.0, 0.1, 0.0};
+  hp.T_K_H = pose_from_ypr({1.9, 0.1, 0.0}, kPi, 0.1, 0);
+  heads->heads = {hp};
+  auto objects = std::make_shared<Objects>();
+  objects->objects = {{1, "mug", {1.0, 0.2, 0.8}, 0.05, 1.0}, {2, "book", {1.2, -0.3, 0.8}, 0.1, 1.0}};
+  auto vis = std::make_shared<VisibilityMatrix>();
+  vis->heads = 1;
+  vis->objects = 2;
+  vis->traces = {{true, {1.9, 0.1, 0}, {1, 0.2, 0.3}, {1, 0.2, 0.3}}, {false, {1.9, 0.1, 0}, {1.2, -0.3, 0.3}, {1.5, 0, 0.1}}};
+  auto views = std::make_shared<ImageSet>();
+  views->names = {"person_3"};
+  views->images = {ColorImage(4, 3, 50)};
+  auto metrics = std::make_shared<Metrics>();
+  metrics->set("accuracy", 0.75);
+  h.push("frame", f).push("cloud", cloud).push("heads", heads).push("objects", objects).push("visibility", vis)
+      .push("views", views).push("metrics", metrics);
+  h.tick();
+}
+
+fs::path record(const std::string& name, const std::string& compression, int ticks) {
+  const fs::path dir = perspecta::testing::fresh_test_dir("sink-mcap", name);
+  fs::create_directories(dir);
+  const fs::path file = dir / "run.mcap";
+  perspecta::testing::Harness h(std::make_unique<sinks::McapSink>(), "mcap");
+  h.param("path", file.string()).param("compression", compression).param("chunk_kb", 4).open();
+  for (int i = 0; i < ticks; ++i) feed_tick(h, i);
+  h.finish();
+  return file;
+}
+
+}  // namespace
+
+TEST(McapSink, WritesEveryChannelChunkedCompressedAndIndexed) {
+  for (const std::string compression : {"zstd", "lz4", "none"}) {
+    SCOPED_TRACE(compression);
+    const fs::path file = record("channels-" + compression, compression, 5);
+    std::map<std::string, int> per_topic;
+    mcap::StreamReader reader(file.string());
+    while (auto r = reader.next()) {
+      if (const auto* m = std::get_if<mcap::Message>(&r->record)) ++per_topic[reader.channels().at(m->channel_id).topic];
+    }
+    const std::map<std::string, int> expected = {{"/camera/rgb", 5}, {"/camera/depth", 5}, {"/camera/calibration", 5},
+                                                 {"/tf", 5}, {"/cloud", 5}, {"/scene", 5}, {"/views/person_3", 5},
+                                                 {"/metrics", 5}};
+    EXPECT_EQ(per_topic, expected);
+    const auto summary = mcap::read_summary(file.string());
+    ASSERT_TRUE(summary && summary->statistics);
+    EXPECT_EQ(summary->statistics->message_count, 40u);
+    ASSERT_GT(summary->chunk_indexes.size(), 1u);  // 4 KiB chunks
+    for (const auto& c : summary->chunk_indexes) {
+      EXPECT_EQ(c.compression, compression == "none" ? "" : compression);
+      EXPECT_FALSE(c.message_index_offsets.empty());
+    }
+    EXPECT_EQ(summary->channels.size(), 8u);
+  }
+}
+
+TEST(McapSink, EveryFoxgloveMessageValidatesAgainstFoxgloveSchemas) {
+  PERSPECTA_REQUIRE_NODE_PACKAGE("@foxglove/schemas");
+  PERSPECTA_REQUIRE_NODE_PACKAGE("ajv");
+  const fs::path file = record("schemas", "zstd", 3);
+  const fs::path report = file.parent_path() / "report.json";
+  EXPECT_EQ(perspecta::testing::run_node("foxglove_validate.mjs", file.string() + " " + report.string()), 0);
+  std::ifstream in(report);
+  const auto r = nlohmann::json::parse(in);
+  EXPECT_TRUE(r["failures"].empty()) << r["failures"].dump(1);
+  EXPECT_EQ(r["messages"], 24);
+  for (const char* s : {"foxglove.RawImage", "foxglove.CameraCalibration", "foxglove.FrameTransforms",
+                        "foxglove.PointCloud", "foxglove.SceneUpdate"}) {
+    EXPECT_TRUE(r["validated"].contains(s)) << s;
+  }
+  EXPECT_EQ(r["validated"]["foxglove.RawImage"], 9);  // rgb, depth, one view: 3 ticks
+}
+
+TEST(FoxgloveJson, Base64AndTimeAreExact) {
+  EXPECT_EQ(sinks::base64("", 0), "");
+  EXPECT_EQ(sinks::base64("f", 1), "Zg==");
+  EXPECT_EQ(sinks::base64("fo", 2), "Zm8=");
+  EXPECT_EQ(sinks::base64("foobar", 6), "Zm9vYmFy");
+  EXPECT_EQ(sinks::foxglove_time(1.5), (nlohmann::json{{"sec", 1}, {"nsec", 500000000}}));
+  EXPECT_EQ(sinks::foxglove_time(-3), (nlohmann::json{{"sec", 0}, {"nsec", 0}}));
+}
