@@ -82,7 +82,9 @@ void FloorExtrinsicsNode::setup(Spec& s) {
   s.optional_input<RgbdFrame>("frame", "a frame to re-emit with the estimated T_R_K");
   s.output<PointCloud>("cloud", "the input cloud with the estimated T_R_K");
   s.output<RgbdFrame>("frame", "the input frame with the estimated T_R_K (when connected)");
-  s.output<Metrics>("extrinsics", "tilt_deg, roll_deg, height_m, camera_height_m, inliers, rms_m (NaN until found)");
+  s.output<Metrics>("extrinsics",
+                    "tilt_deg, roll_deg, height_m, camera_height_m, inliers, rms_m (NaN until found); no_floor: 1 when "
+                    "this frame was searched and showed no floor");
   s.param(initial_, "initial", "rough mounting: from these parameters or from the cloud's T_R_K", "params")
       .choices({"params", "cloud"});
   s.param(tilt_deg_, "tilt_deg", "rough tilt of the camera, looking down (degrees)", 26.0).range(-90, 90);
@@ -100,7 +102,10 @@ void FloorExtrinsicsNode::setup(Spec& s) {
       .choices({"once", "every_frame"});
 }
 
-void FloorExtrinsicsNode::open(Context&) { held_.reset(); }
+void FloorExtrinsicsNode::open(Context&) {
+  held_.reset();
+  warned_ = false;
+}
 
 void FloorExtrinsicsNode::process(Context& c) {
   auto cloud = c.get<PointCloud>("cloud");
@@ -109,10 +114,20 @@ void FloorExtrinsicsNode::process(Context& c) {
   const Eigen::Isometry3d rough = initial_ == "cloud" ? cloud->T_R_K
                                                       : camera_mount(height_m_, deg2rad(tilt_deg_), forward_m_,
                                                                      deg2rad(yaw_deg_));
+  bool found_now = false, tried = false;
   if (!held_ || mode_ == "every_frame") {
+    tried = true;
     auto e = estimate_floor_extrinsics(cloud->points, held_ ? held_->T_R_K : rough, opt_);
-    if (e) held_ = e;
+    if (e) held_ = e, found_now = true;
   }
+  // No floor in view: the last estimate (or the rough mounting) is used, and said so once.
+  if (tried && !found_now && !warned_) {
+    c.log("frame " + std::to_string(cloud->index) + ": no floor found (" +
+          (cloud->points.empty() ? std::string("the cloud is empty") : "too few points near the expected floor") +
+          "); using " + (held_ ? "the last estimate" : "the rough mounting"));
+    warned_ = true;
+  }
+  if (found_now) warned_ = false;
   const Eigen::Isometry3d T_R_K = held_ ? held_->T_R_K : rough;
   Metrics m;
   m.index = cloud->index;
@@ -123,6 +138,7 @@ void FloorExtrinsicsNode::process(Context& c) {
   m.set("camera_height_m", held_ ? held_->camera_height_m : nan);
   m.set("inliers", held_ ? double(held_->inliers) : 0.0);
   m.set("rms_m", held_ ? held_->rms_m : nan);
+  m.set("no_floor", tried && !found_now ? 1.0 : 0.0);
   c.emit("extrinsics", std::move(m));
   PointCloud out = *cloud;
   out.T_R_K = T_R_K;

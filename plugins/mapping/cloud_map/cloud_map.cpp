@@ -94,13 +94,22 @@ Eigen::Isometry3d CloudMap::add(const std::vector<Eigen::Vector3f>& points_K, co
   const bool coloured = colors.size() == points_K.size();
   const double r2 = p_.max_range_m > 0 ? p_.max_range_m * p_.max_range_m : INFINITY;
   const Eigen::Isometry3f T = T_W_K.cast<float>();
+  if (index_.empty()) index_.reserve(points_K.size() / 4);
+  // Neighbouring pixels mostly fall into the same voxel: the previous point's cell is
+  // reused without a hash lookup (most of the map's time per frame before).
+  std::int64_t last_key = -1;
+  std::uint32_t last_cell = 0;
   for (std::size_t i = 0; i < points_K.size(); ++i) {
     const Eigen::Vector3f& p = points_K[i];
     if (!p.allFinite() || double(p.squaredNorm()) > r2) continue;
     const Eigen::Vector3f q = T * p;
-    const auto [it, fresh] = index_.try_emplace(key(q), std::uint32_t(cells_.size()));
-    if (fresh) cells_.emplace_back();
-    Cell& c = cells_[it->second];
+    const std::int64_t k = key(q);
+    if (k != last_key) {
+      const auto [it, fresh] = index_.try_emplace(k, std::uint32_t(cells_.size()));
+      if (fresh) cells_.emplace_back();
+      last_key = k, last_cell = it->second;
+    }
+    Cell& c = cells_[last_cell];
     c.sum += q;
     ++c.count;
     if (coloured) c.color = colors[i];

@@ -2,108 +2,94 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
-#include <pcl/ModelCoefficients.h>
-#include <pcl/filters/project_inliers.h>
-#include <pcl/point_types.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
-#include <pcl/segmentation/extract_polygonal_prism_data.h>
-#include <pcl/segmentation/sac_segmentation.h>
-#include <pcl/surface/convex_hull.h>
+#include "perspecta/objects/table_plane.hpp"
+#include "perspecta/objects/voxel_clusters.hpp"
 
 namespace perspecta::objects {
 
+std::filesystem::path default_objects_model() {
+  if (const char* env = std::getenv("PERSPECTA_MODELS"); env && *env) return std::filesystem::path(env) / "objects.json";
+  return std::filesystem::path(PERSPECTA_MODELS_DIR) / "objects.json";
+}
+
 TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
                                 const std::vector<std::array<std::uint8_t, 3>>& colors, const Eigen::Isometry3d& T_R_K,
-                                const TabletopOptions& o) {
+                                const TabletopOptions& o, const std::vector<Eigen::Vector3d>& heads_R) {
   TabletopResult res;
   const bool coloured = colors.size() == points_K.size();
-  // Points in R; the table candidates lie in the height band.
-  pcl::PointCloud<pcl::PointXYZ>::Ptr all(new pcl::PointCloud<pcl::PointXYZ>), band(new pcl::PointCloud<pcl::PointXYZ>);
-  std::vector<std::size_t> source;   // index into points_K of each point of `all`
+  // Points in R in front of the robot; `source` maps them back to points_K (colours).
+  std::vector<Eigen::Vector3f> all;
+  std::vector<std::size_t> source;
+  all.reserve(points_K.size());
+  source.reserve(points_K.size());
   const Eigen::Isometry3f T = T_R_K.cast<float>();
   const float r2 = float(o.max_range_m * o.max_range_m);
   for (std::size_t i = 0; i < points_K.size(); ++i) {
     if (!points_K[i].allFinite()) continue;
     const Eigen::Vector3f p = T * points_K[i];
     if (p.x() <= 0 || p.x() * p.x() + p.y() * p.y() > r2) continue;
-    all->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    all.push_back(p);
     source.push_back(i);
-    if (p.z() >= o.table_z_min_m && p.z() <= o.table_z_max_m) band->push_back(all->back());
+    res.band_points += p.z() >= o.table_z_min_m && p.z() <= o.table_z_max_m;
   }
-  if (int(band->size()) < o.min_table_points) return res;
+  if (int(res.band_points) < o.min_table_points) return res;
 
-  // The table: RANSAC for a plane perpendicular to R's vertical.
-  pcl::SACSegmentation<pcl::PointXYZ> seg;   // deterministic (PCL's fixed seed)
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setAxis(Eigen::Vector3f::UnitZ());
-  seg.setEpsAngle(deg2rad(o.max_tilt_deg));
-  seg.setDistanceThreshold(o.plane_distance_m);
-  seg.setMaxIterations(300);
-  seg.setInputCloud(band);
-  pcl::PointIndices::Ptr inliers(new pcl::PointIndices);
-  pcl::ModelCoefficients::Ptr plane(new pcl::ModelCoefficients);
-  seg.segment(*inliers, *plane);
-  if (int(inliers->indices.size()) < o.min_table_points || plane->values.size() != 4) return res;
-  if (plane->values[2] < 0)
-    for (auto& v : plane->values) v = -v;   // normal up
+  // The table: the densest horizontal plane of the band and its outline.
+  TablePlaneOptions tp;
+  tp.z_min_m = o.table_z_min_m, tp.z_max_m = o.table_z_max_m;
+  tp.plane_distance_m = o.plane_distance_m;
+  tp.max_tilt_deg = o.max_tilt_deg;
+  tp.min_points = o.min_table_points;
+  const TablePlane table = find_table_plane(all, tp);
+  if (!table.found) return res;
   res.table_found = true;
-  res.table_points = inliers->indices.size();
-  res.table_z_R = -plane->values[3] / plane->values[2];
+  res.table_points = table.points;
+  res.table_z_R = table.table_z();
 
-  // Its outline: the convex hull of the inliers projected on the plane.
-  pcl::PointCloud<pcl::PointXYZ>::Ptr projected(new pcl::PointCloud<pcl::PointXYZ>), hull(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::ProjectInliers<pcl::PointXYZ> proj;
-  proj.setModelType(pcl::SACMODEL_PLANE);
-  proj.setInputCloud(band);
-  proj.setIndices(inliers);
-  proj.setModelCoefficients(plane);
-  proj.filter(*projected);
-  pcl::ConvexHull<pcl::PointXYZ> ch;
-  ch.setInputCloud(projected);
-  ch.setDimension(2);
-  ch.reconstruct(*hull);
-  if (hull->size() < 3) return res;
+  // What stands on it: points min..max height above the plane inside the outline (a prism).
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const auto& q : table.hull) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  std::vector<Eigen::Vector3f> on_table;
+  std::vector<int> on_index;   // into `all`
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Eigen::Vector2d xy = all[i].head<2>().cast<double>();
+    if (xy.x() < lo.x() || xy.y() < lo.y() || xy.x() > hi.x() || xy.y() > hi.y()) continue;
+    const double h = all[i].z() - table.height_at(xy);
+    if (h < o.min_height_m || h > o.max_height_m || !table.inside(xy)) continue;
+    on_table.push_back(all[i]);
+    on_index.push_back(int(i));
+  }
+  if (on_table.empty()) return res;
 
-  // What stands on it: points above the plane inside the hull (a prism).
-  pcl::ExtractPolygonalPrismData<pcl::PointXYZ> prism;
-  prism.setInputCloud(all);
-  prism.setInputPlanarHull(hull);
-  prism.setHeightLimits(o.min_height_m, o.max_height_m);
-  pcl::PointIndices::Ptr above(new pcl::PointIndices);
-  prism.segment(*above);
-  if (above->indices.empty()) return res;
-
-  // Objects: Euclidean clusters of those points (indices below are into `all`).
-  pcl::PointCloud<pcl::PointXYZ>::Ptr on_table(new pcl::PointCloud<pcl::PointXYZ>);
-  for (int i : above->indices) on_table->push_back(all->points[std::size_t(i)]);
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  tree->setInputCloud(on_table);
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(o.cluster_tolerance_m);
-  ec.setMinClusterSize(o.min_cluster_points);
-  ec.setMaxClusterSize(o.max_cluster_points);
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(on_table);
-  std::vector<pcl::PointIndices> clusters;
-  ec.extract(clusters);
-  for (auto& cl : clusters)
-    for (int& i : cl.indices) i = above->indices[std::size_t(i)];
+  // Objects: connected clusters of those points (indices below are into `all`).
+  std::vector<std::vector<int>> clusters = voxel_clusters(on_table, o.cluster_tolerance_m / 2, o.min_cluster_points);
+  const double top_z = res.table_z_R + o.max_height_m;
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<std::vector<int>> kept;
+  for (auto& cl : clusters) {
+    if (int(cl.size()) > o.max_cluster_points) continue;
+    pts.clear();
+    for (int i : cl) pts.push_back(on_table[std::size_t(i)]);
+    if (is_person_part(pts, heads_R, top_z, o.person)) {
+      ++res.person_parts;
+      continue;
+    }
+    for (int& i : cl) i = on_index[std::size_t(i)];
+    kept.push_back(std::move(cl));
+  }
+  clusters = std::move(kept);
 
   const Eigen::Vector3d cam = T_R_K.translation();
   for (const auto& cl : clusters) {
     TabletopCluster c;
-    c.points = cl.indices.size();
+    c.points = cl.size();
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     double top = -1e9;
     Eigen::Vector3d bgr = Eigen::Vector3d::Zero();
-    for (int i : cl.indices) {
-      const Eigen::Vector3d p = all->points[std::size_t(i)].getVector3fMap().cast<double>();
+    for (int i : cl) {
+      const Eigen::Vector3d p = all[std::size_t(i)].cast<double>();
       mean += p;
       top = std::max(top, p.z());
       if (coloured) {
@@ -120,8 +106,8 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
     u = u.norm() > 1e-9 ? Eigen::Vector2d(u.normalized()) : Eigen::Vector2d(1, 0);
     const Eigen::Vector2d v(-u.y(), u.x());
     double u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
-    for (int i : cl.indices) {
-      const Eigen::Vector2d q = all->points[std::size_t(i)].getVector3fMap().cast<double>().head<2>();
+    for (int i : cl) {
+      const Eigen::Vector2d q = all[std::size_t(i)].head<2>().cast<double>();
       u0 = std::min(u0, q.dot(u)), u1 = std::max(u1, q.dot(u));
       v0 = std::min(v0, q.dot(v)), v1 = std::max(v1, q.dot(v));
     }
@@ -144,14 +130,24 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
 
 void TabletopNode::setup(Spec& s) {
   s.describe(
-      "Markerless objects on a table (paper A §III-C): the table plane (RANSAC, PCL), the Euclidean clusters above it "
-      "inside its hull, each labelled by a k-nearest-neighbour classifier of shape and colour learnt from labelled "
-      "examples (learn_to: learn from a synthetic scene's truth).");
+      "Markerless objects on a table (paper A §III-C): the table plane (densest horizontal plane of a height band, "
+      "least squares), the connected clusters above it inside its outline less the parts of people (near a head, or "
+      "rising out of the table region), each labelled by a k-nearest-neighbour classifier of shape and colour (the "
+      "committed models/objects.json by default; learn_to: learn from a synthetic scene's truth) and tracked so that "
+      "objects keep their id. Metrics: table_found, band_points, table_points, clusters, person_parts, objects.");
   s.input<PointCloud>("cloud", "the scene (camera body frame K, with T_R_K)");
+  s.optional_input<HeadPoses>("heads", "the people's heads: clusters at them are not objects");
   s.optional_input<SceneTruth>("truth", "ground truth to learn labels from (learn_to)");
-  s.output<Objects>("objects", "the objects found: centres in R, labels, bounding radii");
-  s.param(model_file_, "model", "classifier model (JSON) to label the clusters; empty: every cluster is 'object'", "")
-      .input_file();
+  s.output<Objects>("objects", "the objects found: centres in R, labels, bounding radii, ids stable across frames");
+  s.output<Metrics>("metrics", "per frame: what was found, and why nothing was (no_table: 1)");
+  s.param(model_file_, "model", "classifier model (JSON); empty: the committed models/objects.json", "").input_file();
+  s.param(classify_, "classify", "label clusters with the model (false: every cluster is 'object')", true);
+  s.param(track_, "track", "keep object ids across frames (false: ids are the order of the frame's clusters)", true);
+  s.param(tracking_.gate_m, "track_gate_m", "tracking: largest motion of an object between frames (m)", 0.1)
+      .range(0.001, 5.0);
+  s.param(tracking_.reentry_m, "track_reentry_m",
+          "tracking: a lost object of the same label re-entering within this distance keeps its id (m)", 1.5)
+      .range(0.0, 100.0);
   s.param(learn_to_, "learn_to", "learn a classifier from `truth` and write it here at the end (JSON)", "")
       .output_path();
   s.param(match_m_, "match_m", "learning: a cluster takes the label of the true object within this distance (m)", 0.08)
@@ -160,34 +156,54 @@ void TabletopNode::setup(Spec& s) {
   s.param(max_distance_, "max_distance", "learning: farther than this (standardised) from every example: unknown", 3.0)
       .range(0.1, 100.0);
   s.param(keep_unknown_, "keep_unknown", "emit clusters no class fits, labelled 'unknown'", false);
+  s.param(ignore_labels_, "ignore_labels",
+          "classes that stand on the table but are not objects (the model learns occluders: boards, boxes)",
+          std::vector<std::string>{"occluder"});
   s.param(opt_.table_z_min_m, "table_z_min_m", "lowest table height searched, in R (m)", -0.6).range(-10, 10);
   s.param(opt_.table_z_max_m, "table_z_max_m", "highest table height searched, in R (m)", 0.4).range(-10, 10);
   s.param(opt_.max_range_m, "max_range_m", "points farther than this from R (horizontally) are ignored (m)", 3.0)
       .range(0.1, 100);
-  s.param(opt_.plane_distance_m, "plane_distance_m", "RANSAC inlier distance of the table (m)", 0.015).range(0.001, 0.5);
+  s.param(opt_.plane_distance_m, "plane_distance_m", "inlier distance of the table plane (m)", 0.015).range(0.001, 0.5);
   s.param(opt_.min_height_m, "min_height_m", "object points at least this far above the table (m)", 0.012)
       .range(0.0, 1.0);
   s.param(opt_.max_height_m, "max_height_m", "object points at most this far above the table (m)", 0.45)
       .range(0.01, 5.0);
-  s.param(opt_.cluster_tolerance_m, "cluster_tolerance_m", "Euclidean clustering distance (m)", 0.02).range(0.001, 1.0);
+  s.param(opt_.cluster_tolerance_m, "cluster_tolerance_m", "clustering distance (m): voxels of half this size join",
+          0.02)
+      .range(0.001, 1.0);
   s.param(opt_.min_cluster_points, "min_cluster_points", "smallest cluster kept", 40).range(1, 10000000);
+  s.param(opt_.person.radius_m, "person_radius_m",
+          "clusters with a point this close (horizontally) to a head centre are the person (m)", 0.3)
+      .range(0.0, 2.0);
 }
 
 void TabletopNode::open(Context& c) {
   if (opt_.table_z_max_m <= opt_.table_z_min_m)
     throw InvalidInput(c.node_name() + ": table_z_max_m must be above table_z_min_m");
   classifier_.reset();
-  if (!model_file_.empty()) classifier_ = std::make_unique<ObjectClassifier>(ObjectClassifier::load(model_file_));
+  if (classify_ && learn_to_.empty()) {
+    const std::filesystem::path model = model_file_.empty() ? default_objects_model() : std::filesystem::path(model_file_);
+    if (!std::filesystem::exists(model))
+      throw InvalidInput(c.node_name() + ": model: " + model.string() +
+                         " does not exist (the committed default is models/objects.json; classify: false labels "
+                         "every cluster 'object')");
+    classifier_ = std::make_unique<ObjectClassifier>(ObjectClassifier::load(model));
+  }
   learning_ = ObjectClassifier{};
   learning_.k = k_;
   learning_.max_distance = max_distance_;
+  tracker_ = ObjectTracker(tracking_);
+  last_problem_.clear();
 }
 
 void TabletopNode::process(Context& c) {
   auto cloud = c.get<PointCloud>("cloud");
   if (cloud->frame != "K")
     throw InvalidInput(c.node_name() + ": expected a cloud in the camera body frame K, got frame '" + cloud->frame + "'");
-  const TabletopResult r = segment_tabletop(cloud->points, cloud->colors, cloud->T_R_K, opt_);
+  std::vector<Eigen::Vector3d> heads_R;
+  if (auto heads = c.get_if<HeadPoses>("heads"))
+    for (const HeadPose& h : heads->heads) heads_R.push_back(cloud->T_R_K * h.centre_K);
+  const TabletopResult r = segment_tabletop(cloud->points, cloud->colors, cloud->T_R_K, opt_, heads_R);
   if (!learn_to_.empty()) {
     auto truth = c.get_if<SceneTruth>("truth");
     if (!truth) throw InvalidInput(c.node_name() + ": learn_to needs the `truth` input connected");
@@ -203,7 +219,7 @@ void TabletopNode::process(Context& c) {
   }
   Objects out;
   out.index = cloud->index;
-  int id = 0;
+  std::vector<Detection> det;
   for (const auto& cl : r.clusters) {
     Object o;
     o.position_R = cl.centre_R;
@@ -211,14 +227,44 @@ void TabletopNode::process(Context& c) {
     if (classifier_) {
       const auto res = classifier_->classify(cl.features);
       if (res.label == "unknown" && !keep_unknown_) continue;
+      if (std::find(ignore_labels_.begin(), ignore_labels_.end(), res.label) != ignore_labels_.end()) continue;
       o.label = res.label;
       o.confidence = res.confidence;
     } else {
       o.label = "object";
     }
-    o.id = id++;
+    o.id = int(out.objects.size());
+    det.push_back({o.position_R, o.label, o.confidence});
     out.objects.push_back(std::move(o));
   }
+  if (track_) {
+    const std::vector<TrackedObject> ids = tracker_.update(det);
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      out.objects[k].id = ids[k].id;
+      out.objects[k].label = ids[k].label;
+    }
+  }
+  // Why nothing was found, once per change of reason (the metrics say it every frame).
+  std::string problem;
+  if (cloud->points.empty()) problem = "the cloud is empty";
+  else if (!r.table_found)
+    problem = "no table: " + std::to_string(r.band_points) + " points in the height band [" +
+              std::to_string(opt_.table_z_min_m) + ", " + std::to_string(opt_.table_z_max_m) +
+              "] m of R, no horizontal plane with " + std::to_string(opt_.min_table_points) + " of them";
+  if (problem != last_problem_ && !problem.empty())
+    c.log("frame " + std::to_string(cloud->index) + ": " + problem + "; no objects");
+  last_problem_ = problem;
+  Metrics m;
+  m.index = cloud->index;
+  m.set("empty_cloud", cloud->points.empty() ? 1.0 : 0.0);
+  m.set("no_table", r.table_found ? 0.0 : 1.0);
+  m.set("band_points", double(r.band_points));
+  m.set("table_points", double(r.table_points));
+  m.set("table_z_m", r.table_found ? r.table_z_R : std::nan(""));
+  m.set("clusters", double(r.clusters.size() + r.person_parts));
+  m.set("person_parts", double(r.person_parts));
+  m.set("objects", double(out.objects.size()));
+  c.emit("metrics", std::move(m));
   c.emit("objects", std::move(out));
 }
 

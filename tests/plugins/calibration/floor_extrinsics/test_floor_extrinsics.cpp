@@ -102,5 +102,6 @@ TEST(FloorExtrinsicsNode, BeforeAFloorIsFoundTheRoughMountingIsUsed) {
   auto m = h.output<Metrics>("extrinsics");
   std::map<std::string, double> v(m->values.begin(), m->values.end());
   EXPECT_TRUE(std::isnan(v["tilt_deg"]));
+  EXPECT_EQ(v["no_floor"], 1.0);   // an empty cloud shows no floor, and the metrics say so
   EXPECT_TRUE(h.output<PointCloud>("cloud")->T_R_K.isApprox(camera_mount(0.575, deg2rad(26))));
 }

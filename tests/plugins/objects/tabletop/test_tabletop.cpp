@@ -91,7 +91,7 @@ TEST(TabletopNode, LearnsFromTruthThenLabels) {
   EXPECT_EQ(out->objects[1].id, 1);
   // Without a model every cluster is an "object".
   perspecta::testing::Harness plain(std::make_unique<TabletopNode>());
-  plain.open();
+  plain.param("classify", ParamValue(false)).open();
   plain.push("cloud", cloud);
   plain.tick();
   EXPECT_EQ(plain.output<Objects>("objects")->objects[0].label, "object");
@@ -100,4 +100,64 @@ TEST(TabletopNode, LearnsFromTruthThenLabels) {
   bad.param("learn_to", model.string()).open();
   bad.push("cloud", cloud);
   EXPECT_THROW(bad.tick(), InvalidInput);
+}
+
+// Bad input: an empty cloud or a frame without a table gives no objects (not the last
+// frame's) and says why in the metrics.
+TEST(TabletopNode, EmptyCloudAndNoTableGiveNoObjectsAndSaySo) {
+  perspecta::testing::Harness h(std::make_unique<TabletopNode>());
+  h.param("classify", ParamValue(false)).open();
+  auto metric = [&](const char* name) {
+    for (const auto& [k, v] : h.output<Metrics>("metrics")->values)
+      if (k == name) return v;
+    ADD_FAILURE() << name;
+    return -1.0;
+  };
+  h.push("cloud", std::make_shared<PointCloud>(table_scene()));
+  h.tick();
+  EXPECT_EQ(h.output<Objects>("objects")->objects.size(), 2u);
+  EXPECT_EQ(metric("no_table"), 0.0);
+  auto empty = std::make_shared<PointCloud>();
+  empty->T_R_K = table_scene().T_R_K;
+  h.push("cloud", empty);
+  h.tick();
+  EXPECT_TRUE(h.output<Objects>("objects")->objects.empty());
+  EXPECT_EQ(metric("empty_cloud"), 1.0);
+  EXPECT_EQ(metric("no_table"), 1.0);
+  // Only the floor: no table.
+  PointCloud floor = table_scene();
+  const Eigen::Isometry3d T_R_K = floor.T_R_K;
+  floor.points.erase(std::remove_if(floor.points.begin(), floor.points.end(),
+                                    [&](const Eigen::Vector3f& p) { return (T_R_K * p.cast<double>()).z() > -0.5; }),
+                     floor.points.end());
+  floor.colors.clear();
+  h.push("cloud", std::make_shared<PointCloud>(floor));
+  h.tick();
+  EXPECT_TRUE(h.output<Objects>("objects")->objects.empty());
+  EXPECT_EQ(metric("empty_cloud"), 0.0);
+  EXPECT_EQ(metric("no_table"), 1.0);
+  // The table again: the same objects keep their ids.
+  h.push("cloud", std::make_shared<PointCloud>(table_scene()));
+  h.tick();
+  const auto back = h.output<Objects>("objects");
+  ASSERT_EQ(back->objects.size(), 2u);
+  EXPECT_EQ(back->objects[0].id, 0);
+  EXPECT_EQ(back->objects[1].id, 1);
+}
+
+// Clusters at a person's head are not objects.
+TEST(TabletopNode, ClustersAtAHeadAreDropped) {
+  PointCloud c = table_scene();
+  auto heads = std::make_shared<HeadPoses>();
+  HeadPose h0;
+  h0.centre_K = c.T_R_K.inverse() * Eigen::Vector3d(1.2, -0.35, 0.3);   // above and beside the cylinder
+  heads->heads.push_back(h0);
+  heads->T_R_K = c.T_R_K;
+  perspecta::testing::Harness h(std::make_unique<TabletopNode>());
+  h.param("classify", ParamValue(false)).open();
+  h.push("cloud", std::make_shared<PointCloud>(c)).push("heads", heads);
+  h.tick();
+  const auto out = h.output<Objects>("objects");
+  ASSERT_EQ(out->objects.size(), 1u);
+  EXPECT_NEAR(out->objects[0].position_R.x(), 1.0, 0.02);
 }

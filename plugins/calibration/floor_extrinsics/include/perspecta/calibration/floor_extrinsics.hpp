@@ -55,6 +55,7 @@ class FloorExtrinsicsNode : public Node {
   std::string initial_ = "params", mode_ = "once";
   double tilt_deg_ = 26.0, height_m_ = 0.575, forward_m_ = 0.0, yaw_deg_ = 0.0;
   std::optional<FloorExtrinsics> held_;
+  bool warned_ = false;
 };
 
 }  // namespace perspecta::calibration

@@ -1,0 +1,1 @@
+perspecta_add_test(test_eval_perception SOURCES test_perception_eval.cpp LIBRARIES perception_eval_algo)

@@ -1,0 +1,110 @@
+// The parts of objects.tabletop: table plane, voxel clusters, person filter, tracker.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "perspecta/geometry.hpp"
+#include "perspecta/objects/object_tracker.hpp"
+#include "perspecta/objects/person_filter.hpp"
+#include "perspecta/objects/table_plane.hpp"
+#include "perspecta/objects/voxel_clusters.hpp"
+
+using namespace perspecta;
+using namespace perspecta::objects;
+
+namespace {
+std::vector<Eigen::Vector3f> grid(double x0, double x1, double y0, double y1, double z, double step) {
+  std::vector<Eigen::Vector3f> p;
+  for (double x = x0; x < x1; x += step)
+    for (double y = y0; y < y1; y += step) p.emplace_back(float(x), float(y), float(z));
+  return p;
+}
+}  // namespace
+
+TEST(TablePlane, FindsTheDensestHorizontalPlaneAndItsOutline) {
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.f, 0.003f);
+  auto pts = grid(0.45, 1.65, -0.5, 0.5, -0.10, 0.01);   // the table top, 12,000 points
+  for (auto& p : pts) p.z() += noise(rng);
+  // A body slice at the table's height 0.3 m beyond its far edge (not the table), and a wall.
+  for (const auto& p : grid(1.95, 2.05, -0.2, 0.2, -0.10, 0.01)) pts.push_back(p);
+  for (double z = -0.6; z < 0.4; z += 0.01)
+    for (double y = -2; y < 2; y += 0.05) pts.emplace_back(3.0f, float(y), float(z));
+  const TablePlane t = find_table_plane(pts, TablePlaneOptions{});
+  ASSERT_TRUE(t.found);
+  EXPECT_NEAR(t.table_z(), -0.10, 0.002);
+  EXPECT_NEAR(t.coeff.x(), 0.0, 0.01);
+  EXPECT_TRUE(t.inside({1.0, 0.0}));
+  EXPECT_TRUE(t.inside({0.5, 0.45}));
+  EXPECT_FALSE(t.inside({2.0, 0.0}));   // the body slice is not part of the outline
+  EXPECT_FALSE(t.inside({1.0, 0.6}));
+  EXPECT_GE(t.points, 11000u);
+}
+
+TEST(TablePlane, ATiltedPlaneBeyondTheLimitIsNoTable) {
+  std::vector<Eigen::Vector3f> pts;
+  for (auto p : grid(0.45, 1.65, -0.5, 0.5, 0.0, 0.01)) {
+    p.z() = -0.1f + 0.35f * (p.x() - 1.0f);   // 19 degrees
+    pts.push_back(p);
+  }
+  EXPECT_FALSE(find_table_plane(pts, TablePlaneOptions{}).found);
+  EXPECT_FALSE(find_table_plane({}, TablePlaneOptions{}).found);
+}
+
+TEST(ConvexHull, CounterClockwiseWithoutInnerOrCollinearPoints) {
+  const auto h = convex_hull({{0, 0}, {1, 0}, {0.5, 0}, {1, 1}, {0, 1}, {0.5, 0.5}});
+  ASSERT_EQ(h.size(), 4u);
+  double area = 0;
+  for (std::size_t k = 0; k < h.size(); ++k) area += h[k].x() * h[(k + 1) % 4].y() - h[(k + 1) % 4].x() * h[k].y();
+  EXPECT_NEAR(area / 2, 1.0, 1e-12);   // positive: counter-clockwise
+}
+
+TEST(VoxelClusters, SeparatesObjectsByGapsAndDropsSmallOnes) {
+  std::vector<Eigen::Vector3f> pts;
+  for (const auto& p : grid(0.0, 0.1, 0.0, 0.1, 0.0, 0.005)) pts.push_back(p);    // 400 points
+  for (const auto& p : grid(0.15, 0.25, 0.0, 0.1, 0.0, 0.005)) pts.push_back(p);  // 5 cm away: another
+  for (const auto& p : grid(0.5, 0.51, 0.0, 0.01, 0.0, 0.005)) pts.push_back(p);  // 4 points: too small
+  pts.emplace_back(std::nanf(""), 0.f, 0.f);
+  const auto c = voxel_clusters(pts, 0.01, 10);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].size(), 400u);
+  EXPECT_EQ(c[1].size(), 400u);
+  EXPECT_EQ(c[0].front(), 0);
+  // Negative coordinates and a gap below one voxel join.
+  std::vector<Eigen::Vector3f> q = grid(-0.1, -0.05, -0.1, 0.0, -0.2, 0.005);
+  for (const auto& p : grid(-0.045, 0.0, -0.1, 0.0, -0.2, 0.005)) q.push_back(p);
+  EXPECT_EQ(voxel_clusters(q, 0.01, 10).size(), 1u);
+}
+
+TEST(PersonFilter, ClustersAtAHeadOrRisingOutOfTheTableArePeople) {
+  const std::vector<Eigen::Vector3d> heads{{2.0, 0.4, 0.35}};
+  const double top = -0.10 + 0.45;
+  PersonFilterOptions o;
+  EXPECT_TRUE(is_person_part({{1.8, 0.45, 0.2f}}, heads, top, o));    // chin / shoulder 0.2 m from the head centre
+  EXPECT_FALSE(is_person_part({{1.2, 0.4, -0.05f}}, heads, top, o));  // an object 0.8 m away
+  EXPECT_TRUE(is_person_part({{1.2, -0.4, 0.34f}}, {}, top, o));      // reaching the band's top: an arm, a body
+  EXPECT_FALSE(is_person_part({{1.2, -0.4, 0.10f}}, {}, top, o));
+}
+
+TEST(ObjectTracker, IdsFollowMotionAndSurviveLeavingAndReentering) {
+  ObjectTracker t;
+  auto ids = t.update({{{1.0, 0.0, 0}, "cup", 1}, {{1.2, 0.3, 0}, "ball", 1}});
+  ASSERT_EQ(ids.size(), 2u);
+  EXPECT_EQ(ids[0].id, 0);
+  EXPECT_EQ(ids[1].id, 1);
+  // Order changes, the cup moves 5 cm: ids follow the objects.
+  ids = t.update({{{1.2, 0.3, 0}, "ball", 1}, {{1.05, 0.0, 0}, "cup", 1}});
+  EXPECT_EQ(ids[0].id, 1);
+  EXPECT_EQ(ids[1].id, 0);
+  // The cup leaves for two frames, re-enters 30 cm away: its id again; a new object a new id.
+  t.update({{{1.2, 0.3, 0}, "ball", 1}});
+  t.update({{{1.2, 0.3, 0}, "ball", 1}});
+  ids = t.update({{{1.2, 0.3, 0}, "ball", 1}, {{1.3, -0.2, 0}, "cup", 1}, {{0.8, 0.2, 0}, "book", 1}});
+  EXPECT_EQ(ids[1].id, 0);
+  EXPECT_EQ(ids[2].id, 2);
+  // One misclassified frame does not rename a track.
+  ids = t.update({{{1.2, 0.3, 0}, "toy", 0.6}, {{1.3, -0.2, 0}, "cup", 1}, {{0.8, 0.2, 0}, "book", 1}});
+  EXPECT_EQ(ids[0].id, 1);
+  EXPECT_EQ(ids[0].label, "ball");
+  EXPECT_EQ(t.tracks(), 3u);
+}

@@ -1,0 +1,148 @@
+// perspecta-train-objects: learns objects.tabletop's classifier from rendered random tables
+// (training_tables.hpp) and measures it on other, unseen tables (models/README.md).
+//
+//   perspecta-train-objects --out models/objects.json          # the committed model
+//   perspecta-train-objects --evaluate models/objects.json     # figures on the test tables only
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "perspecta/errors.hpp"
+#include "perspecta/objects/tabletop.hpp"
+#include "training_tables.hpp"
+
+using namespace perspecta;
+using namespace perspecta::objects;
+
+namespace {
+
+std::vector<Eigen::Vector3d> true_heads_R(const SceneTruth& t) {
+  std::vector<Eigen::Vector3d> h;
+  for (const auto& p : t.heads.heads) h.push_back(t.T_R_K * p.centre_K);
+  return h;
+}
+
+// The label a cluster learns: the true object within match_m, or an occluder (horizontally
+// within its reach); empty: neither (not learnt).
+std::string label_of(const TabletopCluster& c, const LabelledFrame& f, double match_m) {
+  const Object* best = nullptr;
+  double bd = match_m;
+  for (const Object& o : f.truth->objects.objects) {
+    const double d = (o.position_R - c.centre_R).norm();
+    if (d < bd) bd = d, best = &o;
+  }
+  if (best) return best->label;
+  for (const Object& o : f.occluders)
+    if ((o.position_R - c.centre_R).head<2>().norm() < 0.12) return kOccluderLabel;
+  return {};
+}
+
+struct Counts {
+  int truths = 0, found = 0, right = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Learns objects.tabletop's classifier from rendered random tables (models/objects.json)"};
+  std::string out, evaluate;
+  int train_tables = 60, test_tables = 20, frames = 2, k = 3;
+  std::uint64_t train_seed = 1, test_seed = 100001;
+  double match_m = 0.08, max_distance = 3.0;
+  app.add_option("--out", out, "write the model here (JSON)");
+  app.add_option("--evaluate", evaluate, "only measure this model on the test tables");
+  app.add_option("--train-tables", train_tables, "random tables learnt from")->check(CLI::Range(1, 100000));
+  app.add_option("--test-tables", test_tables, "other random tables measured on")->check(CLI::Range(0, 100000));
+  app.add_option("--frames", frames, "frames per table (depth noise differs)")->check(CLI::Range(1, 1000));
+  app.add_option("--train-seed", train_seed, "seed of the first training table (one seed per table)");
+  app.add_option("--test-seed", test_seed, "seed of the first test table");
+  app.add_option("--k", k, "neighbours that vote")->check(CLI::Range(1, 50));
+  app.add_option("--max-distance", max_distance, "farther than this (standardised) from every example: unknown");
+  app.add_option("--match-m", match_m, "a cluster learns the label of the true object within this distance (m)");
+  CLI11_PARSE(app, argc, argv);
+  if (out.empty() == evaluate.empty()) {
+    std::fprintf(stderr, "perspecta-train-objects: give either --out (train) or --evaluate (measure a model)\n");
+    return 2;
+  }
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    TabletopOptions opt;
+    ObjectClassifier model;
+    if (!out.empty()) {
+      model.k = k;
+      model.max_distance = max_distance;
+      int examples = 0;
+      for (int t = 0; t < train_tables; ++t) {
+        const std::uint64_t seed = train_seed + std::uint64_t(t);
+        for (const LabelledFrame& f : render_table_scene(random_table_scene(seed, frames), "train", frames, seed)) {
+          const auto r = segment_tabletop(f.cloud->points, f.cloud->colors, f.cloud->T_R_K, opt, true_heads_R(*f.truth));
+          for (const auto& c : r.clusters)
+            if (const std::string l = label_of(c, f, match_m); !l.empty()) model.add(l, c.features), ++examples;
+        }
+      }
+      model.fit();
+      std::filesystem::create_directories(std::filesystem::absolute(out).parent_path());
+      model.save(out);
+      std::fprintf(stderr, "learnt %d clusters of %zu classes from %d tables x %d frames into %s (%.0f s)\n", examples,
+                   model.classes().size(), train_tables, frames, out.c_str(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    } else {
+      model = ObjectClassifier::load(evaluate);
+    }
+    // Unseen tables: every true object found (within 6 cm), its label; spurious detections.
+    std::map<std::string, Counts> per;
+    int spurious = 0, occluders = 0, occluders_dropped = 0;
+    for (int t = 0; t < test_tables; ++t) {
+      const std::uint64_t seed = test_seed + std::uint64_t(t);
+      for (const LabelledFrame& f : render_table_scene(random_table_scene(seed, frames), "test", frames, seed)) {
+        const auto r = segment_tabletop(f.cloud->points, f.cloud->colors, f.cloud->T_R_K, opt, true_heads_R(*f.truth));
+        std::vector<std::string> labels;
+        std::vector<bool> used(r.clusters.size(), false);
+        for (const auto& c : r.clusters) labels.push_back(model.classify(c.features).label);
+        for (const Object& o : f.truth->objects.objects) {
+          Counts& n = per[o.label];
+          ++n.truths;
+          int best = -1;
+          double bd = 0.06;
+          for (std::size_t i = 0; i < r.clusters.size(); ++i) {
+            const double d = (r.clusters[i].centre_R - o.position_R).norm();
+            if (!used[i] && d < bd) bd = d, best = int(i);
+          }
+          if (best < 0) continue;
+          used[std::size_t(best)] = true;
+          ++n.found;
+          n.right += labels[std::size_t(best)] == o.label;
+        }
+        for (std::size_t i = 0; i < r.clusters.size(); ++i) {
+          if (used[i]) continue;
+          const bool occ = label_of(r.clusters[i], f, 0.0) == kOccluderLabel;
+          const bool dropped = labels[i] == kOccluderLabel || labels[i] == "unknown";
+          occluders += occ, occluders_dropped += occ && dropped;
+          spurious += !occ && !dropped;
+        }
+      }
+    }
+    if (test_tables > 0) {
+      std::printf("| class | true | found | labelled right |\n|---|---|---|---|\n");
+      Counts all;
+      for (const auto& [label, n] : per) {
+        std::printf("| %s | %d | %d | %d |\n", label.c_str(), n.truths, n.found, n.right);
+        all.truths += n.truths, all.found += n.found, all.right += n.right;
+      }
+      std::printf("| **all** | %d | %d (%.1f%%) | %d (%.1f%% of found) |\n", all.truths, all.found,
+                  100.0 * all.found / std::max(1, all.truths), all.right, 100.0 * all.right / std::max(1, all.found));
+      std::printf("\n%d test tables x %d frames (seeds %llu-%llu): occluder clusters %d, dropped %d; other spurious "
+                  "detections %d\n",
+                  test_tables, frames, (unsigned long long)test_seed, (unsigned long long)(test_seed + test_tables - 1),
+                  occluders, occluders_dropped, spurious);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "perspecta-train-objects: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
