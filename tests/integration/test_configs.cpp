@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "../core/cli_runner.hpp"
@@ -48,18 +50,64 @@ std::string name_of(const ::testing::TestParamInfo<fs::path>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Configs, UserConfig, ::testing::ValuesIn(user_configs()), name_of);
 
-TEST(Demo, PerspectiveTakingPrintsThePerceptionMatrixAndWritesARunDirectory) {
+// Issue 11: the demo is markerless, and its evaluation can fail. The levels are the figures
+// measured on 10 frames with the committed models (less the margin stated), one constant
+// each; re-measure with
+//   build/bin/perspecta run configs/perspective_taking.yaml --frames 10 --out runs/demo
+// (node `evaluate`'s final lines in runs/demo/metrics.jsonl). The head figures depend on
+// models/heads.forest (measured with the forest of cfbfa9f): re-measure after a new forest.
+constexpr double kDemoHeadDetection = 1.0;        // measured 20/20
+constexpr double kDemoMaxHeadAngleDeg = 16.0;     // measured 14.5 deg (forest of cfbfa9f)
+constexpr double kDemoObjectRecall = 1.0;         // measured 60/60
+constexpr double kDemoLabelAccuracy = 1.0;        // measured 60/60
+constexpr double kDemoS = 0.98;                   // measured 120/120
+constexpr double kDemoL = 0.30;                   // measured 0.383 (46/120): the head's yaw error limits it
+constexpr double kDemoP = 0.30;                   // measured 0.383
+constexpr double kDemoTruthP = 1.0;               // variant truth: measured 120/120
+
+std::map<std::string, double> final_metrics(const fs::path& run) {
+  std::map<std::string, double> v;
+  std::istringstream m(slurp(run / "metrics.jsonl"));
+  for (std::string line; std::getline(m, line);) {
+    const auto j = nlohmann::json::parse(line);
+    if (j["node"] == "evaluate" && j.value("final", false) && !j["value"].is_null())
+      v[j["metric"].get<std::string>()] = j["value"].get<double>();
+  }
+  return v;
+}
+
+TEST(Demo, MarkerlessPerspectiveTakingScoresEveryStageAgainstTheTruth) {
   const fs::path cfg = kConfigs / "perspective_taking.yaml";
   ASSERT_TRUE(fs::exists(cfg)) << cfg;
   const auto dir = perspecta_test::temp_dir("demo");
-  const auto r = run_perspecta("run " + cfg.string() + " --frames 3 --quiet --out " + (dir / "run").string(), false);
+  const auto r = run_perspecta("run " + cfg.string() + " --frames 10 --out " + (dir / "run").string(), false);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto run = nlohmann::json::parse(slurp(dir / "run" / "run.json"));
   EXPECT_EQ(run["status"], "ok");
-  EXPECT_EQ(run["ticks"], 3);
-  // P is printed for each person: every object with visible/occluded and a side.
-  EXPECT_NE(r.out.find("visible"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("left"), std::string::npos) << r.out;
+  EXPECT_EQ(run["ticks"], 10);
+  // The graph is markerless: no truth node feeds P.
+  std::map<std::string, std::string> plugin;
+  for (const auto& n : run["nodes"]) plugin[n["name"].get<std::string>()] = n["plugin"].get<std::string>();
+  EXPECT_EQ(plugin["heads"], "head_pose.normalise");
+  EXPECT_EQ(plugin["objects"], "objects.tabletop");
+  // P is printed for each person.
+  EXPECT_NE(r.out.find("P, frame 9, person"), std::string::npos) << r.out;
+  auto m = final_metrics(dir / "run");
+  EXPECT_GE(m["head_detection"], kDemoHeadDetection);
+  EXPECT_LE(m["head_angle_error_deg"], kDemoMaxHeadAngleDeg);
+  EXPECT_GE(m["object_recall"], kDemoObjectRecall);
+  EXPECT_GE(m["label_accuracy"], kDemoLabelAccuracy);
+  EXPECT_EQ(m["person_parts"], 0.0);
+  EXPECT_GE(m["S_accuracy"], kDemoS);
+  EXPECT_GE(m["L_accuracy"], kDemoL);
+  EXPECT_GE(m["P_accuracy"], kDemoP);
+  EXPECT_EQ(m["entries"], 120.0);   // 2 people x 6 objects x 10 frames: missed ones count
+  // Heads and objects from the truth: what the tracer and judge alone give, on the same frames.
+  const auto t = run_perspecta("run " + cfg.string() + " --variant truth --frames 10 --quiet --out " +
+                                   (dir / "truth").string(),
+                               false);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_GE(final_metrics(dir / "truth")["P_accuracy"], kDemoTruthP);
 }
 
 TEST(Demo, IsDeterministic) {

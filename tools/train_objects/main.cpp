@@ -13,6 +13,7 @@
 
 #include "perspecta/errors.hpp"
 #include "perspecta/objects/tabletop.hpp"
+#include "perspecta/synthetic/scene_generator.hpp"
 #include "training_tables.hpp"
 
 using namespace perspecta;
@@ -45,18 +46,30 @@ struct Counts {
   int truths = 0, found = 0, right = 0;
 };
 
+// Table `t` of a set: the first `own` are random_table_scene (the paper's and the demo's
+// object appearances), the rest the scene generator's people_around_table scenes.
+std::string table_scene(int t, int own, std::uint64_t seed, int frames) {
+  if (t < own) return random_table_scene(seed, frames);
+  synthetic::SceneGeneratorOptions o;
+  o.frames = frames;
+  return synthetic::generate_table_scene(seed, o);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Learns objects.tabletop's classifier from rendered random tables (models/objects.json)"};
   std::string out, evaluate;
-  int train_tables = 60, test_tables = 20, frames = 2, k = 3;
-  std::uint64_t train_seed = 1, test_seed = 100001;
+  int train_tables = 60, test_tables = 20, generated_train = 60, generated_test = 20, frames = 2, k = 3;
+  std::uint64_t train_seed = 1001, test_seed = 100001;
   double match_m = 0.08, max_distance = 3.0;
   app.add_option("--out", out, "write the model here (JSON)");
   app.add_option("--evaluate", evaluate, "only measure this model on the test tables");
   app.add_option("--train-tables", train_tables, "random tables learnt from")->check(CLI::Range(1, 100000));
   app.add_option("--test-tables", test_tables, "other random tables measured on")->check(CLI::Range(0, 100000));
+  app.add_option("--generated-train", generated_train, "scene-generator scenes learnt from (after the tables)")
+      ->check(CLI::Range(0, 100000));
+  app.add_option("--generated-test", generated_test, "scene-generator scenes measured on")->check(CLI::Range(0, 100000));
   app.add_option("--frames", frames, "frames per table (depth noise differs)")->check(CLI::Range(1, 1000));
   app.add_option("--train-seed", train_seed, "seed of the first training table (one seed per table)");
   app.add_option("--test-seed", test_seed, "seed of the first test table");
@@ -76,9 +89,10 @@ int main(int argc, char** argv) {
       model.k = k;
       model.max_distance = max_distance;
       int examples = 0;
-      for (int t = 0; t < train_tables; ++t) {
+      for (int t = 0; t < train_tables + generated_train; ++t) {
         const std::uint64_t seed = train_seed + std::uint64_t(t);
-        for (const LabelledFrame& f : render_table_scene(random_table_scene(seed, frames), "train", frames, seed)) {
+        for (const LabelledFrame& f :
+             render_table_scene(table_scene(t, train_tables, seed, frames), "train", frames, seed)) {
           const auto r = segment_tabletop(f.cloud->points, f.cloud->colors, f.cloud->T_R_K, opt, true_heads_R(*f.truth));
           for (const auto& c : r.clusters)
             if (const std::string l = label_of(c, f, match_m); !l.empty()) model.add(l, c.features), ++examples;
@@ -87,8 +101,8 @@ int main(int argc, char** argv) {
       model.fit();
       std::filesystem::create_directories(std::filesystem::absolute(out).parent_path());
       model.save(out);
-      std::fprintf(stderr, "learnt %d clusters of %zu classes from %d tables x %d frames into %s (%.0f s)\n", examples,
-                   model.classes().size(), train_tables, frames, out.c_str(),
+      std::fprintf(stderr, "learnt %d clusters of %zu classes from %d + %d generated tables x %d frames into %s (%.0f s)\n",
+                   examples, model.classes().size(), train_tables, generated_train, frames, out.c_str(),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     } else {
       model = ObjectClassifier::load(evaluate);
@@ -96,9 +110,9 @@ int main(int argc, char** argv) {
     // Unseen tables: every true object found (within 6 cm), its label; spurious detections.
     std::map<std::string, Counts> per;
     int spurious = 0, occluders = 0, occluders_dropped = 0;
-    for (int t = 0; t < test_tables; ++t) {
+    for (int t = 0; t < test_tables + generated_test; ++t) {
       const std::uint64_t seed = test_seed + std::uint64_t(t);
-      for (const LabelledFrame& f : render_table_scene(random_table_scene(seed, frames), "test", frames, seed)) {
+      for (const LabelledFrame& f : render_table_scene(table_scene(t, test_tables, seed, frames), "test", frames, seed)) {
         const auto r = segment_tabletop(f.cloud->points, f.cloud->colors, f.cloud->T_R_K, opt, true_heads_R(*f.truth));
         std::vector<std::string> labels;
         std::vector<bool> used(r.clusters.size(), false);
@@ -126,7 +140,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-    if (test_tables > 0) {
+    if (test_tables + generated_test > 0) {
       std::printf("| class | true | found | labelled right |\n|---|---|---|---|\n");
       Counts all;
       for (const auto& [label, n] : per) {
@@ -135,10 +149,11 @@ int main(int argc, char** argv) {
       }
       std::printf("| **all** | %d | %d (%.1f%%) | %d (%.1f%% of found) |\n", all.truths, all.found,
                   100.0 * all.found / std::max(1, all.truths), all.right, 100.0 * all.right / std::max(1, all.found));
-      std::printf("\n%d test tables x %d frames (seeds %llu-%llu): occluder clusters %d, dropped %d; other spurious "
-                  "detections %d\n",
-                  test_tables, frames, (unsigned long long)test_seed, (unsigned long long)(test_seed + test_tables - 1),
-                  occluders, occluders_dropped, spurious);
+      std::printf("\n%d + %d generated test tables x %d frames (seeds %llu-%llu): occluder clusters %d, dropped %d; "
+                  "other spurious detections %d\n",
+                  test_tables, generated_test, frames, (unsigned long long)test_seed,
+                  (unsigned long long)(test_seed + test_tables + generated_test - 1), occluders, occluders_dropped,
+                  spurious);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "perspecta-train-objects: %s\n", e.what());
