@@ -1,3 +1,4 @@
-if(TARGET forest_algo AND TARGET normalise_algo)
-  perspecta_add_benchmark(bench_head_pose SOURCES bench_head_pose.cpp LIBRARIES forest_algo normalise_algo)
+if(TARGET forest_algo AND TARGET normalise_algo AND TARGET synthetic_world_algo)
+  perspecta_add_benchmark(bench_head_pose SOURCES bench_head_pose.cpp LIBRARIES forest_algo normalise_algo
+                          synthetic_world_algo)
 endif()

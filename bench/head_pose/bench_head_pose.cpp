@@ -1,7 +1,8 @@
 // Head pose from depth, one core: ms per 640x480 frame for the forest alone and with the
 // viewpoint normalisation, and training patches per second.
 //
-//   bench_head_pose --benchmark_filter=.   (needs ../shared/data/fanelli-forest for the frames)
+//   bench_head_pose --benchmark_filter=.   (the Biwi cases need ../shared/data/fanelli-forest)
+//   bench_head_pose --benchmark_filter=DemoScene   (no data: the demo scene's two people)
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -18,6 +19,11 @@
 #include "perspecta/head_pose/forest_trainer.hpp"
 #include "perspecta/head_pose/training_samples.hpp"
 #include "perspecta/head_pose/viewpoint_normaliser.hpp"
+#include "perspecta/head_pose/forest_node.hpp"
+#include "perspecta/head_pose/normalise_node.hpp"
+#include "perspecta/synthetic/scene_parser.hpp"
+#include "perspecta/synthetic/world.hpp"
+#include "perspecta/testing/harness.hpp"
 
 using namespace perspecta;
 using namespace perspecta::head_pose;
@@ -152,8 +158,38 @@ void BM_TrainPatches(benchmark::State& state) {
   state.counters["patches"] = double(set.samples.size());
 }
 
+// head_pose.normalise (defaults, committed forest) on frames of the demo scene
+// (configs/scenes/two_people_table.yaml, noise on): two people about 2 m from the robot.
+void BM_DemoSceneTwoPeople(benchmark::State& state) {
+  static const std::vector<std::shared_ptr<const RgbdFrame>> frames = [] {
+    const synthetic::World world(
+        synthetic::load_scene(fs::path(PERSPECTA_SOURCE_DIR) / "configs" / "scenes" / "two_people_table.yaml"));
+    std::vector<std::shared_ptr<const RgbdFrame>> out;
+    for (std::int64_t k = 0; k < world.scene().frames; k += 15) {
+      synthetic::RenderedFrame r = world.render(k, true, 1, false);
+      auto f = std::make_shared<RgbdFrame>();
+      f->index = k;
+      f->depth = std::move(r.buffers.depth);
+      f->intrinsics = r.intrinsics;
+      f->T_R_K = r.T_R_K;
+      out.push_back(f);
+    }
+    return out;
+  }();
+  perspecta::testing::Harness h(std::make_unique<NormaliseNode>(), "heads");
+  h.provide("head_pose.forest", [] { return std::make_unique<ForestHeadPoseNode>(); }).open();
+  std::size_t heads = 0, k = 0;
+  for (auto _ : state) {
+    h.push("frame", frames[k++ % frames.size()]);
+    h.tick();
+    heads += h.output<HeadPoses>("heads")->heads.size();
+  }
+  state.counters["heads_per_frame"] = double(heads) / double(state.iterations());
+}
+
 }  // namespace
 
+BENCHMARK(BM_DemoSceneTwoPeople)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Forest, release, std::string("release"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Forest, own, std::string("own"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ForestNormalised, release, std::string("release"))->Unit(benchmark::kMillisecond);

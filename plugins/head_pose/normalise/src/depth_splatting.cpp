@@ -6,6 +6,13 @@
 
 namespace perspecta::head_pose {
 
+namespace {
+
+// std::lround for the pixel range (half away from zero), without the libm call.
+inline int round_px(float x) { return x >= 0.f ? int(x + 0.5f) : -int(0.5f - x); }
+
+}  // namespace
+
 DepthImage splat_depth(const std::vector<Eigen::Vector3f>& p, const std::vector<float>& range_src, const Intrinsics& K,
                        const SplatParams& sp) {
   const int W = K.width, H = K.height;
@@ -25,8 +32,8 @@ DepthImage splat_depth(const std::vector<Eigen::Vector3f>& p, const std::vector<
     const float range = has_range ? range_src[i] : z;
     const float side = std::clamp(float(sp.footprint) * range * fx / z, 1.f, float(sp.max_splat_px));
     const float half = 0.5f * (side - 1.f);
-    const int u0 = std::max(0, int(std::lround(u - half))), u1 = std::min(W - 1, int(std::lround(u + half)));
-    const int v0 = std::max(0, int(std::lround(v - half))), v1 = std::min(H - 1, int(std::lround(v + half)));
+    const int u0 = std::max(0, round_px(u - half)), u1 = std::min(W - 1, round_px(u + half));
+    const int v0 = std::max(0, round_px(v - half)), v1 = std::min(H - 1, round_px(v + half));
     for (int y = v0; y <= v1; ++y) {
       float* row = depth.row(y);
       for (int x = u0; x <= u1; ++x)
@@ -61,26 +68,44 @@ void fill_small_holes(DepthImage& depth, int radius) {
   if (depth.empty() || radius < 1) return;
   const DepthImage src = depth;
   const int W = src.width, H = src.height;
-  // Nearest valid neighbour along a direction within `radius`, or 0.
-  const auto probe = [&](int u, int v, int du, int dv) {
-    for (int k = 1; k <= radius; ++k) {
-      const int x = u + k * du, y = v + k * dv;
-      if (!src.contains(x, y)) return 0.f;
-      const float z = src.at(x, y);
-      if (z > 0.f) return z;
+  // Nearest valid pixel in each direction (index, or a sentinel farther than any radius):
+  // left / right from running indices along each row, up / down along each column.
+  constexpr int kNone = -(1 << 28);
+  std::vector<int> right(std::size_t(W) * H), down(std::size_t(W) * H);
+  for (int v = 0; v < H; ++v) {
+    int next = 1 << 28;
+    for (int u = W - 1; u >= 0; --u) {
+      right[std::size_t(v) * W + u] = next;
+      if (src.data[std::size_t(v) * W + u] > 0.f) next = u;
     }
-    return 0.f;
-  };
-  for (int v = 0; v < H; ++v)
+  }
+  std::vector<int> next_row(std::size_t(W), 1 << 28), last_row(std::size_t(W), kNone);
+  for (int v = H - 1; v >= 0; --v)
     for (int u = 0; u < W; ++u) {
-      if (src.at(u, v) > 0.f) continue;
-      float best = 0.f;
-      const float l = probe(u, v, -1, 0), r = probe(u, v, 1, 0);
-      if (l > 0.f && r > 0.f && std::abs(l - r) < 0.05f * std::min(l, r)) best = std::min(l, r);
-      const float t = probe(u, v, 0, -1), b = probe(u, v, 0, 1);
-      if (t > 0.f && b > 0.f && std::abs(t - b) < 0.05f * std::min(t, b)) best = best > 0.f ? std::min(best, std::min(t, b)) : std::min(t, b);
-      if (best > 0.f) depth.at(u, v) = best;
+      down[std::size_t(v) * W + u] = next_row[std::size_t(u)];
+      if (src.data[std::size_t(v) * W + u] > 0.f) next_row[std::size_t(u)] = v;
     }
+  const auto agree = [](float a, float b) { return a > 0.f && b > 0.f && std::abs(a - b) < 0.05f * std::min(a, b); };
+  for (int v = 0; v < H; ++v) {
+    int left = kNone;
+    for (int u = 0; u < W; ++u) {
+      const std::size_t i = std::size_t(v) * W + u;
+      if (src.data[i] > 0.f) {
+        left = u;
+        last_row[std::size_t(u)] = v;
+        continue;
+      }
+      float best = 0.f;
+      const int r = right[i], up = last_row[std::size_t(u)], dn = down[i];
+      const float l = u - left <= radius ? src.data[std::size_t(v) * W + left] : 0.f;
+      const float rr = r - u <= radius ? src.data[std::size_t(v) * W + r] : 0.f;
+      if (agree(l, rr)) best = std::min(l, rr);
+      const float t = v - up <= radius ? src.data[std::size_t(up) * W + u] : 0.f;
+      const float b = dn - v <= radius ? src.data[std::size_t(dn) * W + u] : 0.f;
+      if (agree(t, b)) best = best > 0.f ? std::min(best, std::min(t, b)) : std::min(t, b);
+      if (best > 0.f) depth.data[i] = best;
+    }
+  }
 }
 
 }  // namespace perspecta::head_pose

@@ -38,7 +38,10 @@ void NormaliseNode::configure(Spec& s) {
   s.param(virtual_focal_px_, "virtual_focal_px", "focal length of the virtual camera (training data: 575.816)",
           575.816)
       .range(10, 5000);
-  s.param(virtual_size_, "virtual_size", "virtual image width and height (pixels)", std::vector<double>{640, 480})
+  s.param(virtual_size_, "virtual_size",
+          "virtual image width and height (pixels), centred on P's axis (the paper: 640x480; 320x320 holds every "
+          "head within the accept radius and costs a third)",
+          std::vector<double>{320, 320})
       .size(2)
       .range(16, 4096);
   s.param(fill_holes_px_, "fill_holes_px", "holes up to this many pixels are filled after splatting", 2).range(0, 16);

@@ -141,17 +141,23 @@ struct PixelBox {
   int u0 = 0, v0 = 0, u1 = 0, v1 = 0;   // [u0, u1) x [v0, v1)
 };
 
-// The source pixels whose rays can meet the cube around the crop sphere: the projections of
-// its corners bound the projection of the cube (a convex set in front of the camera). The
-// whole image when the radius is 0 (no crop) or the cube reaches behind the camera.
-PixelBox crop_pixels(const Intrinsics& K, int width, int height, const Eigen::Vector3d& anchor_K, double radius) {
+// The source pixels that can reach the virtual image: points within the crop sphere around
+// the anchor and inside the virtual camera's frustum (widened by the largest splat). Both lie
+// in a box of P (x along the axis, lateral half-widths from the frustum at the far end of the
+// sphere); the projections of its corners bound its projection (a convex set in front of the
+// camera). The whole image without a crop, or when the box reaches behind either camera.
+PixelBox crop_pixels(const Intrinsics& K, int width, int height, const Eigen::Isometry3d& T_K_P,
+                     const Eigen::Vector3d& anchor_P, double radius, const Intrinsics& V, int splat_px) {
   PixelBox all{0, 0, width, height};
-  if (!(radius > 0)) return all;
+  if (!(radius > 0) || anchor_P.x() - radius <= 1e-3) return all;
+  const double far = anchor_P.x() + radius;
+  const double half_y = std::min(radius, far * (std::max(V.cx, V.width - V.cx) + splat_px) / V.fx);
+  const double half_z = std::min(radius, far * (std::max(V.cy, V.height - V.cy) + splat_px) / V.fy);
   double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
   for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d corner_K =
-        anchor_K + radius * Eigen::Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-    const Eigen::Vector3d o = body_to_optical(corner_K);
+    const Eigen::Vector3d corner_P(c & 1 ? far : anchor_P.x() - radius, anchor_P.y() + (c & 2 ? half_y : -half_y),
+                                   anchor_P.z() + (c & 4 ? half_z : -half_z));
+    const Eigen::Vector3d o = body_to_optical(T_K_P * corner_P);
     if (o.z() <= 1e-3) return all;
     const Eigen::Vector2d px = K.project_optical(o);
     u0 = std::min(u0, px.x()), u1 = std::max(u1, px.x()), v0 = std::min(v0, px.y()), v1 = std::max(v1, px.y());
@@ -183,21 +189,30 @@ RgbdFrame ViewpointNormaliser::render_from(const RgbdFrame& frame, const Eigen::
   std::vector<float> ranges;
   pts.reserve(D.pixels() / 4);
   ranges.reserve(D.pixels() / 4);
-  const double crop2 = params_.crop_radius_m * params_.crop_radius_m;
+  const float crop2 = float(params_.crop_radius_m * params_.crop_radius_m);
   const Eigen::Matrix3f R = T_P_K.linear().cast<float>();
   const Eigen::Vector3f t = T_P_K.translation().cast<float>();
   const Eigen::Vector3f a = anchor_K.cast<float>();
-  const PixelBox box = crop_pixels(frame.intrinsics, D.width, D.height, anchor_K, params_.crop_radius_m);
-  for (int v = box.v0; v < box.v1; ++v)
+  const PixelBox box = crop_pixels(frame.intrinsics, D.width, D.height, T_P_K.inverse(), T_P_K * anchor_K,
+                                   params_.crop_radius_m, params_.virtual_K, params_.splat.max_splat_px);
+  // Body-frame rays per column and row (p_K = d * (1, -(u - cx) / fx, -(v - cy) / fy)).
+  const Intrinsics& K = frame.intrinsics;
+  std::vector<float> ray_y(std::size_t(std::max(0, box.u1 - box.u0))), ray_z(std::size_t(std::max(0, box.v1 - box.v0)));
+  for (int u = box.u0; u < box.u1; ++u) ray_y[std::size_t(u - box.u0)] = float(-(u - K.cx) / K.fx);
+  for (int v = box.v0; v < box.v1; ++v) ray_z[std::size_t(v - box.v0)] = float(-(v - K.cy) / K.fy);
+  for (int v = box.v0; v < box.v1; ++v) {
+    const float* row = D.row(v);
+    const float rz = ray_z[std::size_t(v - box.v0)];
     for (int u = box.u0; u < box.u1; ++u) {
-      const float d = D.at(u, v);
+      const float d = row[u];
       if (!(d > 0.f) || !std::isfinite(d)) continue;
-      const Eigen::Vector3f pK = optical_to_body(frame.intrinsics.unproject_optical(u, v, d)).cast<float>();
+      const Eigen::Vector3f pK(d, d * ray_y[std::size_t(u - box.u0)], d * rz);
       if (crop2 > 0 && (pK - a).squaredNorm() > crop2) continue;
       const Eigen::Vector3f pP = R * pK + t;
       pts.emplace_back(-pP.y(), -pP.z(), pP.x());   // body -> optical of the virtual camera
       ranges.push_back(d);
     }
+  }
   SplatParams sp = params_.splat;
   sp.footprint = 1.0 / frame.intrinsics.fx;
   out.depth = splat_depth(pts, ranges, params_.virtual_K, sp);

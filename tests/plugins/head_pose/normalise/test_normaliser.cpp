@@ -50,11 +50,14 @@ TEST(ViewpointNormaliser, FrameP_PutsTheHeadOneMetreAheadAndMapsBack) {
   // The virtual camera sees the head's front 1 m - 10 cm ahead, centred and level.
   ASSERT_EQ(fake->seen.size(), 1u);
   const RgbdFrame& virt = *fake->seen[0];
-  EXPECT_EQ(virt.depth.width, 640);
-  EXPECT_NEAR(virt.depth.at(320, 240), 0.90, 0.01);
+  // The default virtual image is a 320x320 window of the training camera around P's axis.
+  EXPECT_EQ(virt.depth.width, 320);
+  EXPECT_EQ(virt.depth.height, 320);
+  EXPECT_EQ(virt.intrinsics.cx, 160);
+  EXPECT_NEAR(virt.depth.at(160, 160), 0.90, 0.01);
   // Left and right of the head at the same height: symmetric silhouette (the camera is level).
   int left = 0, right = 0;
-  for (int u = 0; u < 640; ++u) (u < 320 ? left : right) += virt.depth.at(u, 240) > 0;
+  for (int u = 0; u < 320; ++u) (u < 160 ? left : right) += virt.depth.at(u, 160) > 0;
   EXPECT_NEAR(left, right, 4);
 
   // Eq. 4: heads come back into K.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <vector>
 
 #include "perspecta/head_pose/depth_splatting.hpp"
@@ -75,4 +77,37 @@ TEST(DepthSplatting, SmallHolesAreFilledLargeOnesAndEdgesAreNot) {
   f.at(5, 0) = 0;
   fill_small_holes(f, 2);
   EXPECT_FLOAT_EQ(f.at(5, 0), 0.f);
+}
+
+// The running-index hole filling against the definition (probe each direction up to the
+// radius), on random sparse images with holes of every size.
+TEST(DepthSplatting, HoleFillingMatchesTheDefinition) {
+  std::mt19937 g(11);
+  std::uniform_real_distribution<float> depth(0.8f, 1.2f), keep(0.f, 1.f);
+  for (int trial = 0; trial < 20; ++trial) {
+    DepthImage d(37, 23, 0.f);
+    const float density = 0.2f + 0.04f * float(trial);
+    for (float& z : d.data) z = keep(g) < density ? depth(g) : 0.f;
+    const int radius = 1 + trial % 3;
+    DepthImage want = d;
+    const auto probe = [&](int u, int v, int du, int dv) {
+      for (int k = 1; k <= radius; ++k) {
+        if (!d.contains(u + k * du, v + k * dv)) return 0.f;
+        if (d.at(u + k * du, v + k * dv) > 0.f) return d.at(u + k * du, v + k * dv);
+      }
+      return 0.f;
+    };
+    const auto agree = [](float a, float b) { return a > 0.f && b > 0.f && std::abs(a - b) < 0.05f * std::min(a, b); };
+    for (int v = 0; v < d.height; ++v)
+      for (int u = 0; u < d.width; ++u) {
+        if (d.at(u, v) > 0.f) continue;
+        float best = 0.f;
+        const float l = probe(u, v, -1, 0), r = probe(u, v, 1, 0), t = probe(u, v, 0, -1), b = probe(u, v, 0, 1);
+        if (agree(l, r)) best = std::min(l, r);
+        if (agree(t, b)) best = best > 0.f ? std::min(best, std::min(t, b)) : std::min(t, b);
+        if (best > 0.f) want.at(u, v) = best;
+      }
+    fill_small_holes(d, radius);
+    EXPECT_EQ(d.data, want.data) << "trial " << trial;
+  }
 }

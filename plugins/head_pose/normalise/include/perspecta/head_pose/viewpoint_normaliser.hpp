@@ -4,8 +4,8 @@
 // root R and whose origin lies `distance_m` (1 m) behind a head along R's x axis, so that
 // the head appears as in the training data: straight ahead, level, 1 m away. D^P is
 // rendered as the depth image of a virtual camera at P's origin (x of P forward, the
-// training intrinsics: Biwi's, fx = fy = 575.816, 640x480), the inner estimator runs on
-// it, and its heads are mapped back into K (Eq. 2 / Eq. 4).
+// training focal length: Biwi's, fx = fy = 575.816; a 320x320 window around the axis),
+// the inner estimator runs on it, and its heads are mapped back into K (Eq. 2 / Eq. 4).
 //
 // Frames: T_R_P = translation(anchor_R - (d, 0, 0)) (Eq. 3 with d = distance_m);
 // p_P = T_P_R T_R_K p_K. The paper writes T_{K->P} = T_{K->R} T_{R->P} (Eq. 1); with
@@ -53,7 +53,10 @@ struct NormaliserParams {
   AnchorMode anchor = AnchorMode::head_tops;
   double distance_m = 1.0;
   Eigen::Vector3d origin_R = Eigen::Vector3d(0.6, 0.0, 0.5);   // anchor = fixed: P's origin in R
-  Intrinsics virtual_K{575.816, 575.816, 320.0, 240.0, 640, 480};
+  // The training camera's focal length; a 320x320 window around P's axis (the head is there:
+  // 320 px are 0.56 m at 1 m, the accept radius either side; the rest of the 640x480 image
+  // only held patches too far from the anchor to be its head).
+  Intrinsics virtual_K{575.816, 575.816, 160.0, 160.0, 320, 320};
   double crop_radius_m = 0.6;        // only points this close to the anchor are rendered (0 = all)
   double accept_radius_m = 0.3;
   double anchor_separation_m = 0.35;
