@@ -34,7 +34,7 @@
 #include "perspecta/synthetic/world.hpp"
 #include "perspecta/testing/harness.hpp"
 #include "plot.hpp"
-#include "stats.hpp"
+#include "fig8_statistics.hpp"
 
 using namespace perspecta;
 using namespace perspecta::head_pose;
@@ -108,13 +108,12 @@ double stddev(const std::vector<double>& v) {
   return n > 1 ? std::sqrt(s / (n - 1)) : NAN;
 }
 
-// Per (method, frame) record of the scene experiment.
-struct Record {
-  int subject = 0, focal = 0;
-  double true_yaw = NAN, est_yaw = NAN;   // degrees, in R (yaw of the head frame; 180 = facing the robot)
-  bool detected = false;
-  double yaw_err = NAN, pitch_err = NAN, position_mm = NAN, horizontal_err = NAN;
-};
+std::string pfmt(double p) {
+  if (!std::isfinite(p)) return "–";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2g", p);
+  return b;
+}
 
 double wrap180(double deg) {
   while (deg > 180) deg -= 360;
@@ -128,10 +127,13 @@ double facing_angle_deg(const Eigen::Matrix3d& R_R_H) { return wrap180(rad2deg(y
 
 // The Fig. 5 / Fig. 8 scene with the subjects (and their focal points, gaze targets and the
 // table) moved so that the subjects stand `distance` m in front of the robot root.
-synthetic::Scene shifted_scene(const fs::path& file, double distance) {
+// The skeleton's head is replaced by a noisy one: a Kinect v1 skeleton's head joint is off
+// by 2-5 cm (skeleton_noise_m per coordinate; 0.02 m gives a mean 3-D offset of 3.2 cm).
+synthetic::Scene shifted_scene(const fs::path& file, double distance, double skeleton_noise_m) {
   synthetic::SceneLoadOptions o;
   o.makehuman_dir = data_path("makehuman");
   synthetic::Scene scene = synthetic::load_scene(file, o);
+  scene.truth.skeleton_noise_m = skeleton_noise_m;
   if (scene.people.empty()) throw InvalidInput(file.string() + ": the experiment needs people in the scene");
   const double dx = distance - scene.people[0].pose.position.x();
   for (auto& p : scene.people) {
@@ -147,9 +149,10 @@ synthetic::Scene shifted_scene(const fs::path& file, double distance) {
   return scene;
 }
 
-void scene_experiment(const fs::path& scene_file, double distance, const std::vector<Method*>& methods,
-                      std::uint64_t seed, std::map<std::string, std::vector<Record>>& records) {
-  const synthetic::World world(shifted_scene(scene_file, distance));
+void scene_experiment(const fs::path& scene_file, double distance, double skeleton_noise_m,
+                      const std::vector<Method*>& methods, std::uint64_t seed,
+                      std::map<std::string, std::vector<Record>>& records) {
+  const synthetic::World world(shifted_scene(scene_file, distance, skeleton_noise_m));
   for (std::int64_t k = 0; k < world.scene().frames; ++k) {
     synthetic::RenderedFrame r = world.render(k, true, seed, false);
     auto frame = std::make_shared<RgbdFrame>();
@@ -294,7 +297,14 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
     for (auto& v : per) md << " | " << fmt(mean(v));
     md << " | " << fmt(mean(all)) << " |\n";
   }
-  md << "\n| forest | comparison | pairs | mean difference (°) | Wilcoxon p | paired t p |\n|---|---|---|---|---|---|\n";
+  md << "\nPaired over independent units: the frames of one subject looking at one focal point are averaged into "
+        "one unit (subject x focal point, both methods detected the head in the frame); n = units. The Wilcoxon "
+        "signed-rank and t tests treat units as independent; the permutation test flips the signs of all units of "
+        "a subject together (subjects are the independent draws, so its p cannot go below 2 / 2^subjects); the "
+        "95 % interval of the mean difference and of d_z (mean / sd of the per-subject differences) come from a "
+        "bootstrap over subjects (10 000 resamples, seed 1). All from core/ab.\n\n"
+     << "| forest | comparison | frames | units (n) | subjects | mean difference (°) [95 % CI] | d_z [95 % CI] | "
+        "Wilcoxon p | paired t p | permutation p (floor) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& fname : forests) {
     const Method *o = nullptr, *n = nullptr, *s = nullptr;
     for (Method* m : methods)
@@ -303,20 +313,13 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
     std::string p_text;
     for (const Method* other : {n, s}) {
       if (!o || !other) continue;
-      std::vector<double> a, b;
-      const auto& ro = records[o->name];
-      const auto& rn = records[other->name];
-      for (std::size_t i = 0; i < ro.size() && i < rn.size(); ++i) {
-        a.push_back(ro[i].horizontal_err);
-        b.push_back(rn[i].horizontal_err);
-      }
-      const stats::PairedTest t = stats::paired_test(a, b);
-      char p1[32], p2[32];
-      std::snprintf(p1, sizeof p1, "%.2g", t.wilcoxon_p);
-      std::snprintf(p2, sizeof p2, "%.2g", t.t_p);
-      md << "| " << fname << " | original vs " << other->variant << " | " << t.n << " | " << fmt(t.mean_difference)
-         << " | " << p1 << " | " << p2 << " |\n";
-      if (other == n && t.n > 1) p_text = ", Wilcoxon p = " + std::string(p1);
+      const Fig8Test t = fig8_test(records[o->name], records[other->name]);
+      md << "| " << fname << " | original vs " << other->variant << " | " << t.frames << " | " << t.units << " | "
+         << t.subjects << " | " << fmt(t.ci.estimate) << " [" << fmt(t.ci.ci_low) << ", " << fmt(t.ci.ci_high)
+         << "] | " << fmt(t.ci.effect) << " [" << fmt(t.ci.effect_low) << ", " << fmt(t.ci.effect_high) << "] | "
+         << pfmt(t.wilcoxon.p) << " | " << pfmt(t.t_test.p) << " | " << pfmt(t.permutation.p) << " ("
+         << pfmt(t.permutation.p_floor) << ") |\n";
+      if (other == n && t.units > 1) p_text = ", n = " + std::to_string(t.units) + " units, permutation p = " + pfmt(t.permutation.p);
     }
     for (const Method* m : {o, n, s}) {
       if (!m) continue;
@@ -466,6 +469,7 @@ int main(int argc, char** argv) {
   std::string docs = "docs", scene = std::string(PERSPECTA_SOURCE_DIR) + "/configs/scenes/fig8_focal_points.yaml";
   std::string own = std::string(PERSPECTA_SOURCE_DIR) + "/models/heads.forest";
   std::uint64_t seed = 1;
+  double skeleton_noise = 0.02;
   std::vector<double> distances = {1.0, 1.3, 1.6, 2.0, 2.4};
   std::vector<double> main_distances = {1.0, 1.6};
   app.add_option("--distances", distances, "subject distances from the robot root (m)");
@@ -474,6 +478,8 @@ int main(int argc, char** argv) {
   app.add_option("--scene", scene, "scene file of the Fig. 5 / Fig. 8 experiment");
   app.add_option("--forest", own, "the project's forest");
   app.add_option("--seed", seed, "noise seed of the synthetic world");
+  app.add_option("--skeleton-noise", skeleton_noise,
+                 "std (m) per coordinate of the skeleton head joint (Kinect v1: 2-5 cm off; 0.02 = 3.2 cm mean)");
   CLI11_PARSE(app, argc, argv);
   try {
     std::vector<std::pair<std::string, std::string>> forests;
@@ -490,12 +496,13 @@ int main(int argc, char** argv) {
     md << "Generated by `perspecta-head-pose-experiments` (tools/head_pose_experiments). Original = "
           "head_pose.forest on the camera's depth (depth cut raised from 1.3 m to 3.0 m so that the subjects are "
           "not cut); normalised = head_pose.normalise (robot_frame: head_tops anchors; normalised_skeleton: P* on the "
-          "synthetic skeleton) around the same forest with its defaults. `release` = the DAGM 2011 trees, `own` = "
+          "synthetic skeleton's head with " + fmt(100 * skeleton_noise, 0) + " cm Gaussian noise per coordinate, a Kinect v1 "
+          "skeleton's 2-5 cm) around the same forest with its defaults. `release` = the DAGM 2011 trees, `own` = "
           "models/heads.forest.\n\n";
     std::map<double, std::map<std::string, std::vector<Record>>> by_distance;
     for (double d : distances) {
       for (Method& m : methods) m.total_ms = 0, m.calls = 0;
-      scene_experiment(scene, d, ptrs, seed, by_distance[d]);
+      scene_experiment(scene, d, skeleton_noise, ptrs, seed, by_distance[d]);
       if (std::find(main_distances.begin(), main_distances.end(), d) != main_distances.end())
         md << report_scene(ptrs, by_distance[d], d, seed, fs::path(docs) / "images") << "\n";
     }
