@@ -11,5 +11,7 @@ if(TARGET forest_algo AND TARGET normalise_algo AND TARGET head_pose_eval_algo A
   target_compile_definitions(perspecta-head-pose-experiments PRIVATE PERSPECTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 if(TARGET fig8_statistics AND PERSPECTA_BUILD_TESTS AND COMMAND perspecta_add_test)
-  perspecta_add_test(test_fig8_statistics SOURCES test_fig8_statistics.cpp LIBRARIES fig8_statistics)
+  perspecta_add_test(test_fig8_statistics SOURCES test_fig8_statistics.cpp test_fig8_release.cpp
+                     LIBRARIES fig8_statistics)
+  add_dependencies(test_fig8_statistics perspecta-head-pose-experiments)
 endif()

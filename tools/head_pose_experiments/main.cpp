@@ -284,8 +284,8 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
   // ---- Fig. 8: horizontal error at the focal points, original vs normalised, paired test ----
   md << "\n### Fig. 8 in simulation, subjects at " << fmt(distance) << " m: horizontal error of spatial perspective taking\n\n"
      << "Horizontal error = |azimuth| (Eq. 13, atan2(o_y, o_x)) of the focal point in the estimated head frame "
-        "H_j (Eq. 14); the subject looks at it, so the true azimuth is 0. Means over the 6 subjects x 2 frames; "
-        "paired tests over the frames where both methods detected the head.\n\n"
+        "H_j (Eq. 14); the subject looks at it, so the true azimuth is 0. Means over the 6 subjects x 2 frames "
+        "(detected heads); the tests below.\n\n"
      << "| forest | method | far left | left | centre | right | far right | all |\n|---|---|---|---|---|---|---|---|\n";
   for (Method* m : methods) {
     std::vector<double> per[5], all;
@@ -480,16 +480,26 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "noise seed of the synthetic world");
   app.add_option("--skeleton-noise", skeleton_noise,
                  "std (m) per coordinate of the skeleton head joint (Kinect v1: 2-5 cm off; 0.02 = 3.2 cm mean)");
+  std::vector<std::string> variants{"original", "normalised", "normalised_skeleton"};
+  std::string forest_set = "both";
+  bool biwi = true;
+  app.add_option("--variants", variants, "methods (original, normalised, normalised_skeleton)")->delimiter(',');
+  app.add_option("--forests", forest_set, "forests to run")->check(CLI::IsMember({"both", "release", "own"}));
+  app.add_flag("!--no-biwi", biwi, "skip the Biwi-from-a-robot-camera experiment");
   CLI11_PARSE(app, argc, argv);
   try {
     std::vector<std::pair<std::string, std::string>> forests;
     const fs::path release = data_path("fanelli-forest") / "trees";
-    if (fs::exists(release)) forests.emplace_back("release", release.string());
-    forests.emplace_back("own", own);
+    if (fs::exists(release) && forest_set != "own") forests.emplace_back("release", release.string());
+    if (forest_set != "release") forests.emplace_back("own", own);
+    if (forests.empty()) throw InvalidInput("--forests release: no release trees at " + release.string());
     std::vector<Method> methods;
     for (const auto& [fname, fpath] : forests)
-      for (const char* v : {"original", "normalised", "normalised_skeleton"})
+      for (const std::string& v : variants) {
+        if (v != "original" && v != "normalised" && v != "normalised_skeleton")
+          throw InvalidInput("--variants: '" + v + "', expected original, normalised or normalised_skeleton");
         methods.push_back(make_method(fname, fpath, v, 3.0));
+      }
     std::vector<Method*> ptrs;
     for (Method& m : methods) ptrs.push_back(&m);
     std::ostringstream md;
@@ -507,7 +517,7 @@ int main(int argc, char** argv) {
         md << report_scene(ptrs, by_distance[d], d, seed, fs::path(docs) / "images") << "\n";
     }
     md << distance_summary(ptrs, by_distance, fs::path(docs) / "images") << "\n";
-    md << biwi_experiment(forests) << "\n";
+    if (biwi) md << biwi_experiment(forests) << "\n";
     replace_section(fs::path(docs) / "head_pose.md", md.str());
     std::cout << md.str();
   } catch (const Error& e) {
