@@ -34,3 +34,7 @@ set_target_properties(dds_bridge PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBIL
 
 perspecta_add_plugin(transport_dds_publish SOURCES publish_plugin.cpp LIBRARIES dds_bridge)
 perspecta_add_plugin(transport_dds_subscribe SOURCES subscribe_plugin.cpp LIBRARIES dds_bridge)
+# Cyclone's threads live until the process exits (the domain does); unloading the plugin
+# and libddsc under them crashes at exit. -z nodelete keeps both loaded after dlclose.
+target_link_options(perspecta_transport_dds_publish PRIVATE -Wl,-z,nodelete)
+target_link_options(perspecta_transport_dds_subscribe PRIVATE -Wl,-z,nodelete)

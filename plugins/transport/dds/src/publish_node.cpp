@@ -30,7 +30,6 @@ void DdsPublish::open(Context& c) {
   participant_ = Participant::get(p_.network(), &note);
   if (!note.empty()) c.log(note);
   writer_ = std::make_unique<BridgeWriter>(participant_, codec, p_.topic, p_.qos(), p_.ticks);
-  writer_->wait_for_readers(wait_for_subscribers_, wait_for_subscribers_s_);
 }
 
 void DdsPublish::process(Context& c) {
@@ -39,6 +38,12 @@ void DdsPublish::process(Context& c) {
   if (m->type_name() != p_.type)
     throw InvalidInput("dds.publish topic '" + p_.topic + "': the input carries " + std::string(m->type_name()) +
                        " but the node publishes " + p_.type + " (parameter 'type')");
+  if (!waited_) {
+    // Not in open(): the parts of a split graph open their bridges one after another, so
+    // waiting there for the other part's reader could wait for a node that opens later.
+    writer_->wait_for_readers(wait_for_subscribers_, wait_for_subscribers_s_);
+    waited_ = true;
+  }
   if (max_rate_hz_ > 0) {
     const auto now = std::chrono::steady_clock::now();
     if (next_slot_ > now) std::this_thread::sleep_until(next_slot_);

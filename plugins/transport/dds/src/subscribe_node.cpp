@@ -30,7 +30,6 @@ void DdsSubscribe::open(Context& c) {
   participant_ = Participant::get(p_.network(), &note);
   if (!note.empty()) c.log(note);
   reader_ = std::make_unique<BridgeReader>(participant_, codec, p_.topic, p_.qos(), ro_);
-  reader_->wait_for_publisher();
 }
 
 void DdsSubscribe::emit(Context& c, const Received& r) {
@@ -40,6 +39,11 @@ void DdsSubscribe::emit(Context& c, const Received& r) {
 }
 
 void DdsSubscribe::process(Context& c) {
+  if (!waited_) {
+    // At the first tick, not in open() (see DdsPublish::process).
+    reader_->wait_for_publisher();
+    waited_ = true;
+  }
   if (frames_ > 0 && reader_->received() >= frames_) {
     c.end_of_stream();
     return;

@@ -47,9 +47,9 @@ TEST(DdsBadInput, UnknownTypeNameNamesTopicAndListsTypes) {
 TEST(DdsBadInput, TopicWithNoPublisherFailsAfterTheWait) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   Harness sub(std::make_unique<dds::DdsSubscribe>());
-  network(sub, "/bad/silent", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 0.3);
+  network(sub, "/bad/silent", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 0.3).open();
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string e = invalid_input([&] { sub.open(); });
+  const std::string e = invalid_input([&] { sub.tick(); });
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
   EXPECT_NE(e.find("'/bad/silent'"), std::string::npos) << e;
   EXPECT_NE(e.find("no publisher"), std::string::npos) << e;
@@ -60,8 +60,8 @@ TEST(DdsBadInput, TypeMismatchBetweenPublisherAndSubscriberNamesBothTypes) {
   Harness pub(std::make_unique<dds::DdsPublish>());
   network(pub, "/bad/mismatch", "perspecta.Metrics").open();
   Harness sub(std::make_unique<dds::DdsSubscribe>());
-  network(sub, "/bad/mismatch", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 2.0);
-  const std::string e = invalid_input([&] { sub.open(); });
+  network(sub, "/bad/mismatch", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 2.0).open();
+  const std::string e = invalid_input([&] { sub.tick(); });
   EXPECT_NE(e.find("'/bad/mismatch'"), std::string::npos) << e;
   EXPECT_NE(e.find("perspecta_msgs::msg::dds_::Metrics_"), std::string::npos) << e;
   EXPECT_NE(e.find("perspecta_msgs/msg/PerceptionMatrix"), std::string::npos) << e;
@@ -72,8 +72,8 @@ TEST(DdsBadInput, BestEffortWriterDoesNotServeAReliableReader) {
   Harness pub(std::make_unique<dds::DdsPublish>());
   network(pub, "/bad/qos", "perspecta.Metrics").param("qos", "sensor_data").open();
   Harness sub(std::make_unique<dds::DdsSubscribe>());
-  network(sub, "/bad/qos", "perspecta.Metrics").param("wait_for_publisher_s", 2.0);
-  const std::string e = invalid_input([&] { sub.open(); });
+  network(sub, "/bad/qos", "perspecta.Metrics").param("wait_for_publisher_s", 2.0).open();
+  const std::string e = invalid_input([&] { sub.tick(); });
   EXPECT_NE(e.find("'/bad/qos'"), std::string::npos) << e;
   EXPECT_NE(e.find("reliability"), std::string::npos) << e;
 }

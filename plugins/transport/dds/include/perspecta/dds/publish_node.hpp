@@ -29,6 +29,7 @@ class DdsPublish : public Node {
   std::unique_ptr<BridgeWriter> writer_;
   std::chrono::steady_clock::time_point next_slot_{};
   Context* ctx_ = nullptr;
+  bool waited_ = false;
 };
 
 }  // namespace perspecta::dds

@@ -30,6 +30,7 @@ class DdsSubscribe : public Node {
   std::shared_ptr<Participant> participant_;
   std::unique_ptr<BridgeReader> reader_;
   Context* ctx_ = nullptr;
+  bool waited_ = false;
 };
 
 }  // namespace perspecta::dds
