@@ -9,7 +9,10 @@ endif()
 idlc_generate(TARGET perspecta_dds_idl
   FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/ros2_msgs.idl ${CMAKE_CURRENT_SOURCE_DIR}/idl/perspecta_msgs.idl
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl
-  DEFAULT_EXTENSIBILITY final)
+  DEFAULT_EXTENSIBILITY final
+  # No XTypes type information in discovery: ROS 2's middlewares match by type name, and
+  # Fast DDS 2.9 does not match a writer announcing type information it cannot resolve.
+  NO_TYPE_INFO)
 set_target_properties(perspecta_dds_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(dds_bridge STATIC

@@ -42,6 +42,9 @@ Qos::Qos(const QosSettings& s, End end) : q_(dds_create_qos()) {
   else
     dds_qset_history(q_, DDS_HISTORY_KEEP_LAST, s.depth);
   dds_qset_durability(q_, DDS_DURABILITY_VOLATILE);
+  // Plain CDR (XCDR1), what ROS 2 writes and reads.
+  const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
+  dds_qset_data_representation(q_, 1, xcdr1);
   if (end == End::writer) dds_qset_liveliness(q_, DDS_LIVELINESS_AUTOMATIC, dds_duration_t(s.liveliness_s * 1e9));
 }
 

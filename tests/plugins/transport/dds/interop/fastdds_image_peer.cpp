@@ -109,12 +109,16 @@ int main(int argc, char** argv) {
   DomainParticipantQos pq;
   pq.name("fastdds_image_peer");
   pq.transport().use_builtin_transports = false;
-  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->interfaceWhiteList.push_back("127.0.0.1");
-  pq.transport().user_transports.push_back(udp);
+  pq.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  // Cyclone's participant index is not known in advance: look at the ports of the first 20.
+  pq.wire_protocol().builtin.initialPeersList.clear();
   eprosima::fastrtps::rtps::Locator_t peer;
   eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
-  pq.wire_protocol().builtin.initialPeersList.push_back(peer);
+  for (std::uint32_t id = 0; id < 20; ++id) {
+    eprosima::fastrtps::rtps::Locator_t l = peer;
+    l.port = 7400 + 10 + 2 * id;   // RTPS: PB + d0 + 2 * participant id (metatraffic unicast, domain 0)
+    pq.wire_protocol().builtin.initialPeersList.push_back(l);
+  }
   pq.wire_protocol().builtin.discovery_config.leaseDuration = {5, 0};
   DomainParticipant* participant = DomainParticipantFactory::get_instance()->create_participant(0, pq);
   if (!participant) {

@@ -1,0 +1,218 @@
+// One-way latency, throughput, loss and CPU of 640x480 RGB-D frames between two processes
+// (dds.publish -> dds.subscribe, reliable keep-all), and Cyclone's ddsperf ping/pong with
+// the same payload size and the same Cyclone configuration, in the same run. Prints a table.
+//
+//   bench_dds_latency [--frames 300] [--rate 30] [--burst 150] [--ddsperf-seconds 10]
+//
+// Runs in a network namespace of its own when it can (root): loopback, no multicast.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "perspecta/dds/domain.hpp"
+#include "perspecta/dds/publish_node.hpp"
+#include "perspecta/dds/subscribe_node.hpp"
+#include "perspecta/testing/harness.hpp"
+#include "private_network.hpp"
+#include "test_messages.hpp"
+
+using namespace perspecta;
+using nlohmann::json;
+
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::size_t(q * double(v.size() - 1) + 0.5)];
+}
+
+void network(perspecta::testing::Harness& h, const std::string& topic) {
+  h.param("topic", topic.c_str()).param("type", "perspecta.RgbdFrame").param("interface", "lo");
+  h.param("multicast", false).param("peers", ParamValue(std::vector<std::string>{"127.0.0.1"}));
+  h.param("qos", "lossless");
+}
+
+constexpr std::size_t kFrameBytes = 640 * 480 * 3 + 640 * 480 * 4;   // bgr8 + 32FC1
+
+// The subscriber process: one phase per topic, results as one JSON line on `fd`.
+void subscriber(int fd, const std::vector<std::string>& topics) {
+  json out = json::array();
+  for (const auto& topic : topics) {
+    perspecta::testing::Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
+    network(sub, topic);
+    sub.param("wait_for_publisher_s", 60.0);
+    sub.open();
+    std::vector<double> latency;
+    double first = 0, last = 0, cpu0 = 0;
+    std::int64_t lost = 0;
+    while (sub.tick()) {
+      MessagePtr m = sub.output_message("out");
+      if (!m) continue;
+      const double t = now_s();
+      if (latency.empty()) {
+        first = t;
+        cpu0 = cpu_s();
+      }
+      last = t;
+      latency.push_back(t - static_cast<const RgbdFrame&>(*m).stamp);   // stamp = the publisher's send time
+    }
+    sub.finish();
+    const double cpu = cpu_s() - cpu0;
+    out.push_back({{"topic", topic}, {"frames", latency.size()}, {"lost", lost},
+                   {"p50_ms", quantile(latency, 0.5) * 1e3}, {"p99_ms", quantile(latency, 0.99) * 1e3},
+                   {"max_ms", quantile(latency, 1.0) * 1e3},
+                   {"mb_s", latency.size() > 1 ? double(latency.size() - 1) * kFrameBytes / (last - first) / 1e6 : 0},
+                   {"cpu_pct", last > first ? 100 * cpu / (last - first) : 0}});
+  }
+  const std::string s = out.dump() + "\n";
+  if (::write(fd, s.data(), s.size()) < 0) std::perror("write");
+}
+
+json publish(const std::string& topic, std::int64_t frames, double rate) {
+  perspecta::testing::Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
+  network(pub, topic);
+  pub.param("wait_for_subscribers", 1).param("wait_for_subscribers_s", 60.0).param("max_rate_hz", rate);
+  pub.open();
+  // Eight frames made once; only the stamp changes (after the previous write returned).
+  std::vector<std::shared_ptr<RgbdFrame>> ring;
+  for (int i = 0; i < 8; ++i) ring.push_back(dds::testing::test_frame(i));
+  const double t0 = now_s(), cpu0 = cpu_s();
+  for (std::int64_t i = 0; i < frames; ++i) {
+    auto& f = ring[std::size_t(i % 8)];
+    f->index = i;
+    f->stamp = now_s();
+    pub.push("in", f);
+    pub.tick();
+  }
+  const double wall = now_s() - t0, cpu = cpu_s() - cpu0;
+  pub.finish();
+  return {{"cpu_pct", 100 * cpu / wall}, {"seconds", wall}};
+}
+
+// ddsperf's per-second lines: "... size S mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N".
+json ddsperf(const std::string& xml_file, std::size_t size, int seconds) {
+  const std::string env = "CYCLONEDDS_URI=file://" + xml_file + " ";
+  const std::string pong = env + "ddsperf -D " + std::to_string(seconds + 2) + " pong > /dev/null 2>&1 &";
+  if (std::system(pong.c_str()) != 0) return {};
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::string ping = env + "ddsperf -D " + std::to_string(seconds) + " ping 30Hz size " + std::to_string(size) + " 2>&1";
+  FILE* p = popen(ping.c_str(), "r");
+  if (!p) return {};
+  std::vector<double> p50, p99, means;
+  double maxv = 0;
+  char line[1024];
+  while (fgets(line, sizeof line, p)) {
+    const std::string s = line;
+    auto field = [&](const std::string& key) {
+      const auto at = s.find(" " + key + " ");
+      return at == std::string::npos ? -1.0 : std::atof(s.c_str() + at + key.size() + 2);
+    };
+    if (s.find(" mean ") == std::string::npos || s.find(" cnt ") == std::string::npos) continue;
+    means.push_back(field("mean"));
+    p50.push_back(field("50%"));
+    p99.push_back(field("99%"));
+    maxv = std::max(maxv, field("max"));
+  }
+  pclose(p);
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // The median over ddsperf's one-second windows (its own statistic per window).
+  return {{"rtt_mean_ms", quantile(means, 0.5) / 1e3}, {"rtt_p50_ms", quantile(p50, 0.5) / 1e3},
+          {"rtt_p99_ms", quantile(p99, 0.5) / 1e3},    {"rtt_max_ms", maxv / 1e3},
+          {"windows", means.size()}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::int64_t frames = 300, burst = 150;
+  double rate = 30;
+  int ddsperf_seconds = 10;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    if (k == "--frames") frames = std::atoll(argv[i + 1]);
+    else if (k == "--rate") rate = std::atof(argv[i + 1]);
+    else if (k == "--burst") burst = std::atoll(argv[i + 1]);
+    else if (k == "--ddsperf-seconds") ddsperf_seconds = std::atoi(argv[i + 1]);
+  }
+  const std::string why = dds::testing::enter_private_network();
+  std::cerr << (why.empty() ? "private network namespace (lo only)" : "shared network: " + why) << "\n";
+
+  int fds[2];
+  if (pipe(fds) != 0) return 1;
+  const pid_t child = fork();
+  if (child == 0) {
+    ::close(fds[0]);
+    subscriber(fds[1], {"/bench/paced", "/bench/burst"});
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  const json paced = publish("/bench/paced", frames, rate);
+  const json flat = publish("/bench/burst", burst, 0);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) text.append(buf, std::size_t(n));
+  int status = 0;
+  waitpid(child, &status, 0);
+  const json sub = json::parse(text);
+
+  // ddsperf with the configuration the bridges generate.
+  dds::NetworkSettings n;
+  n.interface = "lo";
+  n.multicast = false;
+  n.peers = {"127.0.0.1"};
+  n.lease_s = 1.0;
+  const std::string xml_file = "/tmp/perspecta-bench-dds-" + std::to_string(getpid()) + ".xml";
+  std::ofstream(xml_file) << n.cyclone_xml();
+  const json perf = ddsperf_seconds > 0 ? ddsperf(xml_file, kFrameBytes, ddsperf_seconds) : json();
+  std::remove(xml_file.c_str());
+
+  const json& a = sub[0];
+  const json& b = sub[1];
+  std::printf("640x480 RGB-D (bgr8 + 32FC1, %zu bytes a frame), reliable keep-all, two processes over lo\n\n", kFrameBytes);
+  std::printf("| measurement | frames | lost | p50 ms | p99 ms | max ms | MB/s | CPU pub %% | CPU sub %% |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| perspecta one-way, %.0f Hz | %d | %lld | %.2f | %.2f | %.2f | %.1f | %.0f | %.0f |\n", rate,
+              a["frames"].get<int>(), (long long)(frames - a["frames"].get<long long>()), a["p50_ms"].get<double>(),
+              a["p99_ms"].get<double>(), a["max_ms"].get<double>(), a["mb_s"].get<double>(),
+              paced["cpu_pct"].get<double>(), a["cpu_pct"].get<double>());
+  std::printf("| perspecta one-way, as fast as possible | %d | %lld | %.2f | %.2f | %.2f | %.1f | %.0f | %.0f |\n",
+              b["frames"].get<int>(), (long long)(burst - b["frames"].get<long long>()), b["p50_ms"].get<double>(),
+              b["p99_ms"].get<double>(), b["max_ms"].get<double>(), b["mb_s"].get<double>(),
+              flat["cpu_pct"].get<double>(), b["cpu_pct"].get<double>());
+  if (!perf.is_null() && perf["windows"].get<int>() > 0) {
+    std::printf("| ddsperf round trip / 2, 30 Hz, same size (median of %d 1-s windows) | | | %.2f | %.2f | %.2f | | | |\n",
+                perf["windows"].get<int>(), perf["rtt_p50_ms"].get<double>() / 2, perf["rtt_p99_ms"].get<double>() / 2,
+                perf["rtt_max_ms"].get<double>() / 2);
+    std::printf("| ddsperf round trip, 30 Hz | | | %.2f | %.2f | %.2f | | | |\n", perf["rtt_p50_ms"].get<double>(),
+                perf["rtt_p99_ms"].get<double>(), perf["rtt_max_ms"].get<double>());
+    std::printf("\nperspecta one-way p50 / (ddsperf round trip p50 / 2): %.2f\n",
+                a["p50_ms"].get<double>() / (perf["rtt_p50_ms"].get<double>() / 2));
+  }
+  json summary{{"paced", a}, {"burst", b}, {"ddsperf", perf}, {"pub_paced", paced}, {"pub_burst", flat}};
+  std::printf("\n%s\n", summary.dump().c_str());
+  return 0;
+}
