@@ -114,51 +114,51 @@ std::vector<std::uint8_t> encode_cdr(const MessageRegistry& registry, const std:
   return e.take();
 }
 
-Value make_bool(bool v) {
+namespace {
+Value of_kind(Value::Kind kind) {
   Value x;
-  x.kind = Value::Kind::Bool;
+  x.kind = kind;
+  return x;
+}
+}  // namespace
+
+Value make_bool(bool v) {
+  Value x = of_kind(Value::Kind::Bool);
   x.b = v;
   return x;
 }
 Value make_int(std::int64_t v) {
-  Value x;
-  x.kind = Value::Kind::Int;
+  Value x = of_kind(Value::Kind::Int);
   x.i = v;
   return x;
 }
 Value make_uint(std::uint64_t v) {
-  Value x;
-  x.kind = Value::Kind::Uint;
+  Value x = of_kind(Value::Kind::Uint);
   x.u = v;
   return x;
 }
 Value make_float(double v) {
-  Value x;
-  x.kind = Value::Kind::Float;
+  Value x = of_kind(Value::Kind::Float);
   x.f = v;
   return x;
 }
 Value make_string(std::string v) {
-  Value x;
-  x.kind = Value::Kind::String;
+  Value x = of_kind(Value::Kind::String);
   x.s = std::move(v);
   return x;
 }
 Value make_bytes(std::vector<std::uint8_t> v) {
-  Value x;
-  x.kind = Value::Kind::Bytes;
+  Value x = of_kind(Value::Kind::Bytes);
   x.bytes = std::move(v);
   return x;
 }
 Value make_array(std::vector<Value> items) {
-  Value x;
-  x.kind = Value::Kind::Array;
+  Value x = of_kind(Value::Kind::Array);
   x.items = std::move(items);
   return x;
 }
 Value make_struct(std::vector<std::pair<std::string, Value>> fields) {
-  Value x;
-  x.kind = Value::Kind::Struct;
+  Value x = of_kind(Value::Kind::Struct);
   x.fields = std::move(fields);
   return x;
 }

@@ -90,28 +90,20 @@ void ByteReader::skip(std::uint64_t n, const char* field) {
 }
 
 std::map<std::string, std::string> ByteReader::string_map(const char* field) {
-  const std::uint32_t n = u32(field);
-  need(n, field);
-  ByteReader inner(data_ + pos_, n);
-  pos_ += n;
   std::map<std::string, std::string> m;
-  while (inner.remaining() > 0) {
-    std::string key = inner.str(field);
-    m[key] = inner.str(field);
-  }
+  block(field, [&](ByteReader& entry) {
+    std::string key = entry.str(field);
+    m[key] = entry.str(field);
+  });
   return m;
 }
 
 std::map<std::uint16_t, std::uint64_t> ByteReader::u16_u64_map(const char* field) {
-  const std::uint32_t n = u32(field);
-  need(n, field);
-  ByteReader inner(data_ + pos_, n);
-  pos_ += n;
   std::map<std::uint16_t, std::uint64_t> m;
-  while (inner.remaining() > 0) {
-    const std::uint16_t key = inner.u16(field);
-    m[key] = inner.u64(field);
-  }
+  block(field, [&](ByteReader& entry) {
+    const std::uint16_t key = entry.u16(field);
+    m[key] = entry.u64(field);
+  });
   return m;
 }
 

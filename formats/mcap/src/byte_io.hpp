@@ -48,6 +48,15 @@ class ByteReader {
   std::size_t remaining() const { return size_ - pos_; }
   const std::uint8_t* cursor() const { return data_ + pos_; }
   void skip(std::uint64_t n, const char* field);
+  // A uint32 byte length, then entries: calls read_entry(reader) until those bytes are used.
+  template <class ReadEntry>
+  void block(const char* field, ReadEntry&& read_entry) {
+    const std::uint32_t n = u32(field);
+    need(n, field);
+    ByteReader inner(data_ + pos_, n);
+    pos_ += n;
+    while (inner.remaining() > 0) read_entry(inner);
+  }
 
  private:
   void need(std::uint64_t n, const char* field) const;

@@ -1,8 +1,11 @@
 #include "test_bag_writer.hpp"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <fstream>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -11,6 +14,8 @@
 #include "perspecta/cdr/builtin_definitions.hpp"
 #include "perspecta/cdr/cdr_encoder.hpp"
 #include "perspecta/mcap/writer.hpp"
+#include "perspecta/rosbag2/bag_reader.hpp"
+#include "perspecta/sensors/rgbd_frame_assembler.hpp"
 
 namespace perspecta::testing {
 namespace {
@@ -36,6 +41,24 @@ Value transform(const std::string& parent, const std::string& child, double t, c
                                                  {"rotation", make_struct({{"x", make_float(q[0])}, {"y", make_float(q[1])}, {"z", make_float(q[2])}, {"w", make_float(q[3])}})}})}});
 }
 
+Value camera_info(double t, int width, int height, const std::vector<double>& k) {
+  std::vector<Value> kv;
+  for (double x : k) kv.push_back(make_float(x));
+  return make_struct({{"header", header(t, "camera_optical")}, {"height", make_uint(height)}, {"width", make_uint(width)},
+                      {"distortion_model", make_string("plumb_bob")}, {"d", make_array({})}, {"k", make_array(kv)},
+                      {"r", make_array(std::vector<Value>(9, make_float(0)))}, {"p", make_array(std::vector<Value>(12, make_float(0)))},
+                      {"binning_x", make_uint(0)}, {"binning_y", make_uint(0)},
+                      {"roi", make_struct({{"x_offset", make_uint(0)}, {"y_offset", make_uint(0)}, {"height", make_uint(0)},
+                                           {"width", make_uint(0)}, {"do_rectify", make_bool(false)}})}});
+}
+
+// Static: camera optical frame 1 m above base_link, looking along base_link's x.
+Value camera_mount_tf(double t) {
+  const double up[3] = {0.0, 0.0, 1.0};
+  const double optical_q[4] = {-0.5, 0.5, -0.5, 0.5};  // R = [0 0 1; -1 0 0; 0 -1 0]: optical -> body
+  return make_struct({{"transforms", make_array({transform("base_link", "camera_optical", t, up, optical_q)})}});
+}
+
 std::vector<Msg> messages(const TestBag& b, MessageRegistry& reg) {
   for (const char* t : {"sensor_msgs/msg/Image", "sensor_msgs/msg/CameraInfo", "tf2_msgs/msg/TFMessage"}) add_builtin_definition(reg, t);
   reg.add_definition("acme_msgs/msg/Gadget", "int32 value\n");
@@ -44,18 +67,8 @@ std::vector<Msg> messages(const TestBag& b, MessageRegistry& reg) {
   auto push = [&](const std::string& topic, const std::string& type, double t, const Value& v) {
     out.push_back({topic, type, static_cast<std::uint64_t>(std::llround(t * 1e9)), encode_cdr(reg, type, v)});
   };
-  // Static: camera optical frame 1 m above base_link, looking along base_link's x.
-  const double up[3] = {0.0, 0.0, 1.0};
-  const double optical_q[4] = {-0.5, 0.5, -0.5, 0.5};  // R = [0 0 1; -1 0 0; 0 -1 0]: optical -> body
-  push("/tf_static", "tf2_msgs/msg/TFMessage", t0, make_struct({{"transforms", make_array({transform("base_link", "camera_optical", t0, up, optical_q)})}}));
-  std::vector<Value> k;
-  for (double x : {4.0, 0.0, 1.5, 0.0, 5.0, 1.0, 0.0, 0.0, 1.0}) k.push_back(make_float(x));
-  std::vector<Value> zeros9(9, make_float(0.0)), zeros12(12, make_float(0.0));
-  const Value info = make_struct({{"header", header(t0, "camera_optical")}, {"height", make_uint(b.height)}, {"width", make_uint(b.width)},
-                                  {"distortion_model", make_string("plumb_bob")}, {"d", make_array({})}, {"k", make_array(k)},
-                                  {"r", make_array(zeros9)}, {"p", make_array(zeros12)}, {"binning_x", make_uint(0)}, {"binning_y", make_uint(0)},
-                                  {"roi", make_struct({{"x_offset", make_uint(0)}, {"y_offset", make_uint(0)}, {"height", make_uint(0)}, {"width", make_uint(0)}, {"do_rectify", make_bool(false)}})}});
-  push("/camera/depth/camera_info", "sensor_msgs/msg/CameraInfo", t0, info);
+  push("/tf_static", "tf2_msgs/msg/TFMessage", t0, camera_mount_tf(t0));
+  push("/camera/depth/camera_info", "sensor_msgs/msg/CameraInfo", t0, camera_info(t0, b.width, b.height, {4, 0, 1.5, 0, 5, 1, 0, 0, 1}));
   for (int i = 0; i < b.frames; ++i) {
     const double t = t0 + 0.1 * (i + 1);
     const double odom[3] = {0.5 * i, 0.0, 0.0};
@@ -99,7 +112,83 @@ std::vector<Msg> messages(const TestBag& b, MessageRegistry& reg) {
   return out;
 }
 
+Value pattern_image(double t, const char* encoding, int bytes_per_pixel, int frame) {
+  std::vector<std::uint8_t> data(640 * 480 * bytes_per_pixel);
+  for (std::size_t k = 0; k < data.size(); ++k) data[k] = static_cast<std::uint8_t>(k * 7 + frame);
+  return make_struct({{"header", header(t, "camera_optical")}, {"height", make_uint(480)}, {"width", make_uint(640)},
+                      {"encoding", make_string(encoding)}, {"is_bigendian", make_uint(0)},
+                      {"step", make_uint(640 * bytes_per_pixel)}, {"data", make_bytes(std::move(data))}});
+}
+
 }  // namespace
+
+int write_large_bag_mcap(const std::filesystem::path& file, std::uint64_t bytes) {
+  MessageRegistry reg;
+  for (const char* t : {"sensor_msgs/msg/Image", "sensor_msgs/msg/CameraInfo", "tf2_msgs/msg/TFMessage"}) add_builtin_definition(reg, t);
+  mcap::WriterOptions o;
+  o.compression = "";  // the file on disk is the size measured
+  mcap::Writer w(file.string(), {"ros2", "bench"}, o);
+  const std::pair<const char*, const char*> topics[] = {{"/camera/color/image_raw", "sensor_msgs/msg/Image"},
+                                                        {"/camera/depth/image_raw", "sensor_msgs/msg/Image"},
+                                                        {"/camera/depth/camera_info", "sensor_msgs/msg/CameraInfo"},
+                                                        {"/tf_static", "tf2_msgs/msg/TFMessage"}};
+  for (std::uint16_t i = 0; i < 4; ++i) {
+    const std::string text = builtin_definition_text(topics[i].second);
+    w.add_schema({std::uint16_t(i + 1), topics[i].second, "ros2msg", mcap::Bytes(text.begin(), text.end())});
+    w.add_channel({std::uint16_t(i + 1), std::uint16_t(i + 1), topics[i].first, "cdr", {}});
+  }
+  auto put = [&](std::uint16_t channel, double t, const std::vector<std::uint8_t>& cdr) {
+    const auto ns = std::uint64_t(t * 1e9);
+    w.add_message(channel, 0, ns, ns, cdr.data(), cdr.size());
+  };
+  put(4, 1.0, encode_cdr(reg, "tf2_msgs/msg/TFMessage", camera_mount_tf(1.0)));
+  put(3, 1.0, encode_cdr(reg, "sensor_msgs/msg/CameraInfo", camera_info(1.0, 640, 480, {525, 0, 319.5, 0, 525, 239.5, 0, 0, 1})));
+  int frames = 0;
+  while (w.bytes_written() < bytes) {
+    const double t = 1.0 + frames / 30.0;
+    put(1, t, encode_cdr(reg, "sensor_msgs/msg/Image", pattern_image(t, "rgb8", 3, frames)));
+    put(2, t, encode_cdr(reg, "sensor_msgs/msg/Image", pattern_image(t, "16UC1", 2, frames)));
+    ++frames;
+  }
+  w.close();
+  return frames;
+}
+
+namespace {
+double resident_mb() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+}  // namespace
+
+double StreamingResult::beyond_one_frame_mb() const {
+  const double frame_mb = (640.0 * 480 * 3 + 640.0 * 480 * 4) / (1024.0 * 1024.0);
+  return peak_resident_mb - resident_before_mb - frame_mb;
+}
+
+StreamingResult stream_large_bag(const std::filesystem::path& file) {
+  StreamingResult r;
+  r.resident_before_mb = r.peak_resident_mb = resident_mb();
+  const auto start = std::chrono::steady_clock::now();
+  rosbag2::BagReader reader(file.string());
+  sensors::AssemblerOptions o;
+  o.rgb_topic = "/camera/color/image_raw";
+  o.depth_topic = "/camera/depth/image_raw";
+  o.camera_info_topic = "/camera/depth/camera_info";
+  sensors::RgbdFrameAssembler assembler(o, file.string());
+  std::shared_ptr<RgbdFrame> last;
+  while (auto m = reader.next()) {
+    if (auto f = assembler.feed(reader.topics()[m->topic].name, reader.decode(*m))) {
+      last = std::move(f);
+      ++r.frames;
+    }
+    r.peak_resident_mb = std::max(r.peak_resident_mb, resident_mb());
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
 
 float test_depth(int i, int u, int v) { return u == 0 && v == 0 ? 0.0f : 1.0f + 0.25f * u + 0.5f * v + 0.125f * i; }
 std::uint8_t test_colour(int i, int u, int v, int c) { return static_cast<std::uint8_t>(10 * u + 40 * v + c + 3 * i); }

@@ -1,0 +1,14 @@
+# Recording benchmarks (issue 18): streaming a 1 GB bag in bounded memory; the cost of sink.mcap
+# in the demo.
+if(NOT TARGET rosbag2_player_algo)
+  return()
+endif()
+# The large bag is the one the player's tests generate (tests/plugins/sensors/rosbag2/).
+set(BAG_WRITER_DIR ${CMAKE_SOURCE_DIR}/tests/plugins/sensors/rosbag2)
+perspecta_add_benchmark(bench_bag_streaming SOURCES bench_bag_streaming.cpp ${BAG_WRITER_DIR}/test_bag_writer.cpp
+  LIBRARIES rosbag2_player_algo perspecta_mcap perspecta_cdr PkgConfig::PERSPECTA_SQLITE3)
+target_include_directories(bench_bag_streaming PRIVATE ${BAG_WRITER_DIR})
+add_executable(bench_mcap_recording bench_mcap_recording.cpp)
+target_link_libraries(bench_mcap_recording PRIVATE yaml-cpp)
+target_compile_definitions(bench_mcap_recording PRIVATE PERSPECTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                        PERSPECTA_BINARY_DIR="${CMAKE_BINARY_DIR}")
