@@ -2,6 +2,7 @@
 // its variants) through `perspecta run`, with and without a sink.mcap node, `repeats` times
 // each (alternating), and prints the median wall times and the overhead.
 //   bench_mcap_recording [repeats = 3] [compression = zstd]
+#include <sys/resource.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -41,7 +42,15 @@ fs::path write_config(const fs::path& dir, bool with_sink, const std::string& co
   return out;
 }
 
-double run_seconds(const fs::path& config, const fs::path& out) {
+double children_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Wall seconds of one run; adds the run's CPU seconds (user + system) to `cpu`.
+double run_seconds(const fs::path& config, const fs::path& out, std::vector<double>& cpu) {
+  const double cpu_before = children_cpu_seconds();
   fs::remove_all(out);
   const std::string cmd = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta run " + config.string() + " --out " +
                           out.string() + " --quiet > /dev/null 2>&1";
@@ -50,6 +59,7 @@ double run_seconds(const fs::path& config, const fs::path& out) {
     std::fprintf(stderr, "failed: %s\n", cmd.c_str());
     std::exit(2);
   }
+  cpu.push_back(children_cpu_seconds() - cpu_before);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -66,20 +76,21 @@ int main(int argc, char** argv) {
   const fs::path dir = fs::temp_directory_path() / ("perspecta-bench-mcap-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path without = write_config(dir, false, compression), with = write_config(dir, true, compression);
-  std::vector<double> a, b;
+  std::vector<double> a, b, cpu_a, cpu_b;
   for (int i = 0; i < repeats; ++i) {
-    a.push_back(run_seconds(without, dir / "run-a"));
-    b.push_back(run_seconds(with, dir / "run-b"));
+    a.push_back(run_seconds(without, dir / "run-a", cpu_a));
+    b.push_back(run_seconds(with, dir / "run-b", cpu_b));
   }
-  const double ta = median(a), tb = median(b);
+  const double ta = median(a), tb = median(b), ca = median(cpu_a), cb = median(cpu_b);
   const double mb = double(fs::file_size(dir / "demo.mcap")) / (1024.0 * 1024.0);
-  std::printf("| demo run (s, median of %d) | with sink.mcap %s (s) | overhead | demo.mcap (MB) | runs without (s) | runs with (s) |\n",
-              repeats, compression.c_str());
-  std::printf("|---:|---:|---:|---:|---|---|\n");
+  std::printf("| | demo (median of %d) | with sink.mcap %s | overhead |\n", repeats, compression.c_str());
+  std::printf("|---|---:|---:|---:|\n");
+  std::printf("| CPU time, user + system (s) | %.2f | %.2f | %.1f %% |\n", ca, cb, 100.0 * (cb - ca) / ca);
   std::string ra, rb;
   for (double x : a) ra += (ra.empty() ? "" : ", ") + std::to_string(x).substr(0, 5);
   for (double x : b) rb += (rb.empty() ? "" : ", ") + std::to_string(x).substr(0, 5);
-  std::printf("| %.2f | %.2f | %.1f %% | %.1f | %s | %s |\n", ta, tb, 100.0 * (tb - ta) / ta, mb, ra.c_str(), rb.c_str());
+  std::printf("| wall time (s) | %.2f | %.2f | %.1f %% |\n\nwall times without: %s; with: %s; demo.mcap %.1f MB\n", ta, tb,
+              100.0 * (tb - ta) / ta, ra.c_str(), rb.c_str(), mb);
   fs::remove_all(dir);
   return 0;
 }

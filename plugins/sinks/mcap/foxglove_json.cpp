@@ -8,26 +8,42 @@ namespace perspecta::sinks {
 
 using nlohmann::json;
 
-std::string base64(const void* data, std::size_t size) {
+void append_base64(std::string& out, const void* data, std::size_t size) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   const auto* p = static_cast<const std::uint8_t*>(data);
-  std::string out;
-  out.reserve((size + 2) / 3 * 4);
+  std::size_t o = out.size();
+  out.resize(o + (size + 2) / 3 * 4);
   std::size_t i = 0;
-  for (; i + 3 <= size; i += 3) {
+  for (; i + 3 <= size; i += 3, o += 4) {
     const std::uint32_t v = (p[i] << 16) | (p[i + 1] << 8) | p[i + 2];
-    out += k[v >> 18];
-    out += k[(v >> 12) & 63];
-    out += k[(v >> 6) & 63];
-    out += k[v & 63];
+    out[o] = k[v >> 18];
+    out[o + 1] = k[(v >> 12) & 63];
+    out[o + 2] = k[(v >> 6) & 63];
+    out[o + 3] = k[v & 63];
   }
   if (i < size) {
     const std::uint32_t v = (p[i] << 16) | (i + 1 < size ? p[i + 1] << 8 : 0);
-    out += k[v >> 18];
-    out += k[(v >> 12) & 63];
-    out += i + 1 < size ? k[(v >> 6) & 63] : '=';
-    out += '=';
+    out[o] = k[v >> 18];
+    out[o + 1] = k[(v >> 12) & 63];
+    out[o + 2] = i + 1 < size ? k[(v >> 6) & 63] : '=';
+    out[o + 3] = '=';
   }
+}
+
+std::string base64(const void* data, std::size_t size) {
+  std::string out;
+  append_base64(out, data, size);
+  return out;
+}
+
+std::string JsonWithData::text() const {
+  std::string out = fields.dump(-1, ' ', false, json::error_handler_t::replace);
+  out.pop_back();  // the closing brace
+  out.reserve(out.size() + size / 3 * 4 + 16);
+  if (out.size() > 1) out += ',';
+  out += "\"data\":\"";
+  append_base64(out, data, size);
+  out += "\"}";
   return out;
 }
 
@@ -63,19 +79,23 @@ json entity(const std::string& id, const std::string& frame, double stamp) {
   for (const char* k : {"arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"}) e[k] = json::array();
   return e;
 }
-json image(int width, int height, const char* encoding, int step, const void* data, std::size_t size, double stamp,
-           const std::string& frame_id) {
-  return {{"timestamp", foxglove_time(stamp)}, {"frame_id", frame_id}, {"width", width}, {"height", height},
-          {"encoding", encoding}, {"step", step}, {"data", base64(data, size)}};
+JsonWithData image(int width, int height, const char* encoding, int step, const void* data, std::size_t size,
+                   double stamp, const std::string& frame_id) {
+  JsonWithData m;
+  m.fields = {{"timestamp", foxglove_time(stamp)}, {"frame_id", frame_id}, {"width", width}, {"height", height},
+              {"encoding", encoding}, {"step", step}};
+  m.data = static_cast<const std::uint8_t*>(data);
+  m.size = size;
+  return m;
 }
 
 }  // namespace
 
-json raw_image(const ColorImage& bgr, double stamp, const std::string& frame_id) {
+JsonWithData raw_image(const ColorImage& bgr, double stamp, const std::string& frame_id) {
   return image(bgr.width, bgr.height, "bgr8", bgr.width * 3, bgr.data.data(), bgr.data.size(), stamp, frame_id);
 }
 
-json raw_depth_image(const DepthImage& depth, double stamp, const std::string& frame_id) {
+JsonWithData raw_depth_image(const DepthImage& depth, double stamp, const std::string& frame_id) {
   return image(depth.width, depth.height, "32FC1", depth.width * 4, depth.data.data(), depth.data.size() * 4, stamp,
                frame_id);
 }
@@ -102,10 +122,11 @@ json frame_transforms(const RgbdFrame* frame, const HeadPoses* heads, double sta
   return {{"transforms", list}};
 }
 
-json point_cloud(const PointCloud& cloud, double stamp) {
+JsonWithData point_cloud(const PointCloud& cloud, double stamp) {
   const bool colours = cloud.has_colors();
   const int stride = colours ? 16 : 12;
-  std::vector<std::uint8_t> data;
+  JsonWithData m;
+  std::vector<std::uint8_t>& data = m.owned;
   data.reserve(cloud.size() * stride);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f& p = cloud.points[i];
@@ -123,8 +144,11 @@ json point_cloud(const PointCloud& cloud, double stamp) {
   if (colours) {
     for (int k = 0; k < 4; ++k) fields.push_back({{"name", std::string(1, "rgba"[k])}, {"offset", 12 + k}, {"type", 1}});
   }
-  return {{"timestamp", foxglove_time(stamp)}, {"frame_id", cloud.frame}, {"pose", pose(Eigen::Vector3d::Zero())},
-          {"point_stride", stride}, {"fields", fields}, {"data", base64(data.data(), data.size())}};
+  m.fields = {{"timestamp", foxglove_time(stamp)}, {"frame_id", cloud.frame}, {"pose", pose(Eigen::Vector3d::Zero())},
+              {"point_stride", stride}, {"fields", fields}};
+  m.data = data.data();
+  m.size = data.size();
+  return m;
 }
 
 json scene_update(const HeadPoses* heads, const Objects* objects, const VisibilityMatrix* visibility, double stamp) {

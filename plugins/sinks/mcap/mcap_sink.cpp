@@ -50,6 +50,14 @@ void McapSink::open(Context& c) {
 }
 
 void McapSink::write_json(const std::string& topic, const std::string& schema, const nlohmann::json& message, double stamp) {
+  write_text(topic, schema, message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), stamp);
+}
+
+void McapSink::write_json(const std::string& topic, const std::string& schema, const JsonWithData& message, double stamp) {
+  write_text(topic, schema, message.text(), stamp);
+}
+
+void McapSink::write_text(const std::string& topic, const std::string& schema, const std::string& bytes, double stamp) {
   auto channel = channel_of_topic_.find(topic);
   if (channel == channel_of_topic_.end()) {
     auto schema_id = schema_ids_.find(schema);
@@ -66,7 +74,6 @@ void McapSink::write_json(const std::string& topic, const std::string& schema, c
     channel = channel_of_topic_.emplace(topic, id).first;
     schema_of_topic_[topic] = schema;
   }
-  const std::string bytes = message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   const auto ns = static_cast<std::uint64_t>(std::max(0.0, stamp) * 1e9 + 0.5);
   writer_->add_message(channel->second, sequence_++, ns, ns, reinterpret_cast<const std::uint8_t*>(bytes.data()),
                        bytes.size());

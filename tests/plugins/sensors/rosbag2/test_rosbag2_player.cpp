@@ -141,9 +141,9 @@ PERSPECTA_SENSOR_DRIVER_CONFORMANCE(
     Rosbag2, [] { return std::make_unique<Rosbag2Player>(); },
     (perspecta::testing::SensorParams{{"bag", bag_file("conformance", TestBag{}).string()}}), 3)
 
-// A 128 MB bag of 640x480 frames streams through the reader and the assembler with the
-// resident memory growing by at most 100 MB beyond one frame (bench_bag_streaming measures the
-// same at 1 GB: docs/benchmarks.md).
+// A 128 MB bag of 640x480 frames streams through the reader and the assembler in bounded
+// memory. Measured 4.6 MB beyond one frame here and 4.4 MB for 1 GB (bench_bag_streaming,
+// docs/benchmarks.md); the test allows 25 MB for allocator noise, the bound is 100 MB.
 TEST(Rosbag2Streaming, ResidentMemoryStaysBoundedBeyondOneFrame) {
   const fs::path dir = perspecta::testing::fresh_test_dir("rosbag2-player", "streaming");
   fs::create_directories(dir);
@@ -151,7 +151,7 @@ TEST(Rosbag2Streaming, ResidentMemoryStaysBoundedBeyondOneFrame) {
   const int written = perspecta::testing::write_large_bag_mcap(bag, 128u << 20);
   const auto r = perspecta::testing::stream_large_bag(bag);
   EXPECT_EQ(r.frames, written);
-  EXPECT_LE(r.beyond_one_frame_mb(), 100.0) << "before " << r.resident_before_mb << " MB, peak " << r.peak_resident_mb << " MB";
+  EXPECT_LE(r.beyond_one_frame_mb(), 25.0) << "before " << r.resident_before_mb << " MB, peak " << r.peak_resident_mb << " MB";
   std::printf("resident before %.1f MB, peak %.1f MB, beyond one frame %.1f MB (%d frames)\n", r.resident_before_mb,
               r.peak_resident_mb, r.beyond_one_frame_mb(), r.frames);
 }

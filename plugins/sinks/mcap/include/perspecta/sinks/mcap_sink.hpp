@@ -12,11 +12,14 @@
 
 #include "perspecta/mcap/writer.hpp"
 #include "perspecta/node.hpp"
+#include "perspecta/sinks/foxglove_json.hpp"
 
 namespace perspecta::sinks {
 
 class McapSink : public Node {
  public:
+  static constexpr const char* kRole = "sink";
+
   void setup(Spec& s) override;
   void open(Context& c) override;
   void process(Context& c) override;
@@ -28,6 +31,8 @@ class McapSink : public Node {
 
  private:
   void write_json(const std::string& topic, const std::string& schema, const nlohmann::json& message, double stamp);
+  void write_json(const std::string& topic, const std::string& schema, const JsonWithData& message, double stamp);
+  void write_text(const std::string& topic, const std::string& schema, const std::string& text, double stamp);
 
   std::string path_, compression_;
   int chunk_kb_ = 1024;
