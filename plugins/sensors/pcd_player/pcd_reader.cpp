@@ -8,7 +8,9 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/exceptions.h>
@@ -50,6 +52,40 @@ bool parse_int(const std::string& s, long long& v) {
 bool printable_line(const std::string& s) {
   return std::all_of(s.begin(), s.end(),
                      [](unsigned char c) { return c == '\t' || c == '\r' || (c >= 32 && c < 127); });
+}
+
+// Walks an LZF stream (liblzf's format, which PCL writes) without producing the output:
+// only lengths and back-reference distances matter for whether it decodes to exactly
+// `expected` bytes. "" when it does, else what is wrong. So PCL's decoder, which allocates
+// the output first, never sees a stream that fails.
+std::string lzf_stream_error(const std::uint8_t* in, std::size_t n, std::size_t expected) {
+  std::size_t ip = 0, op = 0;
+  while (ip < n) {
+    const std::size_t at = ip;
+    const unsigned ctrl = in[ip++];
+    if (ctrl < 32) {  // a run of ctrl + 1 literal bytes
+      const std::size_t len = ctrl + 1;
+      if (ip + len > n) return "a literal run at byte " + std::to_string(at) + " runs past the compressed data";
+      ip += len;
+      op += len;
+    } else {  // a back reference of len + 2 bytes, distance ((ctrl & 31) << 8) + next byte + 1
+      std::size_t len = ctrl >> 5;
+      if (ip >= n) return "a back reference at byte " + std::to_string(at) + " is cut";
+      if (len == 7) {
+        len += in[ip++];
+        if (ip >= n) return "a back reference at byte " + std::to_string(at) + " is cut";
+      }
+      const std::size_t distance = (std::size_t(ctrl & 31) << 8) + in[ip++] + 1;
+      if (distance > op)
+        return "a back reference at byte " + std::to_string(at) + " points before the start of the data";
+      op += len + 2;
+    }
+    if (op > expected)
+      return "it decodes to more than the " + std::to_string(expected) + " bytes the header implies";
+  }
+  if (op != expected)
+    return "it decodes to " + std::to_string(op) + " of the " + std::to_string(expected) + " bytes the header implies";
+  return "";
 }
 
 }  // namespace
@@ -213,6 +249,11 @@ PcdHeader read_pcd_header(const fs::path& file) {
       bad(file, 0,
           "truncated: compressed data of " + std::to_string(sizes2[0]) + " bytes, the file holds " +
               std::to_string(remaining - 8) + " after the header");
+    std::vector<std::uint8_t> z(sizes2[0]);
+    in.read(reinterpret_cast<char*>(z.data()), std::streamsize(z.size()));
+    if (!in) bad(file, 0, "cannot read the compressed data");
+    if (const std::string e = lzf_stream_error(z.data(), z.size(), sizes2[1]); !e.empty())
+      bad(file, 0, "corrupt binary_compressed data: " + e);
   }
   return h;
 }

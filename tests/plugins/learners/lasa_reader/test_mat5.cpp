@@ -13,6 +13,7 @@
 #include "perspecta/learning/lasa.hpp"
 #include "perspecta/learning/mat5.hpp"
 #include "perspecta/testing/data.hpp"
+#include "perspecta/testing/file_bytes.hpp"
 #include "perspecta/testing/peak_memory.hpp"
 #include "perspecta/testing/temp_dir.hpp"
 
@@ -24,15 +25,9 @@ using perspecta::testing::expect_invalid;
 
 namespace {
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 fs::path write(const std::string& name, const std::string& bytes) {
   static const fs::path dir = perspecta::testing::fresh_test_dir("mat5", "files");
-  const fs::path f = dir / name;
-  std::ofstream(f, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-  return f;
+  return perspecta::testing::write_bytes(dir / name, bytes);
 }
 std::uint32_t u32(const std::string& s, std::size_t at) {
   std::uint32_t v;
@@ -107,7 +102,7 @@ struct Gshape {
   PERSPECTA_REQUIRE_DATA(lasa_dir, "lasa-handwriting");      \
   Gshape g;                                                  \
   g.file = lasa_dir / "GShape.mat";                          \
-  g.bytes = slurp(g.file);                                   \
+  g.bytes = perspecta::testing::read_bytes(g.file);                                   \
   ASSERT_EQ(g.bytes.size(), 357293u) << "GShape.mat changed"; \
   g.raw = uncompressed(g.bytes)
 

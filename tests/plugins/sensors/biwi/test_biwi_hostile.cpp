@@ -12,6 +12,7 @@
 #include "perspecta/sensors/biwi_player.hpp"
 #include "perspecta/sensors/biwi_reader.hpp"
 #include "perspecta/testing/data.hpp"
+#include "perspecta/testing/file_bytes.hpp"
 #include "perspecta/testing/harness.hpp"
 #include "perspecta/testing/temp_dir.hpp"
 
@@ -22,11 +23,6 @@ using namespace perspecta;
 using namespace perspecta::sensors;
 using perspecta::testing::expect_invalid;
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-void write(const fs::path& f, const std::string& s) { std::ofstream(f, std::ios::binary) << s; }
 
 // A copy of the released depth frames, optionally without their pose files.
 fs::path copy_frames(const fs::path& released, const std::string& name, bool poses) {
@@ -34,7 +30,7 @@ fs::path copy_frames(const fs::path& released, const std::string& name, bool pos
   for (const auto& e : fs::directory_iterator(released)) {
     const std::string f = e.path().filename().string();
     if (f.find("_depth.bin") != std::string::npos || (poses && f.find("_pose.bin") != std::string::npos))
-      write(d / f, slurp(e.path()));
+      perspecta::testing::write_bytes(d / f, perspecta::testing::read_bytes(e.path()));
   }
   return d;
 }
@@ -70,7 +66,7 @@ TEST(BiwiHostile, FolderWithoutPoseFilesPlaysWithoutTruth) {
 
 TEST(BiwiHostile, CalibrationWithNanInfOrZeroIntrinsicsIsRefused) {
   PERSPECTA_REQUIRE_DATA(data, "fanelli-forest");
-  const std::string cal = slurp(data / "biwi-frames" / "depth.cal");
+  const std::string cal = perspecta::testing::read_bytes(data / "biwi-frames" / "depth.cal");
   ASSERT_NO_THROW(read_biwi_calibration(data / "biwi-frames" / "depth.cal"));
   const fs::path d = perspecta::testing::fresh_test_dir("biwi-hostile", "cal");
   // Each of fx, cx, fy, cy (the 1st, 3rd, 5th and 6th numbers) replaced by each bad value.
@@ -89,7 +85,7 @@ TEST(BiwiHostile, CalibrationWithNanInfOrZeroIntrinsicsIsRefused) {
       std::string text;
       for (const auto& t : v) text += t + " ";
       const fs::path f = d / ("depth_" + std::to_string(which) + "_" + bad + ".cal");
-      write(f, text);
+      perspecta::testing::write_bytes(f, text);
       // cx = 0 or cy = 0 is a legal (if odd) principal point on the image border.
       if ((which == 2 || which == 5) && std::string(bad) == "0") {
         EXPECT_NO_THROW(read_biwi_calibration(f));
@@ -103,10 +99,10 @@ TEST(BiwiHostile, CalibrationWithNanInfOrZeroIntrinsicsIsRefused) {
 
 TEST(BiwiHostile, InvalidUtf8InCalibrationGivesAValidUtf8Message) {
   PERSPECTA_REQUIRE_DATA(data, "fanelli-forest");
-  std::string cal = slurp(data / "biwi-frames" / "depth.cal");
+  std::string cal = perspecta::testing::read_bytes(data / "biwi-frames" / "depth.cal");
   cal.replace(0, 3, "\xff\xfe\x80");
   const fs::path d = perspecta::testing::fresh_test_dir("biwi-hostile", "utf8");
-  write(d / "depth.cal", cal);
+  perspecta::testing::write_bytes(d / "depth.cal", cal);
   try {
     read_biwi_calibration(d / "depth.cal");
     FAIL() << "accepted";

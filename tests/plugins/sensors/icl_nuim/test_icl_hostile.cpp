@@ -11,6 +11,7 @@
 #include "perspecta/sensors/icl_nuim_player.hpp"
 #include "perspecta/sensors/icl_nuim_reader.hpp"
 #include "perspecta/testing/data.hpp"
+#include "perspecta/testing/file_bytes.hpp"
 #include "perspecta/testing/harness.hpp"
 #include "perspecta/testing/temp_dir.hpp"
 
@@ -28,20 +29,15 @@ fs::path copy_dataset(const fs::path& from, const std::string& name) {
     fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add);
   return d;
 }
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-void write(const fs::path& f, const std::string& s) { std::ofstream(f, std::ios::binary) << s; }
 
 }  // namespace
 
 TEST(IclHostile, ColourJpegCutAnywhereIsRefusedByTheNode) {
   PERSPECTA_REQUIRE_DATA(data, "icl-nuim-rgbd");
   const fs::path d = copy_dataset(data, "cut-jpeg");
-  const std::string jpg = slurp(data / "color" / "00000.jpg");
+  const std::string jpg = perspecta::testing::read_bytes(data / "color" / "00000.jpg");
   for (int percent : {10, 25, 50, 75, 90, 99}) {
-    write(d / "color" / "00000.jpg", jpg.substr(0, jpg.size() * std::size_t(percent) / 100));
+    perspecta::testing::write_bytes(d / "color" / "00000.jpg", jpg.substr(0, jpg.size() * std::size_t(percent) / 100));
     perspecta::testing::Harness h(std::make_unique<IclNuimPlayer>(), "icl");
     h.param("folder", d.string()).open();
     expect_invalid([&] { h.tick(); }, {(d / "color" / "00000.jpg").string(), "truncated JPEG"});
@@ -51,10 +47,10 @@ TEST(IclHostile, ColourJpegCutAnywhereIsRefusedByTheNode) {
 TEST(IclHostile, InvalidUtf8InTheMatchFileNamesFileAndLine) {
   PERSPECTA_REQUIRE_DATA(data, "icl-nuim-rgbd");
   const fs::path d = copy_dataset(data, "utf8-match");
-  std::string match = slurp(data / "rgbd.match");
+  std::string match = perspecta::testing::read_bytes(data / "rgbd.match");
   const std::size_t second_line = match.find('\n') + 1;
   match.insert(second_line + 6, "\xff\xfe");
-  write(d / "rgbd.match", match);
+  perspecta::testing::write_bytes(d / "rgbd.match", match);
   try {
     IclNuimReader r(d, IclNuimOptions{});
     FAIL() << "accepted";
@@ -64,7 +60,7 @@ TEST(IclHostile, InvalidUtf8InTheMatchFileNamesFileAndLine) {
     EXPECT_NE(msg.find((d / "rgbd.match").string() + ":2: column 7: invalid UTF-8"), std::string::npos) << msg;
   }
   // The same in the trajectory.
-  write(d / "rgbd.match", slurp(data / "rgbd.match"));
-  write(d / "trajectory.log", "0 0 1\n\xc0\xaf 0 0 0\n");
+  perspecta::testing::write_bytes(d / "rgbd.match", perspecta::testing::read_bytes(data / "rgbd.match"));
+  perspecta::testing::write_bytes(d / "trajectory.log", "0 0 1\n\xc0\xaf 0 0 0\n");
   expect_invalid([&] { IclNuimReader r(d, IclNuimOptions{}); }, {"trajectory.log:2", "invalid UTF-8"});
 }

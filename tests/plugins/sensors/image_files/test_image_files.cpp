@@ -11,6 +11,7 @@
 #include "perspecta/sensors/image_files.hpp"
 #include "perspecta/sensors/image_layout.hpp"
 #include "perspecta/testing/data.hpp"
+#include "perspecta/testing/file_bytes.hpp"
 #include "perspecta/testing/peak_memory.hpp"
 #include "perspecta/testing/temp_dir.hpp"
 
@@ -21,15 +22,9 @@ using namespace perspecta;
 using namespace perspecta::sensors;
 using perspecta::testing::expect_invalid;
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 fs::path write(const std::string& name, const std::string& bytes) {
   static const fs::path dir = perspecta::testing::fresh_test_dir("image-files", "files");
-  const fs::path f = dir / name;
-  std::ofstream(f, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-  return f;
+  return perspecta::testing::write_bytes(dir / name, bytes);
 }
 ImageLayout layout_of(const std::string& bytes) {
   return check_image_layout(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), "test");
@@ -51,12 +46,12 @@ TEST(ImageLayout, TheRealFramesPass) {
   for (int i = 0; i < 5; ++i) {
     char stem[16];
     std::snprintf(stem, sizeof(stem), "%05d", i);
-    const ImageLayout j = layout_of(slurp(data / "color" / (std::string(stem) + ".jpg")));
+    const ImageLayout j = layout_of(perspecta::testing::read_bytes(data / "color" / (std::string(stem) + ".jpg")));
     EXPECT_EQ(j.format, ImageLayout::Format::jpeg);
     EXPECT_EQ(j.width, 640);
     EXPECT_EQ(j.height, 480);
     EXPECT_EQ(j.channels, 3);
-    const ImageLayout p = layout_of(slurp(data / "depth" / (std::string(stem) + ".png")));
+    const ImageLayout p = layout_of(perspecta::testing::read_bytes(data / "depth" / (std::string(stem) + ".png")));
     EXPECT_EQ(p.format, ImageLayout::Format::png);
     EXPECT_EQ(p.width, 640);
     EXPECT_EQ(p.channels, 1);
@@ -68,7 +63,7 @@ TEST(ImageLayout, TheRealFramesPass) {
 
 TEST(ImageLayout, JpegCutAnywhereFrom10To99PercentIsRefused) {
   PERSPECTA_REQUIRE_DATA(data, "icl-nuim-rgbd");
-  const std::string jpg = slurp(data / "color" / "00002.jpg");
+  const std::string jpg = perspecta::testing::read_bytes(data / "color" / "00002.jpg");
   for (int percent = 10; percent <= 99; ++percent) {
     const std::size_t cut = jpg.size() * std::size_t(percent) / 100;
     expect_invalid([&] { layout_of(jpg.substr(0, cut)); }, {"test", "truncated JPEG"});
@@ -82,7 +77,7 @@ TEST(ImageLayout, JpegCutAnywhereFrom10To99PercentIsRefused) {
 
 TEST(ImageLayout, PngCutOrCorruptedIsRefused) {
   PERSPECTA_REQUIRE_DATA(data, "icl-nuim-rgbd");
-  const std::string png = slurp(data / "depth" / "00001.png");
+  const std::string png = perspecta::testing::read_bytes(data / "depth" / "00001.png");
   for (int percent = 1; percent <= 99; ++percent)
     expect_invalid([&] { layout_of(png.substr(0, png.size() * std::size_t(percent) / 100)); }, {"PNG"});
   for (std::size_t cut = png.size() - 16; cut < png.size(); ++cut)
@@ -96,7 +91,7 @@ TEST(ImageLayout, PngCutOrCorruptedIsRefused) {
 
 TEST(ImageLayout, PngClaimingA2GBTextChunkIsRefusedBeforeAllocating) {
   PERSPECTA_REQUIRE_DATA(data, "icl-nuim-rgbd");
-  const std::string png = slurp(data / "depth" / "00000.png");
+  const std::string png = perspecta::testing::read_bytes(data / "depth" / "00000.png");
   // After the signature (8) and IHDR (25 bytes): a tEXt chunk whose length claims 2^31 - 1.
   const std::string text = be32(0x7fffffffu) + "tEXt" + "Comment\0hello" + be32(0);
   const std::string bad = png.substr(0, 33) + text + png.substr(33);

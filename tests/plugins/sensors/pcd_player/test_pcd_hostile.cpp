@@ -12,6 +12,7 @@
 #include "perspecta/sensors/pcd_player.hpp"
 #include "perspecta/sensors/pcd_reader.hpp"
 #include "perspecta/testing/data.hpp"
+#include "perspecta/testing/file_bytes.hpp"
 #include "perspecta/testing/harness.hpp"
 #include "perspecta/testing/peak_memory.hpp"
 #include "perspecta/testing/temp_dir.hpp"
@@ -23,15 +24,9 @@ using namespace perspecta;
 using namespace perspecta::sensors;
 using perspecta::testing::expect_invalid;
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 fs::path write(const std::string& name, const std::string& bytes) {
   static const fs::path dir = perspecta::testing::fresh_test_dir("pcd-hostile", "files");
-  const fs::path f = dir / name;
-  std::ofstream(f, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-  return f;
+  return perspecta::testing::write_bytes(dir / name, bytes);
 }
 // `text` with the first occurrence of `from` replaced by `to`.
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -46,7 +41,7 @@ void expect_within_refusal_budget(std::size_t file_bytes) {
 // sac_plane_test.pcd: ascii, 3283 points of x y z normal_x normal_y normal_z curvature.
 #define PERSPECTA_PLANE(text)                                   \
   PERSPECTA_REQUIRE_DATA(pcl_dir, "pcl-clouds");                \
-  const std::string text = slurp(pcl_dir / "sac_plane_test.pcd"); \
+  const std::string text = perspecta::testing::read_bytes(pcl_dir / "sac_plane_test.pcd"); \
   ASSERT_NE(text.find("DATA ascii\n"), std::string::npos)
 
 std::size_t data_start(const std::string& text) { return text.find("DATA ascii\n") + 11; }
@@ -122,7 +117,7 @@ TEST(PcdHostile, CompressedFileDeclaring250MPointsIsRefusedBeforeAllocating) {
   // 16 bytes (4,000,000,000 bytes, which the 32-bit uncompressed-size field can hold).
   const fs::path real = pcl_dir / "five_people.pcd";
   const PcdHeader h = read_pcd_header(real);
-  std::string t = slurp(real).substr(0, 50 * 1024);
+  std::string t = perspecta::testing::read_bytes(real).substr(0, 50 * 1024);
   std::string header = t.substr(0, h.data_offset);
   header = replaced(header, "WIDTH 640", "WIDTH 15625000");
   header = replaced(header, "HEIGHT 480", "HEIGHT 16");
@@ -143,4 +138,25 @@ TEST(PcdHostile, OneColumnOrganizedCloudNamesTheFileWhenFittingIntrinsics) {
   perspecta::testing::Harness h(std::make_unique<PcdPlayer>(), "pcd");
   h.param("path", f.string()).open();
   expect_invalid([&] { h.tick(); }, {f.string(), "not organized", "width 1"});
+}
+
+TEST(PcdHostile, CorruptLzfStreamIsRefusedBeforePclAllocates) {
+  PERSPECTA_REQUIRE_DATA(pcl_dir, "pcl-clouds");
+  const fs::path real = pcl_dir / "five_people.pcd";
+  const PcdHeader h = read_pcd_header(real);
+  const std::string bytes = perspecta::testing::read_bytes(real);
+  // The first control byte made a back reference: it points before the start of the output.
+  std::string back = bytes;
+  back[h.data_offset + 8] = char(0xe0);
+  const fs::path f = write("lzf_back.pcd", back);
+  expect_invalid([&] { read_pcd_header(f); }, {f.string(), "points before the start"});
+  // The compressed size field one byte short: the stream decodes to fewer bytes than declared
+  // or cuts a run.
+  std::string shorter = bytes;
+  std::uint32_t compressed = 0;
+  std::memcpy(&compressed, &shorter[h.data_offset], 4);
+  compressed -= 1;
+  std::memcpy(&shorter[h.data_offset], &compressed, 4);
+  const fs::path g = write("lzf_short.pcd", shorter);
+  expect_invalid([&] { load_pcd_cloud(g); }, {g.string(), "corrupt binary_compressed data"});
 }
