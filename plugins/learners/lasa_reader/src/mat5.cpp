@@ -230,6 +230,8 @@ class Parser {
     if (t.type != miMATRIX) fail(t.data - 8, "element type " + std::to_string(t.type) + ", expected a matrix (14)");
     if (depth > limits_.max_depth)
       fail(t.data, "arrays nested deeper than " + std::to_string(limits_.max_depth) + " levels");
+    if (++arrays_ > limits_.max_arrays)
+      fail(t.data, "more than " + std::to_string(limits_.max_arrays) + " arrays in the file");
     MatArray m;
     if (t.size == 0) {  // an empty array (e.g. an unset struct field)
       m.dims = {0, 0};
@@ -268,6 +270,9 @@ class Parser {
       m.kind = MatArray::Kind::cell;
       if (count > (end - pos) / 8)
         fail(pos, std::to_string(count) + " cells cannot fit in the " + std::to_string(end - pos) + " bytes left");
+      if (count > limits_.max_arrays - arrays_)
+        fail(pos, std::to_string(count) + " cells, more than the " + std::to_string(limits_.max_arrays) +
+                      " arrays a file may hold");
       m.cells.reserve(count);
       for (std::size_t i = 0; i < count; ++i) {
         const Tag c = expect(pos, end, miMATRIX, "cell");
@@ -294,6 +299,9 @@ class Parser {
       if (nf != 0 && count > (end - pos) / 8 / nf)
         fail(pos, std::to_string(count) + " struct elements of " + std::to_string(nf) +
                       " fields cannot fit in the " + std::to_string(end - pos) + " bytes left");
+      if (count * nf > limits_.max_arrays - arrays_)
+        fail(pos, std::to_string(count * nf) + " struct fields, more than the " +
+                      std::to_string(limits_.max_arrays) + " arrays a file may hold");
       m.field_values.reserve(count * nf);
       for (std::size_t i = 0; i < count * nf; ++i) {
         const Tag v = expect(pos, end, miMATRIX, "struct field");
@@ -305,7 +313,7 @@ class Parser {
   }
 
   std::vector<double> numbers(std::size_t pos, std::size_t end, std::size_t count, const char* what,
-                              std::size_t* next) const {
+                              std::size_t* next) {
     if (pos >= end) fail(pos, std::string("the matrix ends before its ") + what);
     const Tag t = tag(pos);
     const std::size_t bytes = numeric_size(t.type);
@@ -314,6 +322,9 @@ class Parser {
     if (t.size % bytes != 0 || t.size / bytes != count)
       fail(pos, std::string(what) + " holds " + std::to_string(t.size / bytes) + " values, the dimensions say " +
                     std::to_string(count));
+    if (count > limits_.max_values - values_)
+      fail(pos, "more than " + std::to_string(limits_.max_values) + " numbers in the file");
+    values_ += count;
     std::vector<double> v(count);
     for (std::size_t i = 0; i < count; ++i) v[i] = numeric_value(t.type, data_ + t.data + i * bytes);
     *next = t.next;
@@ -325,6 +336,7 @@ class Parser {
   const std::uint8_t* data_ = nullptr;
   std::size_t size_ = 0;
   std::string context_;
+  std::size_t arrays_ = 0, values_ = 0;  // counted against the limits over the whole file
 };
 
 }  // namespace

@@ -203,3 +203,51 @@ TEST(Mat5, ReadsNumericStructAndCellArrays) {
   EXPECT_EQ(s.field("pos")->real.size(), 2000u);
   EXPECT_EQ(s.field("nope"), nullptr);
 }
+
+namespace {
+
+std::string element(std::uint32_t type, const std::string& data) {
+  std::string out(8, '\0');
+  put32(out, 0, type);
+  put32(out, 4, std::uint32_t(data.size()));
+  out += data;
+  out.resize((out.size() + 7) & ~std::size_t(7), '\0');
+  return out;
+}
+std::string u32s(std::initializer_list<std::uint32_t> v) {
+  std::string s;
+  for (std::uint32_t x : v) s.append(reinterpret_cast<const char*>(&x), 4);
+  return s;
+}
+// A matrix element (type 14): flags of `cls`, dimensions, name "x", then `content`.
+std::string matrix(std::uint32_t cls, std::initializer_list<std::uint32_t> dims, const std::string& content) {
+  return element(14, element(6, u32s({cls, 0})) + element(5, u32s(dims)) + element(1, "x") + content);
+}
+std::string mat_file_of(const std::string& elements) {
+  std::string header = "MATLAB 5.0 MAT-file, written by test_mat5";
+  header.resize(124, ' ');
+  return header + std::string("\x00\x01IM", 4) + elements;
+}
+
+}  // namespace
+
+TEST(Mat5, TwentyMillionNumbersInASmallFileAreRefusedWithinTheMemoryRule) {
+  // 20 M int8 zeros as a double array: 20 MB inflated from about 20 KB, 160 MB as doubles.
+  const std::string raw = matrix(6, {20000000, 1}, element(1, std::string(20000000, '\0')));
+  const std::string z = deflate_all(raw);
+  const std::string file = mat_file_of(element(15, z).substr(0, 8 + z.size()));
+  const fs::path f = write("twenty_million.mat", file);
+  expect_invalid([&] { read_lasa(f); }, {f.string(), "more than 8388608 numbers"});
+  // The test itself holds the 20 MB it compressed.
+  EXPECT_LE(perspecta::testing::peak_rss_bytes(),
+            perspecta::testing::refusal_memory_budget(file.size()) + raw.size());
+}
+
+TEST(Mat5, AMillionEmptyCellsAreRefusedBeforeTheirArraysAreMade) {
+  // Each cell an empty matrix: tag [14, 0].
+  std::string content;
+  content.reserve(8000000);
+  for (int i = 0; i < 1000000; ++i) content += std::string("\x0e\0\0\0\0\0\0\0", 8);
+  const fs::path f = write("million_cells.mat", mat_file_of(matrix(1, {1000000, 1}, content)));
+  expect_invalid([&] { read_lasa(f); }, {f.string(), "1000000 cells, more than the 100000 arrays"});
+}

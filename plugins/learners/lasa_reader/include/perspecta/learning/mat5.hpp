@@ -33,10 +33,16 @@ struct MatArray {
   const MatArray* field(const std::string& field, std::size_t element = 0) const;
 };
 
-// Limits that keep a hostile file from taking memory or stack: an inflated element may be
-// at most `max_inflated_bytes`, arrays nest at most `max_depth` levels.
+// Limits that keep a hostile file from taking memory or stack (the readers' rule: at most
+// 4x the file + 256 MB before a refusal): an inflated element may be at most
+// `max_inflated_bytes`, a file may hold at most `max_values` numbers (8 bytes each in
+// memory, whatever their type in the file) and `max_arrays` arrays, nested at most
+// `max_depth` levels. The defaults are far above what the LASA files hold (1 MB inflated,
+// 50,000 numbers, 40 arrays).
 struct Mat5Limits {
-  std::size_t max_inflated_bytes = std::size_t(256) << 20;
+  std::size_t max_inflated_bytes = std::size_t(64) << 20;
+  std::size_t max_values = std::size_t(8) << 20;
+  std::size_t max_arrays = 100000;
   int max_depth = 32;
 };
 
