@@ -4,11 +4,14 @@ add_subdirectory(ab)
 add_library(perspecta_core STATIC
   src/ab_runner.cpp
   src/commands.cpp
+  src/config_check.cpp
   src/describe.cpp
   src/diagnostics.cpp
   src/executor.cpp
   src/graph_loader.cpp
-  src/plugin_registry.cpp)
+  src/plugin_registry.cpp
+  src/variant_merge.cpp
+  src/yaml_lint.cpp)
 target_include_directories(perspecta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(perspecta_core PUBLIC perspecta_sdk perspecta_ab yaml-cpp Boost::filesystem TBB::tbb CLI11::CLI11
                                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

@@ -4,6 +4,7 @@
 
 #include "perspecta/ab/report_writer.hpp"
 #include "perspecta/ab/run_directory.hpp"
+#include "perspecta/core/config_check.hpp"
 
 namespace perspecta::core {
 
@@ -17,14 +18,6 @@ std::string folder_name(const std::string& variant) {
   return s;
 }
 
-// A source's identity: its plugin and resolved parameters.
-std::string source_signature(const Graph::Node& n) {
-  std::string s = n.plugin.kind;
-  if (n.instance)
-    for (const auto& [k, v] : n.instance->resolved()) s += "|" + k + "=" + ParamSpec::format(v);
-  return s;
-}
-
 }  // namespace
 
 AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o) {
@@ -32,21 +25,9 @@ AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOption
   if (variants.empty())
     throw ConfigErrors({Diagnostic{cfg.file.string(), 0, 0, "variants",
                                    "the config defines no variants to compare (add 'variants:' or 'sweep:')"}});
-  // Validate everything before running anything.
-  Graph base = build_graph(cfg, registry);
-  std::vector<GraphConfig> configs;
-  for (const auto& v : variants) {
-    configs.push_back(apply_variant(cfg, v));
-    Graph g = build_graph(configs.back(), registry);
-    for (const auto& n : base.nodes) {
-      if (!n.source) continue;
-      const std::size_t k = g.index_of(n.name);
-      if (k == Graph::npos || !g.nodes[k].source || source_signature(g.nodes[k]) != source_signature(n))
-        throw InvalidInput(cfg.file.string() + ": variant '" + v + "' changes source node '" + n.name +
-                           "': sources are recorded once and replayed into every variant, so a variant may patch "
-                           "only the nodes downstream of them");
-    }
-  }
+  // Validate everything before running anything, and report every failing variant.
+  CheckedConfig checked = check_config(cfg, registry, CheckOptions{{}, variants, true});
+  Graph& base = checked.base;
 
   fs::create_directories(o.out_dir);
   // 1. Record the sources' output once.
@@ -72,7 +53,7 @@ AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOption
   // 2. Replay into every variant.
   std::vector<std::pair<std::string, std::string>> dirs;
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    Graph g = build_graph(configs[i], registry);
+    Graph& g = checked.graphs[i];
     RunOptions opt;
     opt.out_dir = o.out_dir / "variants" / folder_name(variants[i]);
     opt.seed = o.seed;

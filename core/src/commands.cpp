@@ -8,10 +8,12 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <yaml-cpp/exceptions.h>
 
 #include "perspecta/ab/report_writer.hpp"
 #include "perspecta/ab/run_directory.hpp"
 #include "perspecta/core/ab_runner.hpp"
+#include "perspecta/core/config_check.hpp"
 #include "perspecta/core/describe.hpp"
 #include "perspecta/core/executor.hpp"
 #include "perspecta/core/graph.hpp"
@@ -77,6 +79,8 @@ int run_cli(int argc, char** argv) {
   validate->add_option("config", config, "graph config (YAML)")->required();
   std::string variant;
   validate->add_option("--variant", variant, "validate this variant's graph");
+  std::vector<std::string> sets;
+  validate->add_option("--set", sets, "override a parameter: node.param=value (repeatable)");
 
   auto* graph = app.add_subcommand("graph", "print a graph config as Graphviz dot");
   graph->add_option("config", config, "graph config (YAML)")->required();
@@ -84,7 +88,6 @@ int run_cli(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "run a graph config");
   run->add_option("config", config, "graph config (YAML)")->required();
-  std::vector<std::string> sets;
   std::string out_dir;
   std::int64_t frames = -1;
   std::uint64_t seed = 0;
@@ -181,16 +184,10 @@ int run_cli(int argc, char** argv) {
     const std::vector<ParamOverride> overrides = parse_overrides(sets);
 
     if (validate->parsed()) {
-      Graph g = build_graph(cfg, reg, overrides);
-      std::size_t variants_checked = 0;
-      if (variant.empty())
-        for (const auto& v : variant_names(cfg)) {
-          GraphConfig vc = apply_variant(cfg, v);
-          build_graph(vc, reg);
-          ++variants_checked;
-        }
-      std::cout << config << ": valid (" << g.nodes.size() << " nodes";
-      if (variants_checked) std::cout << ", " << variants_checked << " variants";
+      // With --variant, `cfg` is that variant's graph and has no variants of its own.
+      const CheckedConfig checked = check_config(cfg, reg, CheckOptions{overrides, {}, false});
+      std::cout << config << ": valid (" << checked.base.nodes.size() << " nodes";
+      if (!checked.names.empty()) std::cout << ", " << checked.names.size() << " variants";
       std::cout << ")\n";
       return kOk;
     }
@@ -221,9 +218,8 @@ int run_cli(int argc, char** argv) {
     }
     if (run->parsed()) {
       // The whole config must be valid, variants included, before anything runs.
-      if (variant.empty())
-        for (const auto& v : variant_names(cfg)) build_graph(apply_variant(cfg, v), reg);
-      Graph g = build_graph(cfg, reg, overrides);
+      CheckedConfig checked = check_config(cfg, reg, CheckOptions{overrides, {}, false});
+      Graph& g = checked.base;
       RunOptions opt;
       opt.out_dir = out_dir.empty() ? default_run_dir(config) : fs::path(out_dir);
       if (frames >= 0) opt.frames = frames;
@@ -250,6 +246,11 @@ int run_cli(int argc, char** argv) {
     return kInvalid;
   } catch (const InvalidInput& e) {
     std::cerr << "perspecta: " << e.what() << "\n";
+    return kInvalid;
+  } catch (const YAML::Exception& e) {
+    // A shape of YAML the loader did not expect: still the config's problem, located.
+    std::cerr << config << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+              << ": this part of the config has an unexpected form; nothing was run\n";
     return kInvalid;
   } catch (const std::exception& e) {
     std::cerr << "perspecta: " << e.what() << "\n";

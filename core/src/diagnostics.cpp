@@ -8,6 +8,7 @@ std::string Diagnostic::str() const {
   std::string s = file;
   if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
   s += ": ";
+  if (!variant.empty()) s += "variant '" + variant + "': ";
   if (!path.empty()) s += path + ": ";
   return s + message;
 }
@@ -34,18 +35,35 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 ConfigErrors::ConfigErrors(std::vector<Diagnostic> d) : InvalidInput(join(d)), diagnostics(std::move(d)) {}
 
-std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_d = std::string::npos;
-  for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
+namespace {
+// (distance, candidate) for the candidates compared, nearest first.
+std::vector<std::pair<std::size_t, std::string>> ranked(const std::string& word, const std::vector<std::string>& candidates) {
+  std::vector<std::pair<std::size_t, std::string>> out;
+  if (word.size() > kMaxSuggestedBytes) return out;
+  for (std::size_t i = 0; i < candidates.size() && i < kMaxSuggestionCandidates; ++i) {
+    const std::string& c = candidates[i];
+    if (c.size() > kMaxSuggestedBytes) continue;
+    out.emplace_back(edit_distance(word, c), c);
   }
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return out;
+}
+}  // namespace
+
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
+  const auto r = ranked(word, candidates);
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
-  return best_d <= limit ? best : std::string();
+  return !r.empty() && r.front().first <= limit ? r.front().second : std::string();
+}
+
+std::vector<std::string> nearest_names(const std::string& word, const std::vector<std::string>& candidates,
+                                       std::size_t n) {
+  std::vector<std::string> out;
+  for (const auto& [d, c] : ranked(word, candidates)) {
+    if (out.size() == n) break;
+    out.push_back(c);
+  }
+  return out;
 }
 
 }  // namespace perspecta::core

@@ -25,6 +25,9 @@ namespace perspecta::core {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+// Names, messages and parameters can hold bytes that are not UTF-8 (a file name, a data
+// file's text): they are written as U+FFFD rather than failing the whole file.
+constexpr auto kReplaceInvalidUtf8 = nlohmann::json::error_handler_t::replace;
 
 namespace {
 
@@ -216,7 +219,7 @@ void Executor::run_tick(std::int64_t tick, bool finishing, RunResult& r) {
       if (!m) continue;
       if (node.source && opt_.hash_inputs)
         inputs_text_ += json{{"tick", tick}, {"port", node.name + "." + outs[s].name}, {"hash", hex(m->content_hash())}}
-                            .dump() +
+                            .dump(-1, ' ', false, kReplaceInvalidUtf8) +
                         "\n";
       if (m->type_name() == Metrics::kType) {
         const auto& metrics = static_cast<const Metrics&>(*m);
@@ -224,7 +227,7 @@ void Executor::run_tick(std::int64_t tick, bool finishing, RunResult& r) {
           json line{{"tick", tick}, {"node", node.name}, {"metric", name}};
           line["value"] = std::isfinite(v) ? json(v) : json(nullptr);
           if (finishing) line["final"] = true;
-          metrics_text_ += line.dump() + "\n";
+          metrics_text_ += line.dump(-1, ' ', false, kReplaceInvalidUtf8) + "\n";
         }
       }
     }
@@ -360,6 +363,15 @@ void Executor::write_run_files(const RunResult& r) {
     timing[n.name] = summary(samples_[k]);
     samples[n.name] = json{{"samples_s", samples_[k]}};
   }
+  // Which output feeds which input, as wired by the config.
+  json edges = json::array();
+  for (const auto& n : g_.nodes)
+    for (const auto& e : n.inputs) {
+      const auto& up = g_.nodes[e.from_node];
+      if (!up.instance || !n.instance) continue;
+      edges.push_back(json{{"from", up.name + "." + up.instance->spec().outputs()[e.from_slot].name},
+                           {"to", n.name + "." + n.instance->spec().inputs()[e.to_slot].name}});
+    }
   Hasher h;
   h.add(g_.config_text.data(), g_.config_text.size());
   const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -379,10 +391,14 @@ void Executor::write_run_files(const RunResult& r) {
            {"git_revision", git_revision()},
            {"finished_utc", stamp},
            {"nodes", nodes},
+           {"edges", edges},
            {"timing", timing}};
   if (!r.ok) run["error"] = json{{"node", r.failed_node}, {"message", r.error}};
-  std::ofstream(opt_.out_dir / "run.json") << run.dump(2) << "\n";
-  std::ofstream(opt_.out_dir / "timing.json") << json{{"nodes", samples}}.dump() << "\n";
+  // Dumped before the file is opened, and never throwing: run.json is never left empty.
+  const std::string run_text = run.dump(2, ' ', false, kReplaceInvalidUtf8) + "\n";
+  const std::string timing_text = json{{"nodes", samples}}.dump(-1, ' ', false, kReplaceInvalidUtf8) + "\n";
+  std::ofstream(opt_.out_dir / "run.json", std::ios::binary) << run_text;
+  std::ofstream(opt_.out_dir / "timing.json", std::ios::binary) << timing_text;
 }
 
 }  // namespace perspecta::core

@@ -8,7 +8,10 @@
 #include <tuple>
 
 #include "perspecta/core/graph.hpp"
+#include "perspecta/core/variant_merge.hpp"
+#include "perspecta/core/yaml_lint.hpp"
 #include "perspecta/data.hpp"
+#include "yaml_support.hpp"
 
 namespace perspecta::core {
 
@@ -16,32 +19,58 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using detail::Collector;
+using detail::list;
+using detail::node_kind;
+using detail::suggest;
+using detail::where;
+
 const std::vector<std::string> kTopKeys = {"perspecta", "description", "nodes", "variants",
                                            "sweep",     "plugin_path", "seed",  "frames"};
 const std::vector<std::string> kNodeKeys = {"plugin", "inputs", "params", "description"};
+const std::vector<std::string> kVariantNodeKeys = {"plugin", "inputs", "params", "description", kParamsMergeKey};
 const std::vector<std::string> kSweepKeys = {"node", "param", "values"};
 
-Where where(const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  if (m.line < 0) return {};
-  return {m.line + 1, m.column + 1};
+// Configs are written by hand: a larger file is a mistake or an attack, and parsing it
+// would take seconds.
+constexpr std::size_t kMaxConfigBytes = 1 << 20;
+// More variants than this would make validation slow and the report unreadable.
+constexpr std::size_t kMaxVariants = 256;
+
+// A key's text; "" for a key that is not a name (lint_yaml reports those).
+std::string key_text(const YAML::Node& k) { return k.IsScalar() ? k.Scalar() : std::string(); }
+
+void check_keys(Collector& c, const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& path) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = key_text(it->first);
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      c.add(it->first, path.empty() ? key : path + "." + key,
+            "unknown key '" + key + "'" + suggest(key, allowed) + "; allowed: " + list(allowed));
+  }
 }
 
-struct Collector {
-  std::string file;
-  std::vector<Diagnostic> out;
-  void add(Where w, std::string path, std::string message) {
-    out.push_back(Diagnostic{file, w.line, w.column, std::move(path), std::move(message)});
+std::string scalar_text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+std::string file_label(const fs::path& file) { return file.empty() ? std::string("<config>") : file.string(); }
+
+}  // namespace
+
+namespace detail {
+
+std::string node_kind(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "'" + printable_utf8(n.Scalar().substr(0, 80)) + (n.Scalar().size() > 80 ? "...'" : "'");
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined value";
   }
-  void add(const YAML::Node& n, std::string path, std::string message) { add(where(n), std::move(path), std::move(message)); }
-  void throw_if_any() {
-    // In file order: what a user reads top to bottom.
-    std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
-      return std::tie(a.line, a.column) < std::tie(b.line, b.column);
-    });
-    if (!out.empty()) throw ConfigErrors(out);
-  }
-};
+}
 
 std::string suggest(const std::string& word, const std::vector<std::string>& candidates) {
   std::string c = closest_name(word, candidates);
@@ -54,39 +83,46 @@ std::string list(const std::vector<std::string>& v) {
   return s.empty() ? "none" : s;
 }
 
-std::string node_kind(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Null: return "nothing";
-    default: return "an undefined value";
-  }
+void Collector::add(Where w, std::string path, std::string message) {
+  Diagnostic d{w.origin.empty() ? file : w.origin, w.origin.empty() ? w.line : 0, w.origin.empty() ? w.column : 0,
+               std::move(path), std::move(message)};
+  d.variant = variant;
+  out.push_back(std::move(d));
 }
 
-void check_keys(Collector& c, const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& path) {
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      c.add(it->first, path.empty() ? key : path + "." + key,
-            "unknown key '" + key + "'" + suggest(key, allowed) + "; allowed: " + list(allowed));
-  }
+void Collector::throw_if_any() {
+  std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return std::tie(a.line, a.column) < std::tie(b.line, b.column);
+  });
+  if (!out.empty()) throw ConfigErrors(out);
 }
 
-}  // namespace
+}  // namespace detail
 
-std::string expand_variables(const std::string& s) {
+namespace {
+// Expands ${VAR} and ${VAR:-default}; `unset` collects the variables that are neither set
+// nor have a default (they expand to "").
+std::string expand(const std::string& s, std::vector<std::string>* unset) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '$' && i + 1 < s.size() && s[i + 1] == '{') {
       const std::size_t end = s.find('}', i + 2);
       if (end != std::string::npos) {
-        const std::string var = s.substr(i + 2, end - i - 2);
+        std::string var = s.substr(i + 2, end - i - 2);
+        std::optional<std::string> fallback;
+        if (const std::size_t d = var.find(":-"); d != std::string::npos) {
+          fallback = var.substr(d + 2);
+          var.resize(d);
+        }
         const char* v = std::getenv(var.c_str());
         if (v && *v)
           out += v;
+        else if (fallback)
+          out += *fallback;
         else if (var == "PERSPECTA_DATA")
           out += data_root().string();
+        else if (unset)
+          unset->push_back(var);
         i = end;
         continue;
       }
@@ -95,6 +131,17 @@ std::string expand_variables(const std::string& s) {
   }
   return out;
 }
+}  // namespace
+
+std::string expand_variables(const std::string& s) { return expand(s, nullptr); }
+
+std::optional<std::string> expand_variables(const std::string& s, std::string* error) {
+  std::vector<std::string> unset;
+  std::string out = expand(s, &unset);
+  if (unset.empty()) return out;
+  *error = "${" + unset.front() + "} is not set (set it, or write ${" + unset.front() + ":-default})";
+  return std::nullopt;
+}
 
 std::size_t Graph::index_of(const std::string& name) const {
   for (std::size_t i = 0; i < nodes.size(); ++i)
@@ -102,18 +149,137 @@ std::size_t Graph::index_of(const std::string& name) const {
   return npos;
 }
 
-GraphConfig parse_graph(const std::string& text, const fs::path& file) {
-  Collector c{file.empty() ? std::string("<config>") : file.string(), {}};
+namespace {
+
+void parse_node(Collector& c, const YAML::Node& key, const YAML::Node& body, GraphConfig& g) {
+  NodeConfig n;
+  n.name = key_text(key);
+  n.at = where(key);
+  const std::string path = "nodes." + n.name;
+  if (n.name.empty() && key.IsScalar()) c.add(key, "nodes", "a node name cannot be empty");
+  if (n.name.find('.') != std::string::npos) c.add(key, path, "node names cannot contain '.' (inputs are written node.port)");
+  if (!body.IsMap()) {
+    c.add(body.IsNull() ? key : body, path, "expected a map with 'plugin', got " + node_kind(body));
+    return;
+  }
+  check_keys(c, body, kNodeKeys, path);
+  if (auto p = body["plugin"]; !p) {
+    c.add(key, path + ".plugin", "missing 'plugin:' (the kind of node, e.g. sensor.synthetic_world)");
+  } else if (!p.IsScalar() || p.Scalar().empty()) {
+    c.add(p, path + ".plugin", "expected a plugin kind, got " + node_kind(p));
+  } else if (p.Scalar().size() > kMaxNameBytes) {
+    c.add(p, path + ".plugin", "a plugin kind of " + std::to_string(p.Scalar().size()) + " bytes; kinds are at most " +
+                                   std::to_string(kMaxNameBytes) + " bytes");
+  } else {
+    n.plugin = p.Scalar();
+    n.plugin_at = where(p);
+  }
+  if (auto in = body["inputs"]) {
+    if (!in.IsMap()) {
+      c.add(in, path + ".inputs", "expected a map of port -> node.port, got " + node_kind(in));
+    } else {
+      for (auto jt = in.begin(); jt != in.end(); ++jt) {
+        InputRef r;
+        r.port = key_text(jt->first);
+        r.at = where(jt->second);
+        const std::string ipath = path + ".inputs." + r.port;
+        if (!jt->second.IsScalar()) {
+          c.add(jt->second, ipath, "expected node.port, got " + node_kind(jt->second));
+          continue;
+        }
+        const std::string ref = jt->second.Scalar();
+        const std::size_t dot = ref.find('.');
+        if (ref.size() > 2 * kMaxNameBytes + 1) {
+          c.add(jt->second, ipath, "expected node.port, got a value of " + std::to_string(ref.size()) + " bytes");
+          continue;
+        }
+        if (dot == std::string::npos || dot == 0 || dot + 1 == ref.size()) {
+          c.add(jt->second, ipath, "expected node.port (e.g. camera.frame), got " + node_kind(jt->second));
+          continue;
+        }
+        r.node = ref.substr(0, dot);
+        r.output = ref.substr(dot + 1);
+        n.inputs.push_back(r);
+      }
+    }
+  }
+  if (auto ps = body["params"]) {
+    if (!ps.IsMap()) {
+      if (!ps.IsNull()) c.add(ps, path + ".params", "expected a map of parameter -> value, got " + node_kind(ps));
+    } else {
+      for (auto jt = ps.begin(); jt != ps.end(); ++jt) {
+        const std::string k = key_text(jt->first);
+        n.params[k] = jt->second;
+        n.param_at[k] = where(jt->first);
+      }
+    }
+  }
+  g.nodes.push_back(std::move(n));
+}
+
+void parse_variants(Collector& c, const YAML::Node& v, const std::vector<std::string>& names, std::size_t* count) {
+  if (!v.IsMap()) {
+    c.add(v, "variants", "expected a map of variant name -> patch, got " + node_kind(v));
+    return;
+  }
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    ++*count;
+    const std::string vn = key_text(it->first);
+    if (vn.empty() && it->first.IsScalar()) c.add(it->first, "variants", "a variant name cannot be empty");
+    if (!it->second.IsMap()) {
+      if (!it->second.IsNull())
+        c.add(it->second, "variants." + vn, "expected a map of node -> patch, got " + node_kind(it->second));
+      continue;
+    }
+    for (auto jt = it->second.begin(); jt != it->second.end(); ++jt) {
+      const std::string nn = key_text(jt->first), path = "variants." + vn + "." + nn;
+      if (std::find(names.begin(), names.end(), nn) == names.end() && !(jt->second.IsMap() && jt->second["plugin"])) {
+        c.add(jt->first, path, "patches unknown node '" + nn + "'" + suggest(nn, names) + " (a new node needs 'plugin:')");
+        continue;
+      }
+      if (!jt->second.IsMap()) continue;
+      check_keys(c, jt->second, kVariantNodeKeys, path);
+      if (const YAML::Node pm = jt->second[kParamsMergeKey]) {
+        bool b;
+        if (!pm.IsScalar() || !YAML::convert<bool>::decode(pm, b))
+          c.add(pm, path + "." + kParamsMergeKey, "expected true or false, got " + node_kind(pm));
+      }
+    }
+  }
+}
+
+void parse_sweep(Collector& c, const YAML::Node& s, const std::vector<std::string>& names, std::size_t* count) {
+  if (!s.IsMap()) {
+    c.add(s, "sweep", "expected {node, param, values}, got " + node_kind(s));
+    return;
+  }
+  check_keys(c, s, kSweepKeys, "sweep");
+  for (const char* k : {"node", "param"}) {
+    const YAML::Node v = s[k];
+    if (!v) c.add(s, std::string("sweep.") + k, std::string("missing '") + k + "'");
+    else if (!v.IsScalar() || v.Scalar().empty() || v.Scalar().size() > kMaxNameBytes)
+      c.add(v, std::string("sweep.") + k, std::string("expected a ") + (k[0] == 'n' ? "node" : "parameter") + " name, got " + node_kind(v));
+  }
+  if (!s["values"]) c.add(s, "sweep.values", "missing 'values'");
+  else if (!s["values"].IsSequence() || s["values"].size() == 0)
+    c.add(s["values"], "sweep.values", "expected a non-empty list of values");
+  else
+    *count += s["values"].size();
+  if (s["node"] && s["node"].IsScalar()) {
+    const std::string nn = s["node"].Scalar();
+    if (std::find(names.begin(), names.end(), nn) == names.end())
+      c.add(s["node"], "sweep.node", "unknown node '" + nn + "'" + suggest(nn, names));
+  }
+}
+
+// The checks of one graph document: the base config, or a variant's merged document.
+GraphConfig parse_document(const YAML::Node& root, const fs::path& file, const std::string& variant) {
+  Collector c{file_label(file), variant, {}};
   GraphConfig g;
   g.file = file;
+  g.variant = variant;
   g.base_dir = file.empty() ? fs::current_path() : fs::absolute(file).parent_path();
-  try {
-    g.root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    c.add(Where{e.mark.line + 1, e.mark.column + 1}, "", "YAML syntax error: " + e.msg);
-    c.throw_if_any();
-  }
-  const YAML::Node& root = g.root;
+  g.root = root;
   if (!root.IsMap()) {
     c.add(root, "", "expected a map with keys 'perspecta' and 'nodes', got " + node_kind(root));
     c.throw_if_any();
@@ -127,31 +293,32 @@ GraphConfig parse_graph(const std::string& text, const fs::path& file) {
       c.add(v, "perspecta", "unsupported schema version " + node_kind(v) + "; this perspecta reads version 1");
   }
   if (auto s = root["seed"]) {
-    try {
-      g.seed = s.as<std::uint64_t>();
-    } catch (const YAML::Exception&) {
-      c.add(s, "seed", "expected a non-negative integer, got " + node_kind(s));
-    }
+    std::uint64_t seed;
+    if (s.IsScalar() && YAML::convert<std::uint64_t>::decode(s, seed) && s.Scalar()[0] != '-') g.seed = seed;
+    else c.add(s, "seed", "expected a non-negative integer, got " + node_kind(s));
   }
   if (auto f = root["frames"]) {
-    try {
-      g.frames = f.as<std::int64_t>();
-      if (*g.frames < 0) c.add(f, "frames", "expected a non-negative integer, got " + node_kind(f));
-    } catch (const YAML::Exception&) {
-      c.add(f, "frames", "expected a non-negative integer, got " + node_kind(f));
-    }
+    std::int64_t frames;
+    if (f.IsScalar() && YAML::convert<std::int64_t>::decode(f, frames) && frames >= 0) g.frames = frames;
+    else c.add(f, "frames", "expected a non-negative integer, got " + node_kind(f));
   }
   if (auto pp = root["plugin_path"]) {
+    auto add_folder = [&](const YAML::Node& n, const std::string& path) {
+      std::string err;
+      const auto folder = expand_variables(n.Scalar(), &err);
+      if (!folder) return c.add(n, path, err);
+      const fs::path p = *folder;
+      g.plugin_path.push_back(p.is_absolute() ? p : g.base_dir / p);
+    };
     if (pp.IsScalar()) {
-      g.plugin_path.push_back(g.base_dir / expand_variables(pp.Scalar()));
+      add_folder(pp, "plugin_path");
     } else if (pp.IsSequence()) {
       for (std::size_t i = 0; i < pp.size(); ++i) {
         if (!pp[i].IsScalar()) {
           c.add(pp[i], "plugin_path[" + std::to_string(i) + "]", "expected a folder, got " + node_kind(pp[i]));
           continue;
         }
-        fs::path p = expand_variables(pp[i].Scalar());
-        g.plugin_path.push_back(p.is_absolute() ? p : g.base_dir / p);
+        add_folder(pp[i], "plugin_path[" + std::to_string(i) + "]");
       }
     } else {
       c.add(pp, "plugin_path", "expected a folder or a list of folders, got " + node_kind(pp));
@@ -163,110 +330,36 @@ GraphConfig parse_graph(const std::string& text, const fs::path& file) {
   } else if (!nodes.IsMap()) {
     c.add(nodes, "nodes", "expected a map of node name -> {plugin, inputs, params}, got " + node_kind(nodes));
   } else {
-    for (auto it = nodes.begin(); it != nodes.end(); ++it) {
-      NodeConfig n;
-      n.name = it->first.as<std::string>();
-      n.at = where(it->first);
-      const std::string path = "nodes." + n.name;
-      const YAML::Node body = it->second;
-      if (n.name.find('.') != std::string::npos)
-        c.add(it->first, path, "node names cannot contain '.' (inputs are written node.port)");
-      if (!body.IsMap()) {
-        c.add(body.IsNull() ? it->first : body, path, "expected a map with 'plugin', got " + node_kind(body));
-        continue;
-      }
-      check_keys(c, body, kNodeKeys, path);
-      if (auto p = body["plugin"]; !p) {
-        c.add(it->first, path + ".plugin", "missing 'plugin:' (the kind of node, e.g. sensor.synthetic_world)");
-      } else if (!p.IsScalar()) {
-        c.add(p, path + ".plugin", "expected a plugin kind, got " + node_kind(p));
-      } else {
-        n.plugin = p.Scalar();
-        n.plugin_at = where(p);
-      }
-      if (auto in = body["inputs"]) {
-        if (!in.IsMap()) {
-          c.add(in, path + ".inputs", "expected a map of port -> node.port, got " + node_kind(in));
-        } else {
-          for (auto jt = in.begin(); jt != in.end(); ++jt) {
-            InputRef r;
-            r.port = jt->first.as<std::string>();
-            r.at = where(jt->second);
-            const std::string ipath = path + ".inputs." + r.port;
-            if (!jt->second.IsScalar()) {
-              c.add(jt->second, ipath, "expected node.port, got " + node_kind(jt->second));
-              continue;
-            }
-            const std::string ref = jt->second.Scalar();
-            const std::size_t dot = ref.find('.');
-            if (dot == std::string::npos || dot == 0 || dot + 1 == ref.size()) {
-              c.add(jt->second, ipath, "expected node.port (e.g. camera.frame), got '" + ref + "'");
-              continue;
-            }
-            r.node = ref.substr(0, dot);
-            r.output = ref.substr(dot + 1);
-            n.inputs.push_back(r);
-          }
-        }
-      }
-      if (auto ps = body["params"]) {
-        if (!ps.IsMap()) {
-          if (!ps.IsNull()) c.add(ps, path + ".params", "expected a map of parameter -> value, got " + node_kind(ps));
-        } else {
-          for (auto jt = ps.begin(); jt != ps.end(); ++jt) {
-            const std::string key = jt->first.as<std::string>();
-            n.params[key] = jt->second;
-            n.param_at[key] = where(jt->first);
-          }
-        }
-      }
-      g.nodes.push_back(std::move(n));
-    }
+    for (auto it = nodes.begin(); it != nodes.end(); ++it) parse_node(c, it->first, it->second, g);
   }
-  if (auto v = root["variants"]) {
-    if (!v.IsMap()) {
-      c.add(v, "variants", "expected a map of variant name -> patch, got " + node_kind(v));
-    } else {
-      std::vector<std::string> names;
-      for (const auto& n : g.nodes) names.push_back(n.name);
-      for (auto it = v.begin(); it != v.end(); ++it) {
-        const std::string vn = it->first.as<std::string>();
-        if (!it->second.IsMap()) {
-          if (!it->second.IsNull())
-            c.add(it->second, "variants." + vn, "expected a map of node -> patch, got " + node_kind(it->second));
-          continue;
-        }
-        for (auto jt = it->second.begin(); jt != it->second.end(); ++jt) {
-          const std::string nn = jt->first.as<std::string>();
-          if (std::find(names.begin(), names.end(), nn) == names.end() && !(jt->second.IsMap() && jt->second["plugin"]))
-            c.add(jt->first, "variants." + vn + "." + nn,
-                  "patches unknown node '" + nn + "'" + suggest(nn, names) + " (a new node needs 'plugin:')");
-          else if (jt->second.IsMap())
-            check_keys(c, jt->second, kNodeKeys, "variants." + vn + "." + nn);
-        }
-      }
-    }
-  }
-  if (auto s = root["sweep"]) {
-    if (!s.IsMap()) {
-      c.add(s, "sweep", "expected {node, param, values}, got " + node_kind(s));
-    } else {
-      check_keys(c, s, kSweepKeys, "sweep");
-      for (const char* k : {"node", "param", "values"})
-        if (!s[k]) c.add(s, std::string("sweep.") + k, std::string("missing '") + k + "'");
-      if (s["values"] && (!s["values"].IsSequence() || s["values"].size() == 0))
-        c.add(s["values"], "sweep.values", "expected a non-empty list of values");
-      if (s["node"] && s["node"].IsScalar()) {
-        std::vector<std::string> names;
-        for (const auto& n : g.nodes) names.push_back(n.name);
-        const std::string nn = s["node"].Scalar();
-        if (std::find(names.begin(), names.end(), nn) == names.end())
-          c.add(s["node"], "sweep.node", "unknown node '" + nn + "'" + suggest(nn, names));
-      }
-    }
-  }
+  std::vector<std::string> names;
+  for (const auto& n : g.nodes) names.push_back(n.name);
+  std::size_t variants = 0;
+  if (auto v = root["variants"]) parse_variants(c, v, names, &variants);
+  if (auto s = root["sweep"]) parse_sweep(c, s, names, &variants);
+  if (variants > kMaxVariants)
+    c.add(root["variants"] ? root["variants"] : root["sweep"], root["variants"] ? "variants" : "sweep",
+          std::to_string(variants) + " variants; a config defines at most " + std::to_string(kMaxVariants) +
+              " (split the comparison into several configs)");
   c.throw_if_any();
   return g;
+}
+
+}  // namespace
+
+GraphConfig parse_graph(const std::string& text, const fs::path& file) {
+  if (text.size() > kMaxConfigBytes)
+    throw ConfigErrors({Diagnostic{file_label(file), 0, 0, "",
+                                   "the config is " + std::to_string(text.size()) + " bytes; a config is at most " +
+                                       std::to_string(kMaxConfigBytes) + " bytes (1 MiB)"}});
+  if (auto lint = lint_yaml(text, file_label(file)); !lint.empty()) throw ConfigErrors(std::move(lint));
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigErrors({Diagnostic{file_label(file), e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
+  }
+  return parse_document(root, file, "");
 }
 
 GraphConfig load_graph_file(const fs::path& file) {
@@ -276,6 +369,12 @@ GraphConfig load_graph_file(const fs::path& file) {
     const std::string why = fs::exists(file, ec) ? "cannot be read" : "does not exist";
     throw ConfigErrors({Diagnostic{file.string(), 0, 0, "", "config file " + why}});
   }
+  std::error_code ec;
+  const auto size = fs::file_size(file, ec);
+  if (!ec && size > kMaxConfigBytes)
+    throw ConfigErrors({Diagnostic{file.string(), 0, 0, "",
+                                   "config file of " + std::to_string(size) + " bytes; a config is at most " +
+                                       std::to_string(kMaxConfigBytes) + " bytes (1 MiB)"}});
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_graph(ss.str(), file);
@@ -283,26 +382,14 @@ GraphConfig load_graph_file(const fs::path& file) {
 
 namespace {
 
-// Deep merge: maps merge key by key, anything else is replaced.
-YAML::Node merged(const YAML::Node& base, const YAML::Node& patch) {
-  if (!base.IsMap() || !patch.IsMap()) return YAML::Clone(patch);
-  YAML::Node out = YAML::Clone(base);
-  for (auto it = patch.begin(); it != patch.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
-    if (out[key]) {
-      out[key] = merged(out[key], it->second);
-    } else {
-      out[key] = YAML::Clone(it->second);
-    }
-  }
-  return out;
-}
-
-std::string scalar_text(const YAML::Node& n) {
-  if (n.IsScalar()) return n.Scalar();
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
+// A sweep value's patch {node: {params: {param: value}}}, made of the sweep's own nodes
+// so that a diagnostic about the parameter points at `sweep.param` and its value.
+YAML::Node sweep_patch(const YAML::Node& sweep, const YAML::Node& value) {
+  YAML::Node params(YAML::NodeType::Map), body(YAML::NodeType::Map), patch(YAML::NodeType::Map);
+  params.force_insert(sweep["param"], value);
+  body.force_insert(std::string("params"), params);
+  patch.force_insert(sweep["node"], body);
+  return patch;
 }
 
 }  // namespace
@@ -310,41 +397,43 @@ std::string scalar_text(const YAML::Node& n) {
 std::vector<std::string> variant_names(const GraphConfig& g) {
   std::vector<std::string> out;
   if (auto v = g.root["variants"]; v && v.IsMap())
-    for (auto it = v.begin(); it != v.end(); ++it) out.push_back(it->first.as<std::string>());
-  if (auto s = g.root["sweep"]; s && s.IsMap() && s["values"] && s["values"].IsSequence())
+    for (auto it = v.begin(); it != v.end(); ++it) out.push_back(key_text(it->first));
+  if (auto s = g.root["sweep"]; s && s.IsMap() && s["param"] && s["param"].IsScalar() && s["values"] && s["values"].IsSequence())
     for (std::size_t i = 0; i < s["values"].size(); ++i)
-      out.push_back(s["param"].as<std::string>() + "=" + scalar_text(s["values"][i]));
+      out.push_back(s["param"].Scalar() + "=" + scalar_text(s["values"][i]));
   return out;
 }
 
 GraphConfig apply_variant(const GraphConfig& g, const std::string& variant) {
   YAML::Node patch;
-  if (auto v = g.root["variants"]; v && v.IsMap() && v[variant]) patch = v[variant];
-  if (!patch) {
-    if (auto s = g.root["sweep"]; s && s.IsMap() && s["values"] && s["values"].IsSequence()) {
-      const std::string node = s["node"].as<std::string>(), param = s["param"].as<std::string>();
-      for (std::size_t i = 0; i < s["values"].size(); ++i)
-        if (const YAML::Node val = s["values"][i]; param + "=" + scalar_text(val) == variant) {
-          patch = YAML::Node(YAML::NodeType::Map);
-          patch[node]["params"][param] = val;
-        }
-    }
-  }
-  if (!patch) {
-    std::vector<std::string> names = variant_names(g);
-    throw ConfigErrors({Diagnostic{g.file.string(), 0, 0, "variants",
-                                   "unknown variant '" + variant + "'" + suggest(variant, names) +
+  bool found = false;
+  if (auto v = g.root["variants"]; v && v.IsMap())
+    for (auto it = v.begin(); it != v.end() && !found; ++it)
+      if (key_text(it->first) == variant) {
+        patch = it->second;
+        found = true;
+      }
+  if (auto s = g.root["sweep"]; !found && s && s.IsMap() && s["node"] && s["node"].IsScalar() && s["param"] &&
+                                s["param"].IsScalar() && s["values"] && s["values"].IsSequence())
+    for (std::size_t i = 0; i < s["values"].size() && !found; ++i)
+      if (s["param"].Scalar() + "=" + scalar_text(s["values"][i]) == variant) {
+        patch = sweep_patch(s, s["values"][i]);
+        found = true;
+      }
+  if (!found) {
+    const std::vector<std::string> names = variant_names(g);
+    throw ConfigErrors({Diagnostic{file_label(g.file), 0, 0, "variants",
+                                   "unknown variant '" + printable_utf8(variant) + "'" + suggest(variant, names) +
                                        "; defined: " + list(names)}});
   }
-  YAML::Node root = YAML::Clone(g.root);
-  YAML::Node nodes = root["nodes"];
-  if (patch.IsMap()) root["nodes"] = merged(nodes, patch);
-  root.remove("variants");
-  root.remove("sweep");
-  YAML::Emitter e;
-  e << root;
-  // Re-parse so the variant graph goes through every check; the patch keeps its meaning.
-  GraphConfig out = parse_graph(e.c_str(), g.file);
+  // The merged document shares the original nodes (and so their marks): no text is regenerated.
+  YAML::Node root(YAML::NodeType::Map);
+  for (auto it = g.root.begin(); it != g.root.end(); ++it) {
+    const std::string k = key_text(it->first);
+    if (k == "variants" || k == "sweep") continue;
+    root.force_insert(it->first, k == "nodes" ? merge_variant_nodes(it->second, patch) : it->second);
+  }
+  GraphConfig out = parse_document(root, g.file, variant);
   out.base_dir = g.base_dir;
   out.plugin_path = g.plugin_path;
   return out;
@@ -391,7 +480,9 @@ std::optional<ParamValue> yaml_to_value(const ParamSpec& spec, const YAML::Node&
       std::string s = n.Scalar();
       const PathKind k = spec.path_kind();
       if (k == PathKind::input_file || k == PathKind::input_dir || k == PathKind::input_path) {
-        s = expand_variables(s);
+        auto expanded = expand_variables(s, err);
+        if (!expanded) return std::nullopt;
+        s = *expanded;
         if (!s.empty() && fs::path(s).is_relative()) s = (base_dir / s).lexically_normal().string();
       }
       return ParamValue(s);
@@ -420,33 +511,62 @@ std::optional<ParamValue> yaml_to_value(const ParamSpec& spec, const YAML::Node&
     case ParamType::table: {
       if (!n.IsMap()) return fail("a map of key: value");
       ParamTable t;
-      for (auto it = n.begin(); it != n.end(); ++it) t[it->first.as<std::string>()] = scalar_text(it->second);
+      for (auto it = n.begin(); it != n.end(); ++it) t[key_text(it->first)] = scalar_text(it->second);
       return ParamValue(t);
     }
   }
   return std::nullopt;
 }
 
+// Longest path a path parameter may hold (Linux's PATH_MAX).
+constexpr std::size_t kMaxPathBytes = 4096;
+
+// What is wrong with a path parameter's value, or "". An empty path is refused unless
+// the parameter's default is empty too (then it means "not given").
+std::string path_problem(const ParamSpec& spec, const ParamValue& v) {
+  const auto* s = std::get_if<std::string>(&v);
+  if (spec.path_kind() == PathKind::none || !s) return "";
+  if (s->size() > kMaxPathBytes)
+    return "a path of " + std::to_string(s->size()) + " bytes; paths are at most " + std::to_string(kMaxPathBytes);
+  if (s->empty()) {
+    const auto& d = spec.default_value();
+    const bool empty_default = d && std::holds_alternative<std::string>(*d) && std::get<std::string>(*d).empty();
+    if (spec.is_required() || !empty_default)
+      return "empty path; expected " + std::string(spec.path_kind() == PathKind::input_dir ? "a folder" : "a file") +
+             " (" + spec.doc() + ")";
+    return "";
+  }
+  return check_path_param(spec, *s);
+}
+
+// Unknown plugins: the nearest installed kinds and where plugins are looked for.
+std::string unknown_plugin_message(const std::string& kind, const std::vector<std::string>& kinds) {
+  std::string msg = "unknown plugin '" + kind + "'" + suggest(kind, kinds);
+  const std::vector<std::string> near = nearest_names(kind, kinds, 5);
+  msg += near.empty() ? "; no plugins are installed" : "; nearest installed: " + list(near);
+  return msg + " (see `perspecta plugins`; add a folder with --plugin-path or the config's plugin_path)";
+}
+
 }  // namespace
 
 Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::vector<ParamOverride>& overrides) {
-  Collector c{cfg.file.empty() ? std::string("<config>") : cfg.file.string(), {}};
+  Collector c{file_label(cfg.file), cfg.variant, {}};
   Graph g;
   g.file = cfg.file;
   g.seed = cfg.seed;
   g.frames = cfg.frames;
   g.base_dir = cfg.base_dir;
   g.registry = &registry;
-  {
-    YAML::Emitter e;
-    e << cfg.root;
-    g.config_text = e.c_str();
-  }
   if (!cfg.file.empty()) {
     std::ifstream in(cfg.file, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
-    if (!ss.str().empty()) g.config_text = ss.str();
+    g.config_text = ss.str();
+  }
+  if (g.config_text.empty()) {
+    YAML::Emitter e;
+    e << cfg.root;
+    g.config_text = e.c_str();
   }
 
   // Pass 1: plugins.
@@ -462,8 +582,7 @@ Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::v
         for (const auto& r : registry.refused())
           if (r.library.stem().string().find(n.plugin.substr(n.plugin.find('.') + 1)) != std::string::npos)
             why = "; a library that may provide it was refused: " + r.reason;
-        c.add(n.plugin_at, "nodes." + n.name + ".plugin",
-              "unknown plugin '" + n.plugin + "'" + suggest(n.plugin, kinds) + "; installed: " + list(kinds) + why);
+        c.add(n.plugin_at, "nodes." + n.name + ".plugin", unknown_plugin_message(n.plugin, kinds) + why);
       } else {
         try {
           node.plugin = registry.info(n.plugin);
@@ -476,17 +595,23 @@ Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::v
     g.nodes.push_back(std::move(node));
   }
 
-  // Overrides from the command line.
+  // Overrides from the command line: their diagnostics name the --set argument.
   std::map<std::string, std::map<std::string, YAML::Node>> extra;
   for (const auto& o : overrides) {
+    const Where arg{0, 0, "--set " + o.node + "." + o.param + "=" + o.value};
+    const std::string path = "nodes." + o.node + ".params." + o.param;
     if (std::find(node_names.begin(), node_names.end(), o.node) == node_names.end()) {
-      c.add(Where{}, "--set " + o.node + "." + o.param, "unknown node '" + o.node + "'" + suggest(o.node, node_names));
+      c.add(arg, path, "unknown node '" + o.node + "'" + suggest(o.node, node_names));
+      continue;
+    }
+    if (auto lint = lint_yaml(o.value, arg.origin); !lint.empty()) {
+      c.add(arg, path, "cannot read the value: " + lint.front().message);
       continue;
     }
     try {
       extra[o.node][o.param] = YAML::Load(o.value);
     } catch (const YAML::Exception& e) {
-      c.add(Where{}, "--set " + o.node + "." + o.param, "cannot parse value '" + o.value + "': " + e.msg);
+      c.add(arg, path, "cannot read the value: " + e.msg);
     }
   }
 
@@ -500,10 +625,16 @@ Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::v
     for (const auto& p : spec.params()) pnames.push_back(p.name());
     std::map<std::string, YAML::Node> raw = n.params;
     std::map<std::string, Where> at = n.param_at;
+    std::set<std::string> from_command_line;
     for (const auto& [key, val] : extra[n.name]) {
       raw[key] = val;
-      at[key] = Where{};
+      at[key] = Where{0, 0, "--set " + n.name + "." + key + "=" + scalar_text(val)};
+      from_command_line.insert(key);
     }
+    // A value's own place, or its key's when the value has none (or came from --set).
+    auto place = [&](const std::string& key, const YAML::Node& val) {
+      return from_command_line.count(key) || !where(val).line ? at[key] : where(val);
+    };
     std::map<std::string, ParamValue> values;
     bool bad = false;
     for (const auto& [key, val] : raw) {
@@ -518,31 +649,29 @@ Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::v
       std::string err;
       auto v = yaml_to_value(*ps, val, cfg.base_dir, &err);
       if (!v) {
-        c.add(where(val).line ? where(val) : at[key], path, err);
+        c.add(place(key, val), path, err);
         bad = true;
         continue;
       }
       if (std::string e = ps->check(*v); !e.empty()) {
-        c.add(where(val).line ? where(val) : at[key], path, e);
+        c.add(place(key, val), path, e);
         bad = true;
         continue;
       }
-      if (ps->path_kind() != PathKind::none)
-        if (auto s = std::get_if<std::string>(&*v); s && !s->empty())
-          if (std::string e = check_path_param(*ps, *s); !e.empty()) {
-            c.add(where(val).line ? where(val) : at[key], path, e);
-            bad = true;
-            continue;
-          }
+      if (std::string e = path_problem(*ps, *v); !e.empty()) {
+        c.add(place(key, val), path, e);
+        bad = true;
+        continue;
+      }
       if (!ps->plugin_role().empty()) {
         const std::string kind = std::get<std::string>(*v);
         if (!registry.has(kind)) {
-          c.add(where(val), path, "unknown plugin '" + kind + "'" + suggest(kind, kinds));
+          c.add(place(key, val), path, unknown_plugin_message(kind, kinds));
           bad = true;
           continue;
         }
         if (registry.info(kind).role != ps->plugin_role()) {
-          c.add(where(val), path,
+          c.add(place(key, val), path,
                 "plugin '" + kind + "' has role " + registry.info(kind).role + ", expected " + ps->plugin_role());
           bad = true;
           continue;
@@ -591,14 +720,11 @@ Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::v
           bad = true;
           continue;
         }
-        if (nps->path_kind() != PathKind::none)
-          if (auto s = std::get_if<std::string>(&*v); s && !s->empty()) {
-            if (std::string e = check_path_param(*nps, *s); !e.empty()) {
-              c.add(w, path, e);
-              bad = true;
-              continue;
-            }
-          }
+        if (std::string e = path_problem(*nps, *v); !e.empty()) {
+          c.add(w, path, e);
+          bad = true;
+          continue;
+        }
         nested[key] = *v;
         // Hand the nested node resolved text (absolute paths) rather than the raw YAML.
         table[key] = ParamSpec::format(*v);

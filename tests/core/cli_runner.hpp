@@ -30,6 +30,13 @@ inline std::filesystem::path temp_dir(const std::string& name) {
   return dir;
 }
 
+// Writes `text` as g.yaml in a fresh temporary folder named after `name`; returns its path.
+inline std::filesystem::path write_config(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = temp_dir(name);
+  std::ofstream(dir / "g.yaml", std::ios::binary) << text;
+  return dir / "g.yaml";
+}
+
 // `args` is appended to the perspecta binary, with the test plugins on the path.
 inline CommandResult run_perspecta(const std::string& args, bool with_test_plugins = true) {
   static int counter = 0;

@@ -1,6 +1,8 @@
 // The executor: lossless deterministic runs, serial == parallel, failures, run directory.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -42,6 +44,12 @@ TEST(Executor, RunsEveryTickAndWritesTheRunDirectory) {
       EXPECT_FALSE(n["build_id"].get<std::string>().empty());
     }
   EXPECT_TRUE(found);
+  // Every wire of chain.yaml: which output feeds which input.
+  std::set<std::string> edges;
+  for (const auto& e : run["edges"]) edges.insert(e["from"].get<std::string>() + "->" + e["to"].get<std::string>());
+  EXPECT_EQ(edges, (std::set<std::string>{"count.value->noisy.in", "noisy.out->add.a", "count.value->add.b",
+                                          "count.value->other.in", "add.sum->out.in", "other.out->out_other.in",
+                                          "add.sum->metric.in"}));
   for (const char* key : {"count", "mean_ms", "p50_ms", "p95_ms", "max_ms"}) EXPECT_TRUE(run["timing"]["add"].contains(key)) << key;
   EXPECT_EQ(run["timing"]["add"]["count"], 6);
   // Metrics and source input hashes, one line per tick.

@@ -2,4 +2,4 @@
 #include "perspecta/plugin.hpp"
 #include "perspecta/tracking/opencv_tracker.hpp"
 
-PERSPECTA_PLUGIN(perspecta::tracking::OpenCvTrackerNode, "tracker.opencv", "1.0.0")
+PERSPECTA_PLUGIN(perspecta::tracking::OpenCvTrackerNode, "tracker.opencv", "1.1.0")

@@ -14,8 +14,9 @@ struct Diagnostic {
   int column = 0;   // 1-based
   std::string path; // key path, e.g. nodes.heads.params.theta_deg
   std::string message;
+  std::string variant{};  // the variant whose graph has the problem ("" for the base graph)
 
-  // "file:line:column: key.path: message"
+  // "file:line:column: variant 'v': key.path: message"
   std::string str() const;
 };
 
@@ -25,7 +26,15 @@ struct ConfigErrors : InvalidInput {
   std::vector<Diagnostic> diagnostics;
 };
 
-// Closest candidate by edit distance, or "" when none is close enough.
+// Closest candidate by edit distance, or "" when none is close enough. Bounded work:
+// words longer than kMaxSuggestedBytes get no suggestion, and at most
+// kMaxSuggestionCandidates candidates are compared.
 std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
+// Up to `n` candidates nearest to `word` by edit distance, nearest first (same bounds).
+std::vector<std::string> nearest_names(const std::string& word, const std::vector<std::string>& candidates,
+                                       std::size_t n);
+
+inline constexpr std::size_t kMaxSuggestedBytes = 256;
+inline constexpr std::size_t kMaxSuggestionCandidates = 1000;
 
 }  // namespace perspecta::core

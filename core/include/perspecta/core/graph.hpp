@@ -19,6 +19,7 @@ namespace perspecta::core {
 
 struct Where {
   int line = 0, column = 0;   // 1-based
+  std::string origin{};       // set when the value is not from the file (e.g. "--set cam.size=[1]")
 };
 
 struct InputRef {
@@ -38,6 +39,7 @@ struct NodeConfig {
 
 struct GraphConfig {
   std::filesystem::path file;       // the config file ("" for a string)
+  std::string variant;              // the variant this graph is ("" for the base graph)
   std::filesystem::path base_dir;   // relative file parameters resolve against this
   YAML::Node root;                  // the whole document (variants are patches of it)
   std::vector<NodeConfig> nodes;    // in file order
@@ -81,7 +83,9 @@ struct Graph {
 GraphConfig parse_graph(const std::string& text, const std::filesystem::path& file);
 GraphConfig load_graph_file(const std::filesystem::path& file);
 
-// Applies a variant's patch (a map node name -> {plugin, inputs, params}) to the document.
+// Applies a variant's patch (a map node name -> {plugin, inputs, params, params_merge}) to
+// the document (rule: variant_merge.hpp) and checks the result; every diagnostic names the
+// variant and points into the original file.
 GraphConfig apply_variant(const GraphConfig& g, const std::string& variant);
 // Variant names (from `variants:` and `sweep:`), in file order.
 std::vector<std::string> variant_names(const GraphConfig& g);
@@ -93,7 +97,11 @@ Graph build_graph(const GraphConfig& g, PluginRegistry& registry, const std::vec
 // Loads the registry from the default path and the config's plugin_path.
 void load_plugins_for(const GraphConfig& g, PluginRegistry& registry);
 
-// Expands ${VAR} (PERSPECTA_DATA defaults to the data root) in a string parameter.
+// Expands ${VAR} and ${VAR:-default} in a path (PERSPECTA_DATA defaults to the data
+// root). A variable that is unset (or empty) and has no default is an error: nullopt,
+// with `error` naming it.
+std::optional<std::string> expand_variables(const std::string& s, std::string* error);
+// The same, an unset variable expanding to "" (kept for existing callers).
 std::string expand_variables(const std::string& s);
 
 }  // namespace perspecta::core
