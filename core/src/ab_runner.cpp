@@ -1,4 +1,5 @@
 #include "perspecta/core/ab_runner.hpp"
+#include "perspecta/core/config_check.hpp"
 
 #include <iostream>
 
@@ -9,14 +10,16 @@ namespace perspecta::core {
 
 namespace fs = std::filesystem;
 
+
 namespace {
 
-// A source's identity: its plugin and resolved parameters.
-std::string source_signature(const Graph::Node& n) {
-  std::string s = n.plugin.kind;
-  if (n.instance)
-    for (const auto& [k, v] : n.instance->resolved()) s += "|" + k + "=" + ParamSpec::format(v);
-  return s;
+// Every variant validated with the base graph (all failures reported together), none
+// changing a source: sources are recorded once and replayed into every variant.
+CheckedConfig check_variants(const GraphConfig& cfg, PluginRegistry& registry, const std::vector<std::string>& variants) {
+  if (variants.empty())
+    throw ConfigErrors({Diagnostic{cfg.file.string(), 0, 0, "variants",
+                                   "the config defines no variants to compare (add 'variants:' or 'sweep:')"}});
+  return check_config(cfg, registry, CheckOptions{{}, variants, true});
 }
 
 }  // namespace
@@ -29,25 +32,7 @@ std::string variant_folder(const std::string& variant) {
 
 std::vector<GraphConfig> validated_variants(const GraphConfig& cfg, PluginRegistry& registry,
                                             const std::vector<std::string>& variants) {
-  if (variants.empty())
-    throw ConfigErrors({Diagnostic{cfg.file.string(), 0, 0, "variants",
-                                   "the config defines no variants to compare (add 'variants:' or 'sweep:')"}});
-  // Validate everything before running anything.
-  Graph base = build_graph(cfg, registry);
-  std::vector<GraphConfig> configs;
-  for (const auto& v : variants) {
-    configs.push_back(apply_variant(cfg, v));
-    Graph g = build_graph(configs.back(), registry);
-    for (const auto& n : base.nodes) {
-      if (!n.source) continue;
-      const std::size_t k = g.index_of(n.name);
-      if (k == Graph::npos || !g.nodes[k].source || source_signature(g.nodes[k]) != source_signature(n))
-        throw InvalidInput(cfg.file.string() + ": variant '" + v + "' changes source node '" + n.name +
-                           "': sources are recorded once and replayed into every variant, so a variant may patch "
-                           "only the nodes downstream of them");
-    }
-  }
-  return configs;
+  return check_variants(cfg, registry, variants).configs;
 }
 
 AbResult write_ab_report(const GraphConfig& cfg, const AbOptions& o,
@@ -68,8 +53,9 @@ AbResult write_ab_report(const GraphConfig& cfg, const AbOptions& o,
 
 AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o) {
   const std::vector<std::string> variants = o.variants.empty() ? variant_names(cfg) : o.variants;
-  const std::vector<GraphConfig> configs = validated_variants(cfg, registry, variants);
-  Graph base = build_graph(cfg, registry);
+  // Validate everything before running anything, and report every failing variant.
+  CheckedConfig checked = check_variants(cfg, registry, variants);
+  Graph& base = checked.base;
 
   fs::create_directories(o.out_dir);
   // 1. Record the sources' output once.
@@ -95,7 +81,7 @@ AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOption
   // 2. Replay into every variant.
   std::vector<std::pair<std::string, std::string>> dirs;
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    Graph g = build_graph(configs[i], registry);
+    Graph& g = checked.graphs[i];
     RunOptions opt;
     opt.out_dir = o.out_dir / "variants" / variant_folder(variants[i]);
     opt.seed = o.seed;

@@ -8,10 +8,12 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <yaml-cpp/exceptions.h>
 
 #include "perspecta/ab/report_writer.hpp"
 #include "perspecta/ab/run_directory.hpp"
 #include "perspecta/core/ab_runner.hpp"
+#include "perspecta/core/config_check.hpp"
 #include "perspecta/core/describe.hpp"
 #include "perspecta/core/distributed.hpp"
 #include "perspecta/core/executor.hpp"
@@ -79,6 +81,8 @@ int run_cli(int argc, char** argv) {
   validate->add_option("config", config, "graph config (YAML)")->required();
   std::string variant;
   validate->add_option("--variant", variant, "validate this variant's graph");
+  std::vector<std::string> sets;
+  validate->add_option("--set", sets, "override a parameter: node.param=value (repeatable)");
 
   auto* graph = app.add_subcommand("graph", "print a graph config as Graphviz dot");
   graph->add_option("config", config, "graph config (YAML)")->required();
@@ -86,7 +90,6 @@ int run_cli(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "run a graph config");
   run->add_option("config", config, "graph config (YAML)")->required();
-  std::vector<std::string> sets;
   std::string out_dir;
   std::int64_t frames = -1;
   std::uint64_t seed = 0;
@@ -190,16 +193,10 @@ int run_cli(int argc, char** argv) {
 
     if (dist.launch->parsed()) return run_launch(config, cfg, dist, plugin_paths);
     if (validate->parsed()) {
-      Graph g = build_graph(cfg, reg, overrides);
-      std::size_t variants_checked = 0;
-      if (variant.empty())
-        for (const auto& v : variant_names(cfg)) {
-          GraphConfig vc = apply_variant(cfg, v);
-          build_graph(vc, reg);
-          ++variants_checked;
-        }
-      std::cout << config << ": valid (" << g.nodes.size() << " nodes";
-      if (variants_checked) std::cout << ", " << variants_checked << " variants";
+      // With --variant, `cfg` is that variant's graph and has no variants of its own.
+      const CheckedConfig checked = check_config(cfg, reg, CheckOptions{overrides, {}, false});
+      std::cout << config << ": valid (" << checked.base.nodes.size() << " nodes";
+      if (!checked.names.empty()) std::cout << ", " << checked.names.size() << " variants";
       std::cout << ")\n";
       return kOk;
     }
@@ -237,11 +234,11 @@ int run_cli(int argc, char** argv) {
     }
     if (run->parsed()) {
       // The whole config must be valid, variants included, before anything runs.
-      if (variant.empty())
-        for (const auto& v : variant_names(cfg)) build_graph(apply_variant(cfg, v), reg);
+      CheckedConfig checked = check_config(cfg, reg, CheckOptions{overrides, {}, false});
       ProcessPlan plan;
-      Graph g = dist.process.empty() ? build_graph(cfg, reg, overrides)
-                                     : build_process_graph(cfg, reg, overrides, dist, &plan);
+      Graph split;
+      if (!dist.process.empty()) split = build_process_graph(cfg, reg, overrides, dist, &plan);
+      Graph& g = dist.process.empty() ? checked.base : split;
       RunOptions opt;
       opt.out_dir = out_dir.empty() ? default_run_dir(config) / dist.process : fs::path(out_dir);
       if (frames >= 0) opt.frames = frames;
@@ -269,6 +266,11 @@ int run_cli(int argc, char** argv) {
     return kInvalid;
   } catch (const InvalidInput& e) {
     std::cerr << "perspecta: " << e.what() << "\n";
+    return kInvalid;
+  } catch (const YAML::Exception& e) {
+    // A shape of YAML the loader did not expect: still the config's problem, located.
+    std::cerr << config << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+              << ": this part of the config has an unexpected form; nothing was run\n";
     return kInvalid;
   } catch (const std::exception& e) {
     std::cerr << "perspecta: " << e.what() << "\n";
