@@ -1,12 +1,12 @@
 # Perspective-taking benchmarks: voxel traversal vs OctoMap castRay (same cloud, same
 # rays), grid building, and the whole level-1 + level-2 step. Results:
 # docs/benchmarks/perspective.md.
-if(NOT TARGET voxel_traversal_algo OR NOT TARGET octomap_tracer_algo)
+if(NOT TARGET voxel_traversal_algo OR NOT TARGET octomap_tracer_algo OR NOT TARGET surface_march_algo)
   return()
 endif()
 enable_language(C)   # PCL's CMake package pulls in VTK, whose MPI target needs C
 find_package(PCL 1.10 QUIET COMPONENTS common io)
-set(_libs voxel_traversal_algo octomap_tracer_algo)
+set(_libs voxel_traversal_algo octomap_tracer_algo surface_march_algo)
 set(_defs "")
 if(PCL_FOUND)
   list(APPEND _libs ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})

@@ -1,6 +1,7 @@
-// Rays per second of occlusion.voxel_traversal's Algorithm 1 and of OctoMap's castRay on
-// the same 640x480 cloud with the same rays, the cost of building each occupancy, and the
-// whole level-1 + level-2 step (grid, 2 people x 10 objects, sides, P) for one frame.
+// Rays per second of occlusion.voxel_traversal's Algorithm 1, of OctoMap's castRay and of
+// occlusion.surface_march on the same 640x480 cloud with the same rays, the cost of
+// building each occupancy, and the whole level-1 (+ level-2) step (2 people x 10 objects)
+// for one frame of the demo scene.
 //
 //   bench_perspective_tracing --benchmark_min_time=1
 #include <memory>
@@ -12,6 +13,9 @@
 #include "perspecta/data.hpp"
 #include "perspecta/geometry.hpp"
 #include "perspecta/occlusion/octomap_tracer.hpp"
+#include "perspecta/occlusion/range_image.hpp"
+#include "perspecta/occlusion/surface_march.hpp"
+#include "perspecta/occlusion/surface_march_tracer.hpp"
 #include "perspecta/occlusion/voxel_grid.hpp"
 #include "perspecta/occlusion/voxel_traversal.hpp"
 #include "perspecta/occlusion/voxel_traversal_tracer.hpp"
@@ -150,6 +154,33 @@ void BM_OctomapBuild(benchmark::State& state) {
   }
 }
 
+// occlusion.surface_march's decision on the same rays (the whole segment judged).
+void BM_SurfaceMarchRays(benchmark::State& state) {
+  RangeImage img;
+  img.build(cloud().data(), cloud().size(), Eigen::Isometry3d::Identity());
+  const Rays& r = rays();
+  const SurfaceMarchParams p;
+  std::int64_t occluded = 0, samples = 0;
+  for (auto _ : state)
+    for (std::size_t i = 0; i < r.from.size(); ++i) {
+      const MarchResult m = march_line(img, r.from[i], r.to[i], p);
+      occluded += !m.visible;
+      samples += m.samples;
+    }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(r.from.size()));
+  state.counters["pixels_per_ray"] = double(samples) / double(state.iterations() * r.from.size());
+  state.counters["occluded_fraction"] = double(occluded) / double(state.iterations() * r.from.size());
+}
+
+void BM_RangeImageBuild(benchmark::State& state) {
+  RangeImage img;
+  for (auto _ : state) {
+    img.build(cloud().data(), cloud().size(), Eigen::Isometry3d::Identity());
+    benchmark::DoNotOptimize(img.filled());
+  }
+  state.counters["pixels_filled"] = double(img.filled());
+}
+
 #ifdef PERSPECTA_HAVE_STEP
 // The whole step on one synthetic 640x480 frame: the two_people_table scene's cloud and
 // true heads, its 6 objects plus 4 more points on the table (10 objects): grid build,
@@ -211,6 +242,50 @@ void BM_Level1Level2Step(benchmark::State& state) {
   state.counters["visible"] = visible;
 }
 BENCHMARK(BM_Level1Level2Step)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// occlusion.surface_march on the demo frame: lines of sight from the two true nose tips
+// to 10,000 random points above the table (the lengths and image spans of real queries).
+void BM_SurfaceMarchSightLines(benchmark::State& state) {
+  const StepInput& in = step_input();
+  RangeImage img;
+  img.build(in.cloud.points.data(), in.cloud.size(), Eigen::Isometry3d::Identity());
+  const Eigen::Isometry3d T_K_R = in.heads.T_R_K.inverse();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ux(0.5, 1.6), uy(-0.6, 0.6), uz(-0.1, 0.05);   // R: the table top
+  std::vector<Eigen::Vector3d> to;
+  for (int i = 0; i < 10000; ++i) to.push_back(T_K_R * Eigen::Vector3d(ux(rng), uy(rng), uz(rng)));
+  const SurfaceMarchParams p;
+  std::int64_t occluded = 0, samples = 0, n = 0;
+  for (auto _ : state)
+    for (const auto& h : in.heads.heads)
+      for (const auto& t : to) {
+        const Eigen::Vector3d u = (t - h.nose_K()).normalized();   // 0.15 m of body zone, 0.05 m of target
+        const MarchResult m = march_line(img, h.nose_K() + 0.15 * u, t - 0.05 * u, p);
+        occluded += !m.visible;
+        samples += m.samples;
+        ++n;
+      }
+  state.SetItemsProcessed(n);
+  state.counters["pixels_per_line"] = double(samples) / double(n);
+  state.counters["occluded_fraction"] = double(occluded) / double(n);
+}
+BENCHMARK(BM_SurfaceMarchSightLines)->Unit(benchmark::kMillisecond);
+
+// The level-1 step of occlusion.surface_march: range image + 2 people x 10 objects.
+void BM_SurfaceMarchLevel1Step(benchmark::State& state) {
+  const StepInput& in = step_input();
+  SurfaceMarchTracer tracer;
+  int visible = 0;
+  for (auto _ : state) {
+    const VisibilityMatrix S = tracer.trace_all(in.cloud, in.heads, in.objects);
+    visible = 0;
+    for (const auto& t : S.traces) visible += t.visible;
+    benchmark::DoNotOptimize(visible);
+  }
+  state.counters["pairs"] = double(in.heads.heads.size() * in.objects.objects.size());
+  state.counters["visible"] = visible;
+}
+BENCHMARK(BM_SurfaceMarchLevel1Step)->Unit(benchmark::kMillisecond);
 #endif
 
 }  // namespace
@@ -220,5 +295,7 @@ BENCHMARK(BM_OctomapCastRay)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OctomapTrace)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VoxelGridBuild)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OctomapBuild)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SurfaceMarchRays)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RangeImageBuild)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -10,7 +10,7 @@ enum Side : std::int8_t { kNone = 0, kFront = 1, kBehind = 2, kOn = 3 };
 }  // namespace
 
 MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                       const SurfaceMarchParams& p) {
+                       const SurfaceMarchParams& p, double own_zone_m) {
   MarchResult r;
   r.end = to;
   const Eigen::Vector3d d = to - from;
@@ -59,6 +59,15 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     return Eigen::Vector3d(((1 - sigma) * inv0 * p0 + sigma * inv1 * p1) / inv);
   };
   const int w = img.width(), h = img.height();
+  const double zone2 = own_zone_m * own_zone_m;
+  // Samples past sigma_zone lie inside the target's zone (1/x is monotonic along the line).
+  double sigma_zone = 2.0;
+  if (own_zone_m > 0) {
+    const double l = std::max(0.0, length - own_zone_m) / length;   // along the segment
+    const Eigen::Vector3d z = from + l * d;
+    if (z.x() > 0 && inv1 != inv0) sigma_zone = (1.0 / z.x() - inv0) / (inv1 - inv0);
+    else if (inv1 == inv0) sigma_zone = tb > ta ? (l - ta) / (tb - ta) : 2.0;
+  }
   Side last = kNone;        // the last side the line was confidently on
   bool broken = true;       // the surface is not known continuous since that sample
   float prev_depth = RangeImage::kNone;
@@ -68,8 +77,9 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     const double inv = inv0 + k * dinv;
     const int iu = std::clamp(int(u0 + k * du), 0, w - 1), iv = std::clamp(int(v0 + k * dv), 0, h - 1);
     const float depth = img.depth(iu, iv);
+    const bool in_zone = double(k) / n > sigma_zone;
     if (depth == RangeImage::kNone) {
-      ++unobserved;
+      unobserved += !in_zone;
       broken = true;
       prev_depth = depth;
       continue;
@@ -83,16 +93,18 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     const double s = 1.0 / inv - D;   // > 0: behind the surface
     const double tau = p.tau_const_m + p.tau_quad_per_m * D * D;
     const Side side = s < -tau ? kFront : s > tau ? kBehind : kOn;
-    if (side == kBehind) ++unobserved;
+    if (side == kBehind && !in_zone) ++unobserved;
     if (side != kOn) {
       if (last != kNone && side != last && !broken) {
         // Crossed a continuous surface: blocked where the line meets it between the two
         // samples (1/D - 1/x is linear in the image for a flat patch: interpolated there).
         const double sp = 1.0 / D - inv;
         const double a = k == 0 ? 0.0 : std::clamp(prev_s / (prev_s - sp), 0.0, 1.0);
-        r.visible = false;
         r.end = point(std::max(0.0, (k - 1 + a) / n));
         r.samples = k + 1;
+        // Within the target's zone: its own surface, reached.
+        r.visible = (r.end - to).squaredNorm() <= zone2;
+        if (r.visible) r.end = to;
         return r;
       }
       last = side;

@@ -59,9 +59,9 @@ void SurfaceMarchTracer::configure(Spec& s) {
       .range(1.0, 85.0);
   s.param(half_fov_v_deg_, "half_fov_v_deg", "half vertical field of view of the range image (degrees)", 32.0)
       .range(1.0, 85.0);
-  s.param(march_.tau_const_m, "tau_const_m", "noise band τ(D) = tau_const_m + tau_quad_per_m D² (metres)", 0.015)
+  s.param(march_.tau_const_m, "tau_const_m", "noise band τ(D) = tau_const_m + tau_quad_per_m D² (metres)", 0.008)
       .range(0.0, 1.0);
-  s.param(march_.tau_quad_per_m, "tau_quad_per_m", "quadratic growth of the noise band (per metre)", 0.012)
+  s.param(march_.tau_quad_per_m, "tau_quad_per_m", "quadratic growth of the noise band (per metre)", 0.007)
       .range(0.0, 1.0);
   s.param(march_.jump_const_m, "jump_const_m",
           "neighbouring depths differing by more than J(D) = jump_const_m + jump_quad_per_m D² are an edge", 0.03)
@@ -117,7 +117,7 @@ LineOfSight SurfaceMarchTracer::trace(const SightQuery& q) const {
     return los;
   }
   const Eigen::Vector3d u = d / length;
-  const MarchResult r = march_line(*image_, q.from_K + part.begin_m * u, q.to_K - part.end_m * u, march_);
+  const MarchResult r = march_line(*image_, q.from_K + part.begin_m * u, q.to_K, march_, part.end_m);
   los.visible = r.visible;
   los.unknown = r.unknown;
   los.end_K = r.end;

@@ -2,9 +2,9 @@ perspecta_add_test(test_occlusion_voxel_traversal
   SOURCES test_voxel_grid.cpp test_voxel_traversal.cpp test_conformance.cpp
   LIBRARIES voxel_traversal_algo)
 
-# Acceptance against the synthetic paper scenes (Fig. 6) and the accuracy table: needs
-# sensor.synthetic_world in the build.
-if(TARGET synthetic_world_algo AND TARGET visibility_eval_algo)
+# Acceptance against the synthetic paper scenes (Fig. 6), every tracer: needs
+# sensor.synthetic_world in the build (the accuracy table: ../accuracy).
+if(TARGET synthetic_world_algo)
   set(_tracers voxel_traversal_algo)
   set(_defs "")
   if(TARGET octomap_tracer_algo)
@@ -16,6 +16,6 @@ if(TARGET synthetic_world_algo AND TARGET visibility_eval_algo)
     list(APPEND _defs PERSPECTA_HAVE_FOV_TRACER=1)
   endif()
   perspecta_add_test(test_occlusion_paper_scenes SOURCES test_paper_scenes.cpp
-    LIBRARIES ${_tracers} synthetic_world_algo visibility_eval_algo)
+    LIBRARIES ${_tracers} synthetic_world_algo)
   target_compile_definitions(test_occlusion_paper_scenes PRIVATE ${_defs})
 endif()

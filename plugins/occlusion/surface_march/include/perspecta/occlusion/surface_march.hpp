@@ -19,9 +19,9 @@ namespace perspecta::occlusion {
 struct SurfaceMarchParams {
   // The line is "on" the surface (neither in front nor behind) within τ(D) = tau_const +
   // tau_quad D² of the measured depth D: the depth noise band (the Kinect model's axial
-  // sigma and disparity quantisation at 3 sigma).
-  double tau_const_m = 0.015;
-  double tau_quad_per_m = 0.012;
+  // sigma and disparity quantisation at about 2.5 sigma).
+  double tau_const_m = 0.008;
+  double tau_quad_per_m = 0.007;
   // The surface is continuous between neighbouring samples when their depths differ by at
   // most J(D) = jump_const + jump_quad D² (slanted surfaces and noise stay below it).
   double jump_const_m = 0.03;
@@ -38,11 +38,12 @@ struct MarchResult {
   double unobserved_m = 0;
 };
 
-// Marches the segment a -> b (frame K): the part of a line of sight that is judged (the
-// person's and the target's own zones are left out by the caller). Non-finite input:
-// visible, nothing marched. At most one sample per pixel the segment crosses in the
-// image, so far ends cost no more than near ones.
+// Marches the segment a -> b (frame K): from the end of the person's own zone to the
+// target's centre. A crossing within `own_zone_m` of b is the target's own surface: the
+// line reached it (visible); space inside that zone does not count as unobserved.
+// Non-finite input: visible, nothing marched. At most one sample per pixel the segment
+// crosses in the image, so far ends cost no more than near ones.
 MarchResult march_line(const RangeImage& image, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                       const SurfaceMarchParams& params);
+                       const SurfaceMarchParams& params, double own_zone_m = 0.0);
 
 }  // namespace perspecta::occlusion

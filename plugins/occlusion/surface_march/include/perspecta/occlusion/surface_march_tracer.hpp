@@ -14,12 +14,12 @@ namespace perspecta::occlusion {
 
 // The part of a line of sight a surface tracer judges: after the person's own zone
 // (head clearance; a vertical cylinder of `body_radius_m` about the head centre, up to
-// 5 cm above the nose, holding the head and torso) and before the target's own zone
-// (max(δ, radius + margin) about its centre). Distances from each end, so that a far end
-// does not cost the near end its precision.
+// 5 cm above the nose, holding the head and torso); a crossing inside the target's own
+// zone (max(δ, radius + margin) about its centre) is its surface, reached. Distances from
+// each end, so that a far end does not cost the near end its precision.
 struct JudgedPart {
   double begin_m = 0;   // from the nose tip
-  double end_m = 0;     // before the object's centre
+  double end_m = 0;     // the target's own zone about its centre
   bool through_own_head = false;   // the line leaves the nose tip backwards, into the skull
   bool empty(double length) const { return !(begin_m + end_m < length); }
 };
