@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "perspecta/occlusion/surface_march.hpp"
 #include "perspecta/occlusion/surface_march_tracer.hpp"
@@ -118,4 +119,23 @@ TEST(JudgedPart, SkipsTheHeadTheBodyAndTheTargetsZone) {
   // Backwards from the nose: through the person's own head.
   q.to_K = q.from_K + Eigen::Vector3d(1.0, 0.0, 0.1);
   EXPECT_TRUE(judged_part(q, Eigen::Vector3d::UnitZ(), p, 0.25, deg2rad(120)).through_own_head);
+}
+
+TEST(VisibilityMessage, UnknownFlagIsInJsonAndHashOnlyWhenSet) {
+  VisibilityMatrix m;
+  m.heads = 1, m.objects = 1;
+  m.head_ids = {0}, m.object_ids = {0}, m.object_labels = {"cup"};
+  m.traces.resize(1);
+  m.traces[0].visible = true;
+  nlohmann::json before;
+  m.to_json(before);
+  const std::uint64_t hash_before = m.content_hash();
+  EXPECT_FALSE(before["traces"][0][0].contains("unknown")) << before.dump();
+  m.traces[0].unknown = true;
+  nlohmann::json after;
+  m.to_json(after);
+  EXPECT_TRUE(after["traces"][0][0].value("unknown", false)) << after.dump();
+  EXPECT_NE(m.content_hash(), hash_before);
+  m.traces[0].unknown = false;
+  EXPECT_EQ(m.content_hash(), hash_before);
 }
