@@ -1,0 +1,9 @@
+# The markerless stages of configs/perspective_taking.yaml on one rendered 640x480 frame of
+# the demo scene: floor extrinsics (estimate, and the held mode's pass-through), the map
+# Omega, and the tabletop objects. Results: docs/benchmarks/perspective.md.
+if(NOT TARGET tabletop_algo OR NOT TARGET cloud_map_algo OR NOT TARGET floor_extrinsics_algo
+   OR NOT TARGET synthetic_world_algo)
+  return()
+endif()
+perspecta_add_benchmark(bench_markerless SOURCES bench_markerless.cpp
+  LIBRARIES tabletop_algo cloud_map_algo floor_extrinsics_algo synthetic_world_algo)

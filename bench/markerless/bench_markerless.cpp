@@ -1,0 +1,93 @@
+// The markerless stages after the sensor, on one rendered 640x480 frame (depth noise on) of
+// configs/scenes/two_people_table.yaml with its two people: what each costs per frame.
+//
+//   taskset -c 1 build/bin/bench_markerless --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "perspecta/calibration/floor_extrinsics.hpp"
+#include "perspecta/data.hpp"
+#include "perspecta/mapping/cloud_map.hpp"
+#include "perspecta/messages/rgbd_frame.hpp"
+#include "perspecta/objects/tabletop.hpp"
+#include "perspecta/synthetic/scene_parser.hpp"
+#include "perspecta/synthetic/truth_message.hpp"
+#include "perspecta/synthetic/world.hpp"
+
+using namespace perspecta;
+
+namespace {
+struct Input {
+  PointCloud cloud;
+  std::vector<Eigen::Vector3d> heads_R;
+};
+const Input& input() {
+  static const Input in = [] {
+    synthetic::World w(synthetic::load_scene(std::string(PERSPECTA_SOURCE_DIR) + "/configs/scenes/two_people_table.yaml"));
+    const synthetic::RenderedFrame r = w.render(0, true, 1, false);
+    RgbdFrame f;
+    f.depth = r.buffers.depth;
+    f.rgb = r.buffers.rgb;
+    f.intrinsics = r.intrinsics;
+    f.T_R_K = r.T_R_K;
+    Input s;
+    s.cloud = cloud_from_frame(f);
+    const SceneTruth t = synthetic::to_scene_truth(w.truth(0, 1));
+    for (const auto& h : t.heads.heads) s.heads_R.push_back(t.T_R_K * h.centre_K);
+    return s;
+  }();
+  return in;
+}
+
+// calibration.floor_extrinsics' estimate (done once in mode: once).
+void BM_FloorExtrinsicsEstimate(benchmark::State& state) {
+  const Input& in = input();
+  const Eigen::Isometry3d rough = camera_mount(0.575, deg2rad(26));
+  for (auto _ : state) benchmark::DoNotOptimize(calibration::estimate_floor_extrinsics(in.cloud.points, rough, {}));
+  state.counters["points"] = double(in.cloud.size());
+}
+BENCHMARK(BM_FloorExtrinsicsEstimate)->Unit(benchmark::kMillisecond);
+
+// What the held mode does per frame: re-emit the cloud with the estimate (a copy).
+void BM_FloorExtrinsicsHeld(benchmark::State& state) {
+  const Input& in = input();
+  for (auto _ : state) {
+    PointCloud out = in.cloud;
+    out.T_R_K = in.cloud.T_R_K;
+    benchmark::DoNotOptimize(out.points.data());
+  }
+}
+BENCHMARK(BM_FloorExtrinsicsHeld)->Unit(benchmark::kMillisecond);
+
+// mapping.cloud_map: add the frame to a map that holds the previous frames, export Omega^K.
+void BM_CloudMapAddExport(benchmark::State& state) {
+  const Input& in = input();
+  mapping::CloudMapParams p;
+  p.leaf_m = state.range(0) / 100.0;
+  mapping::CloudMap map(p);
+  map.add(in.cloud.points, in.cloud.colors, in.cloud.T_R_K);
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<mapping::CloudMap::Color> cols;
+  for (auto _ : state) {
+    map.add(in.cloud.points, in.cloud.colors, in.cloud.T_R_K);
+    map.export_points(in.cloud.T_R_K.inverse(), pts, cols);
+    benchmark::DoNotOptimize(pts.data());
+  }
+  state.counters["map_points"] = double(map.size());
+}
+BENCHMARK(BM_CloudMapAddExport)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// objects.tabletop: table plane, outline, prism, clusters, person filter, features.
+void BM_Tabletop(benchmark::State& state) {
+  const Input& in = input();
+  std::size_t clusters = 0;
+  for (auto _ : state) {
+    const auto r = objects::segment_tabletop(in.cloud.points, in.cloud.colors, in.cloud.T_R_K, {}, in.heads_R);
+    clusters = r.clusters.size();
+    benchmark::DoNotOptimize(clusters);
+  }
+  state.counters["clusters"] = double(clusters);
+}
+BENCHMARK(BM_Tabletop)->Unit(benchmark::kMillisecond);
+}  // namespace
+
+BENCHMARK_MAIN();
