@@ -42,7 +42,7 @@ const std::map<std::string, Preset> kPresets = {
     {"test", {60, 2, 10, 100, 8, 10, 40, 40}},
     {"small", {300, 5, 13, 200, 10, 15, 50, 50}},
     {"default", {1200, 10, 15, 300, 10, 20, 60, 80}},
-    {"normalised", {1600, 10, 15, 200, 10, 20, 70, 70, TrainingViews::normalised, 0.5, 0.35, 260}},
+    {"normalised", {600, 8, 15, 250, 10, 20, 60, 30, TrainingViews::normalised, 0.6, 0.35, 260}},
     {"full", {6000, 10, 15, 2000, 10, 20, 80, 80}},
 };
 
@@ -94,7 +94,7 @@ void run_validation(const std::string& file, TrainingDataOptions d, int count) {
 
 // The forest behind head_pose.normalise on the demo scene (parametric heads) and the Fig. 8
 // scene (MakeHuman heads, skipped without the data), every band of 1-2.5 m.
-void run_scene_evaluation(const std::string& forest, int frame_step) {
+void run_scene_evaluation(const std::string& forest, int frame_step, bool smooth) {
   const std::filesystem::path configs = std::filesystem::path(PERSPECTA_SOURCE_DIR) / "configs" / "scenes";
   for (const char* name : {"two_people_table", "fig8_focal_points"}) {
     if (std::string(name) == "fig8_focal_points" && !std::filesystem::exists(data_path("makehuman") / "base.obj")) {
@@ -105,9 +105,10 @@ void run_scene_evaluation(const std::string& forest, int frame_step) {
     o.scene = configs / (std::string(name) + ".yaml");
     o.forest = forest;
     o.frame_step = frame_step;
+    o.smooth = smooth;
     const auto t0 = std::chrono::steady_clock::now();
     const auto bands = evaluate_on_scene(o);
-    std::printf("%s", bands_table(name, bands).c_str());
+    std::printf("%s", bands_table(std::string(name) + (smooth ? " (smoothed)" : ""), bands).c_str());
     std::fprintf(stderr, "[evaluate-scenes] %s: %.0f s\n", name,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
@@ -143,12 +144,14 @@ int main(int argc, char** argv) {
   app.add_option("--evaluate-scenes", evaluate_scenes,
                  "only evaluate this forest behind head_pose.normalise on the demo and Fig. 8 scenes at 1-2.5 m");
   app.add_option("--frame-step", frame_step, "--evaluate-scenes: every n-th frame")->check(CLI::PositiveNumber);
+  bool smooth = false;
+  app.add_flag("--smooth", smooth, "--evaluate-scenes: score head_pose.smooth's output (defaults)");
   CLI11_PARSE(app, argc, argv);
 
   try {
     const Preset p = kPresets.at(preset);
     if (!evaluate_scenes.empty()) {
-      run_scene_evaluation(evaluate_scenes, frame_step);
+      run_scene_evaluation(evaluate_scenes, frame_step, smooth);
       return 0;
     }
     if (out.empty() && evaluate.empty()) throw InvalidInput("--out is required (the .forest file to write)");

@@ -9,6 +9,7 @@
 #include "perspecta/errors.hpp"
 #include "perspecta/eval/head_pose_eval.hpp"
 #include "perspecta/head_pose/forest_node.hpp"
+#include "perspecta/head_pose/head_pose_smoother.hpp"
 #include "perspecta/head_pose/normalise_node.hpp"
 #include "perspecta/messages/scene_truth.hpp"
 #include "perspecta/synthetic/scene_parser.hpp"
@@ -41,6 +42,7 @@ std::vector<DistanceBand> evaluate_on_scene(const SceneEvaluationOptions& o) {
     const synthetic::World world(std::move(scene));
     DistanceBand band;
     band.distance_m = d;
+    HeadPoseSmoother smoother{SmootherParams{}};
     std::vector<double> angle, yaw, pitch, position;
     for (std::int64_t k = 0; k < world.scene().frames; k += o.frame_step) {
       synthetic::RenderedFrame r = world.render(k, true, o.seed, false);
@@ -54,8 +56,7 @@ std::vector<DistanceBand> evaluate_on_scene(const SceneEvaluationOptions& o) {
       h.push("skeleton", std::make_shared<HeadPositions>(truth.skeleton));
       h.tick();
       const auto est = h.output<HeadPoses>("heads");
-      const HeadPoses none;
-      const HeadPoses& e = est ? *est : none;
+      const HeadPoses e = o.smooth && est ? smoother.update(*est) : est ? *est : HeadPoses{};
       int paired = 0;
       for (const eval::HeadPoseError& err : eval::compare_head_poses(e, truth.heads, o.radius_m)) {
         ++band.truths;

@@ -20,6 +20,7 @@ struct SceneEvaluationOptions {
   std::uint64_t seed = 1;                        // sensor noise and skeleton noise
   std::string mode = "robot_frame";              // head_pose.normalise mode
   double radius_m = 0.25;                        // detection radius (eval.head_pose)
+  bool smooth = false;                           // score head_pose.smooth's output (defaults) instead
 };
 
 struct DistanceBand {
