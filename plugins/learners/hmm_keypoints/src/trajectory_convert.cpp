@@ -13,6 +13,16 @@ Demonstration to_demonstration(const Trajectory& t) {
   return d;
 }
 
+std::vector<Demonstration> to_demonstrations(const std::vector<Trajectory>& t) {
+  std::vector<Demonstration> d;
+  for (const auto& x : t) d.push_back(to_demonstration(x));
+  return d;
+}
+
+std::vector<std::string> columns_of(const std::vector<Trajectory>& t) {
+  return t.empty() ? std::vector<std::string>{} : t.front().dims;
+}
+
 Trajectory to_trajectory(const Demonstration& d, std::vector<std::string> dims) {
   Trajectory t;
   t.name = d.name;

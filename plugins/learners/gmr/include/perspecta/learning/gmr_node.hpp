@@ -10,8 +10,6 @@ namespace perspecta {
 class GmrLearner : public TrajectoryLearner {
  public:
   Trajectory learn(const std::vector<Trajectory>& demos) override {
-    std::vector<learning::Demonstration> d;
-    for (const auto& t : demos) d.push_back(learning::to_demonstration(t));
     learning::GmrOptions o;
     o.gmm.components = components_;
     o.gmm.max_iterations = iterations_;
@@ -19,9 +17,9 @@ class GmrLearner : public TrajectoryLearner {
     o.alignment = learning::parse_phase_method(alignment_, "learner.gmr");
     o.dtw_band = dtw_band_;
     o.output_samples = output_samples_;
-    const std::vector<std::string> dims = demos.empty() ? std::vector<std::string>{} : demos.front().dims;
+    const std::vector<std::string> dims = learning::columns_of(demos);
     o.angle_columns = learning::angle_columns(dims);
-    return learning::to_trajectory(learning::learn_gmr(std::move(d), o).generalised, dims);
+    return learning::to_trajectory(learning::learn_gmr(learning::to_demonstrations(demos), o).generalised, dims);
   }
 
  protected:

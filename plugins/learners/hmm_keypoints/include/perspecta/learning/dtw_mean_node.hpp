@@ -10,10 +10,8 @@ namespace perspecta {
 class DtwMeanLearner : public TrajectoryLearner {
  public:
   Trajectory learn(const std::vector<Trajectory>& demos) override {
-    std::vector<learning::Demonstration> d;
-    for (const auto& t : demos) d.push_back(learning::to_demonstration(t));
-    return learning::to_trajectory(learning::dtw_mean_trajectory(std::move(d), dtw_band_),
-                                   demos.empty() ? std::vector<std::string>{} : demos.front().dims);
+    return learning::to_trajectory(learning::dtw_mean_trajectory(learning::to_demonstrations(demos), dtw_band_),
+                                   learning::columns_of(demos));
   }
 
  protected:

@@ -13,8 +13,6 @@ namespace perspecta {
 class HmmKeypointLearner : public TrajectoryLearner {
  public:
   Trajectory learn(const std::vector<Trajectory>& demos) override {
-    std::vector<learning::Demonstration> d;
-    for (const auto& t : demos) d.push_back(learning::to_demonstration(t));
     learning::LearnerOptions o;
     o.lbg.codebook_size = codebook_size_;
     o.lbg.split_epsilon = split_epsilon_;
@@ -39,7 +37,7 @@ class HmmKeypointLearner : public TrajectoryLearner {
     o.weighting = weighting_ == "inverse_variance" ? learning::KeypointWeighting::inverse_variance
                                                    : learning::KeypointWeighting::uniform;
     o.output_samples = output_samples_;
-    const std::vector<std::string> dims = demos.empty() ? std::vector<std::string>{} : demos.front().dims;
+    const std::vector<std::string> dims = learning::columns_of(demos);
     if (angle_names_.empty()) {
       o.angle_columns = learning::angle_columns(dims);
     } else {
@@ -51,7 +49,7 @@ class HmmKeypointLearner : public TrajectoryLearner {
         o.angle_columns.push_back(int(it - dims.begin()));
       }
     }
-    learning::LearningResult r = learning::learn_generalised_trajectory(std::move(d), o);
+    learning::LearningResult r = learning::learn_generalised_trajectory(learning::to_demonstrations(demos), o);
     if (!model_file_.empty()) learning::save_model(r.model, model_file_);
     if (!run_model_file_.empty()) learning::save_model(r.model, run_model_file_);
     return learning::to_trajectory(r.generalised, dims);

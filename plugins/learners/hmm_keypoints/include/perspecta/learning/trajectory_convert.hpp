@@ -9,6 +9,9 @@
 namespace perspecta::learning {
 
 Demonstration to_demonstration(const Trajectory& t);
+std::vector<Demonstration> to_demonstrations(const std::vector<Trajectory>& t);
+// The column names of the first trajectory (empty for none).
+std::vector<std::string> columns_of(const std::vector<Trajectory>& t);
 Trajectory to_trajectory(const Demonstration& d, std::vector<std::string> dims);
 // Column indices whose names are angles (roll, pitch, yaw; case-insensitive).
 std::vector<int> angle_columns(const std::vector<std::string>& dims);

@@ -70,9 +70,7 @@ class MultimodalLearner : public Node {
     o.promp.dtw_band = dtw_band_;
     o.start_sigma = start_sigma_;
     o.angle_columns = learning::angle_columns(dims);
-    std::vector<learning::Demonstration> d;
-    for (const auto& t : demos_) d.push_back(learning::to_demonstration(t));
-    const learning::MultimodalResult r = learning::learn_multimodal(std::move(d), o);
+    const learning::MultimodalResult r = learning::learn_multimodal(learning::to_demonstrations(demos_), o);
     TrajectorySet modes, reproductions, used;
     modes.name = "modes";
     for (const auto& g : r.generalised) modes.trajectories.push_back(learning::to_trajectory(g, dims));

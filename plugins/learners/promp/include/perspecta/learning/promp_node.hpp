@@ -12,10 +12,8 @@ namespace perspecta {
 class PrompLearner : public TrajectoryLearner {
  public:
   Trajectory learn(const std::vector<Trajectory>& demos) override {
-    std::vector<learning::Demonstration> d;
-    for (const auto& t : demos) d.push_back(learning::to_demonstration(t));
-    const std::vector<std::string> dims = demos.empty() ? std::vector<std::string>{} : demos.front().dims;
-    return learning::to_trajectory(learning::learn_promp(std::move(d), options(dims)).generalised, dims);
+    const std::vector<std::string> dims = learning::columns_of(demos);
+    return learning::to_trajectory(learning::learn_promp(learning::to_demonstrations(demos), options(dims)).generalised, dims);
   }
 
   learning::PrompOptions options(const std::vector<std::string>& dims) const {
