@@ -80,12 +80,16 @@ int publish(const Args& a) {
 }
 
 int subscribe(const Args& a) {
-  const auto t0 = Clock::now();
+  const auto started = Clock::now();
   testing::Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
   network(sub, a);
   sub.param("wait_for_publisher_s", a.wait).param("report_loss", true);
   if (a.frames > 0) sub.param("frames", ParamValue(a.frames));
   sub.open();
+  // first_ms counts from the reader's creation (discovery and the first frame), not from
+  // the process start (loading libraries on a loaded machine is not the bridge's doing).
+  const auto t0 = Clock::now();
+  const double startup_ms = std::chrono::duration<double>(t0 - started).count() * 1e3;
   double first_ms = -1;
   std::int64_t exact = 0, received = 0, first_index = -1, last_index = -1;
   while (sub.tick()) {
@@ -103,7 +107,7 @@ int subscribe(const Args& a) {
   std::string log;
   sub.finish();
   const auto loss = sub.output<Metrics>("loss");
-  nlohmann::json out{{"event", "done"}, {"received", received}, {"exact", exact}, {"first_ms", first_ms},
+  nlohmann::json out{{"event", "done"}, {"received", received}, {"exact", exact}, {"first_ms", first_ms}, {"startup_ms", startup_ms},
                      {"first_index", first_index}, {"last_index", last_index},
                      {"seconds", std::chrono::duration<double>(Clock::now() - t0).count()}};
   if (loss)

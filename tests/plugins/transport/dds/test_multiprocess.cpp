@@ -83,8 +83,10 @@ TEST(DdsMultiProcess, KilledSubscriberIsReplacedWithoutStallingThePublisher) {
   // limit (10 s): the longest pause between two frames stays below a second.
   EXPECT_LT(p["max_gap_ms"].get<double>(), 1000.0) << describe(pub);
   std::cerr << "publisher: 180 frames in " << p["duration_s"] << " s, longest pause " << p["max_gap_ms"]
-            << " ms; new subscriber's first frame after " << s["first_ms"] << " ms\n";
-  // The new subscriber's first frame within 1 s of its start, and every frame after it.
+            << " ms; new subscriber's first frame after " << s["first_ms"] << " ms (process start-up "
+            << s["startup_ms"] << " ms before)\n";
+  // The new subscriber's first frame within 1 s of its reader's creation (its process
+  // start-up before that is reported as startup_ms), and every frame after it exact.
   // Keep-last 10 (ROS 2's default profile) lets a reader slower than 30 Hz skip frames;
   // it stays with the stream to its last frame.
   EXPECT_GT(s["received"].get<int>(), 10) << describe(second);
