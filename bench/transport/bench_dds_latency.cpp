@@ -26,6 +26,7 @@
 #include "perspecta/dds/publish_node.hpp"
 #include "perspecta/dds/subscribe_node.hpp"
 #include "perspecta/testing/harness.hpp"
+#include "loopback_params.hpp"
 #include "private_network.hpp"
 #include "test_messages.hpp"
 
@@ -51,9 +52,7 @@ double quantile(std::vector<double> v, double q) {
 }
 
 void network(perspecta::testing::Harness& h, const std::string& topic) {
-  h.param("topic", topic.c_str()).param("type", "perspecta.RgbdFrame").param("interface", "lo");
-  h.param("multicast", false).param("peers", ParamValue(std::vector<std::string>{"127.0.0.1"}));
-  h.param("qos", "lossless");
+  dds::testing::on_loopback(h, topic, "perspecta.RgbdFrame").param("qos", "lossless");
 }
 
 constexpr std::size_t kFrameBytes = 640 * 480 * 3 + 640 * 480 * 4;   // bgr8 + 32FC1

@@ -15,6 +15,7 @@
 #include "perspecta/dds/subscribe_node.hpp"
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/testing/harness.hpp"
+#include "loopback_params.hpp"
 #include "test_messages.hpp"
 
 using namespace perspecta;
@@ -49,8 +50,7 @@ Args parse(int argc, char** argv) {
 }
 
 void network(testing::Harness& h, const Args& a) {
-  h.param("topic", a.topic.c_str()).param("type", "perspecta.RgbdFrame").param("interface", "lo");
-  h.param("multicast", false).param("peers", ParamValue(std::vector<std::string>{"127.0.0.1"}));
+  dds::testing::on_loopback(h, a.topic, "perspecta.RgbdFrame");
   h.param("qos", a.qos.c_str()).param("reliability", a.reliability.c_str()).param("liveliness_s", a.liveliness);
 }
 

@@ -7,19 +7,16 @@
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/perception.hpp"
 #include "perspecta/testing/harness.hpp"
+#include "loopback_params.hpp"
 #include "private_network.hpp"
 #include "ros2_msgs.h"
 
 using namespace perspecta;
 using perspecta::testing::Harness;
 
-namespace {
+using dds::testing::on_loopback;
 
-Harness& network(Harness& h, const std::string& topic, const std::string& type) {
-  h.param("topic", topic.c_str()).param("type", type.c_str()).param("interface", "lo").param("multicast", false);
-  h.param("peers", ParamValue(std::vector<std::string>{"127.0.0.1"}));
-  return h;
-}
+namespace {
 
 // The InvalidInput's text, or "" if `f` did not throw one.
 template <class F>
@@ -37,7 +34,7 @@ std::string invalid_input(F f) {
 TEST(DdsBadInput, UnknownTypeNameNamesTopicAndListsTypes) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   Harness sub(std::make_unique<dds::DdsSubscribe>());
-  network(sub, "/bad/type", "perspecta.Nope");
+  on_loopback(sub, "/bad/type", "perspecta.Nope");
   const std::string e = invalid_input([&] { sub.open(); });
   EXPECT_NE(e.find("'/bad/type'"), std::string::npos) << e;
   EXPECT_NE(e.find("perspecta.Nope"), std::string::npos) << e;
@@ -47,7 +44,7 @@ TEST(DdsBadInput, UnknownTypeNameNamesTopicAndListsTypes) {
 TEST(DdsBadInput, TopicWithNoPublisherFailsAfterTheWait) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   Harness sub(std::make_unique<dds::DdsSubscribe>());
-  network(sub, "/bad/silent", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 0.3).open();
+  on_loopback(sub, "/bad/silent", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 0.3).open();
   const auto t0 = std::chrono::steady_clock::now();
   const std::string e = invalid_input([&] { sub.tick(); });
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
@@ -58,9 +55,9 @@ TEST(DdsBadInput, TopicWithNoPublisherFailsAfterTheWait) {
 TEST(DdsBadInput, TypeMismatchBetweenPublisherAndSubscriberNamesBothTypes) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   Harness pub(std::make_unique<dds::DdsPublish>());
-  network(pub, "/bad/mismatch", "perspecta.Metrics").open();
+  on_loopback(pub, "/bad/mismatch", "perspecta.Metrics").open();
   Harness sub(std::make_unique<dds::DdsSubscribe>());
-  network(sub, "/bad/mismatch", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 2.0).open();
+  on_loopback(sub, "/bad/mismatch", "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 2.0).open();
   const std::string e = invalid_input([&] { sub.tick(); });
   EXPECT_NE(e.find("'/bad/mismatch'"), std::string::npos) << e;
   EXPECT_NE(e.find("perspecta_msgs::msg::dds_::Metrics_"), std::string::npos) << e;
@@ -70,9 +67,9 @@ TEST(DdsBadInput, TypeMismatchBetweenPublisherAndSubscriberNamesBothTypes) {
 TEST(DdsBadInput, BestEffortWriterDoesNotServeAReliableReader) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   Harness pub(std::make_unique<dds::DdsPublish>());
-  network(pub, "/bad/qos", "perspecta.Metrics").param("qos", "sensor_data").open();
+  on_loopback(pub, "/bad/qos", "perspecta.Metrics").param("qos", "sensor_data").open();
   Harness sub(std::make_unique<dds::DdsSubscribe>());
-  network(sub, "/bad/qos", "perspecta.Metrics").param("wait_for_publisher_s", 2.0).open();
+  on_loopback(sub, "/bad/qos", "perspecta.Metrics").param("wait_for_publisher_s", 2.0).open();
   const std::string e = invalid_input([&] { sub.tick(); });
   EXPECT_NE(e.find("'/bad/qos'"), std::string::npos) << e;
   EXPECT_NE(e.find("reliability"), std::string::npos) << e;
@@ -96,7 +93,7 @@ TEST(DdsBadInput, MalformedImageSampleNamesTopicAndWhatIsWrong) {
   ASSERT_GT(writer, 0);
 
   Harness sub(std::make_unique<dds::DdsSubscribe>());
-  network(sub, "/bad/image", "perspecta.Image").param("wait_for_publisher_s", 2.0).open();
+  on_loopback(sub, "/bad/image", "perspecta.Image").param("wait_for_publisher_s", 2.0).open();
   std::vector<std::uint8_t> pixels(100, 7);
   sensor_msgs_msg_dds__Image_ img{};
   img.header.frame_id = const_cast<char*>("x");
@@ -123,7 +120,7 @@ TEST(DdsBadInput, MalformedImageSampleNamesTopicAndWhatIsWrong) {
 TEST(DdsBadInput, PublishingAnotherTypeThanDeclaredNamesTheTopic) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   Harness pub(std::make_unique<dds::DdsPublish>());
-  network(pub, "/bad/declared", "perspecta.Metrics").open();
+  on_loopback(pub, "/bad/declared", "perspecta.Metrics").open();
   pub.push("in", std::make_shared<PerceptionMatrix>());
   const std::string e = invalid_input([&] { pub.tick(); });
   EXPECT_NE(e.find("'/bad/declared'"), std::string::npos) << e;
@@ -133,7 +130,7 @@ TEST(DdsBadInput, PublishingAnotherTypeThanDeclaredNamesTheTopic) {
 TEST(DdsBadInput, BadTopicNameIsRefusedAtOpen) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   Harness pub(std::make_unique<dds::DdsPublish>());
-  network(pub, "camera", "perspecta.RgbdFrame");
+  on_loopback(pub, "camera", "perspecta.RgbdFrame");
   const std::string e = invalid_input([&] { pub.open(); });
   EXPECT_NE(e.find("'camera'"), std::string::npos) << e;
   EXPECT_NE(e.find("must start with '/'"), std::string::npos) << e;

@@ -15,6 +15,7 @@
 #include "perspecta/messages/tracking.hpp"
 #include "perspecta/messages/trajectory.hpp"
 #include "perspecta/testing/harness.hpp"
+#include "loopback_params.hpp"
 #include "private_network.hpp"
 #include "test_messages.hpp"
 
@@ -23,19 +24,16 @@ using perspecta::testing::Harness;
 
 namespace {
 
-void network(Harness& h, const std::string& topic, const std::string& type) {
-  h.param("topic", topic.c_str()).param("type", type.c_str()).param("interface", "lo").param("multicast", false);
-  h.param("peers", ParamValue(std::vector<std::string>{"127.0.0.1"}));
-}
+using dds::testing::on_loopback;
 
 // Publishes `m` on `topic` and returns what dds.subscribe emits for it.
 MessagePtr round_trip(const std::string& topic, MessagePtr m, const std::map<std::string, ParamValue>& pub_params = {}) {
   Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
-  network(pub, topic, std::string(m->type_name()));
+  on_loopback(pub, topic, std::string(m->type_name()));
   for (const auto& [k, v] : pub_params) pub.param(k, v);
   pub.open();
   Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
-  network(sub, topic, std::string(m->type_name()));
+  on_loopback(sub, topic, std::string(m->type_name()));
   sub.param("wait_for_publisher_s", 5.0);
   sub.open();
   pub.push("in", m);

@@ -11,18 +11,13 @@
 #include "perspecta/messages/image_message.hpp"
 #include "perspecta/testing/harness.hpp"
 #include "perspecta/testing/temp_dir.hpp"
+#include "loopback_params.hpp"
 #include "private_network.hpp"
 
 using namespace perspecta;
 using perspecta::testing::Harness;
 
 namespace {
-
-Harness& network(Harness& h, const std::string& topic) {
-  h.param("topic", topic.c_str()).param("type", "perspecta.Image").param("interface", "lo").param("multicast", false);
-  h.param("peers", ParamValue(std::vector<std::string>{"127.0.0.1"}));
-  return h;
-}
 
 std::string fnv1a_hex(const std::vector<std::uint8_t>& d) {
   std::uint64_t h = 14695981039346656037ULL;
@@ -54,9 +49,9 @@ TEST(DdsInterop, DISABLED_FastDdsReceivesPerspectasImageAndSendsOneBackBitExact)
   for (std::size_t i = 0; i < img->image.data.size(); ++i) img->image.data[i] = std::uint8_t((i * 31) ^ (i >> 5));
 
   Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
-  network(sub, "/interop/from_fastdds").param("wait_for_publisher_s", 15.0).open();
+  dds::testing::on_loopback(sub, "/interop/from_fastdds", "perspecta.Image").param("wait_for_publisher_s", 15.0).open();
   Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
-  network(pub, "/interop/to_fastdds").param("wait_for_subscribers", 1).param("wait_for_subscribers_s", 15.0).open();
+  dds::testing::on_loopback(pub, "/interop/to_fastdds", "perspecta.Image").param("wait_for_subscribers", 1).param("wait_for_subscribers_s", 15.0).open();
   pub.push("in", img);
   pub.tick();
 
