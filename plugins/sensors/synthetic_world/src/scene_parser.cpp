@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "perspecta/data_text.hpp"
 #include "perspecta/errors.hpp"
 
 namespace perspecta::synthetic {
@@ -42,7 +43,10 @@ class Reader {
       const YAML::Mark m = n.Mark();
       if (m.line >= 0) s << ":" << m.line + 1 << ":" << m.column + 1;
     }
-    s << ": " << (path.empty() ? "(top level)" : path) << ": " << msg;
+    // Keys and values come from the file: quote them as \xNN when they are not UTF-8, so the
+    // message stays writable into run.json (issue 16, found by fuzz/targets/scene.cpp).
+    auto utf8 = [](const std::string& t) { return invalid_utf8_at(t) ? quoted_text(t, t.size()) : t; };
+    s << ": " << (path.empty() ? "(top level)" : utf8(path)) << ": " << utf8(msg);
     errors_.push_back(s.str());
   }
   bool ok() const { return errors_.empty(); }
