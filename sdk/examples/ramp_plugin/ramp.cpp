@@ -4,9 +4,12 @@
 
 class Ramp : public perspecta::Node {
  public:
+  // A typed port: name, type and description once, for setup() and process().
+  static constexpr perspecta::Out<perspecta::Metrics> kMetrics{"metrics", "the ramp value"};
+
   void setup(perspecta::Spec& s) override {
     s.describe("Emits the metric `ramp` = k * step on tick k, for `frames` ticks.");
-    s.output<perspecta::Metrics>("metrics", "the ramp value");
+    s.output(kMetrics);
     s.param(frames_, "frames", "number of ticks", 5).range(1, 1000000);
     s.param(step_, "step", "increment per tick", 1.0);
   }
@@ -15,7 +18,7 @@ class Ramp : public perspecta::Node {
     perspecta::Metrics m;
     m.index = c.tick();
     m.set("ramp", step_ * double(c.tick()));
-    c.emit("metrics", std::move(m));
+    c.emit(kMetrics, std::move(m));
   }
 
  private:

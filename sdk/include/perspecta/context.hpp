@@ -11,6 +11,7 @@
 
 #include "perspecta/errors.hpp"
 #include "perspecta/message.hpp"
+#include "perspecta/ports.hpp"
 #include "perspecta/params.hpp"
 
 namespace perspecta {
@@ -55,6 +56,15 @@ class Context {
     check_type(s, T::kType);
     return std::static_pointer_cast<const T>(s.message);
   }
+  // Typed port constants (ports.hpp): the type comes with the port.
+  template <class T>
+  std::shared_ptr<const T> get(const In<T>& port) const {
+    return get<T>(port.name);
+  }
+  template <class T>
+  std::shared_ptr<const T> get(const OptionalIn<T>& port) const {
+    return get_if<T>(port.name);
+  }
   MessagePtr get_message(std::string_view port) const { return input_slot(port).message; }
   bool has(std::string_view port) const { return static_cast<bool>(input_slot(port).message); }
 
@@ -72,6 +82,15 @@ class Context {
   void emit(std::string_view port, T&& value) {
     using U = std::decay_t<T>;
     emit(port, std::shared_ptr<const U>(std::make_shared<U>(std::forward<T>(value))));
+  }
+
+  template <class T, class V>
+  void emit(const Out<T>& port, V&& value) {
+    using U = std::decay_t<V>;
+    static_assert(std::is_same_v<U, T> || std::is_same_v<U, std::shared_ptr<T>> ||
+                      std::is_same_v<U, std::shared_ptr<const T>>,
+                  "emit(port, value): the value's type is not the port's message type");
+    emit(port.name, std::forward<V>(value));
   }
 
   // Sources call this when their stream has ended (nothing emitted this tick).

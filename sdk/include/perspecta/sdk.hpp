@@ -5,4 +5,5 @@
 #include "perspecta/messages.hpp"
 #include "perspecta/node.hpp"
 #include "perspecta/plugin.hpp"
+#include "perspecta/ports.hpp"
 #include "perspecta/roles.hpp"

@@ -9,6 +9,7 @@
 
 #include "perspecta/message.hpp"
 #include "perspecta/params.hpp"
+#include "perspecta/ports.hpp"
 
 namespace perspecta {
 
@@ -34,6 +35,19 @@ class Spec {
   template <class T>
   PortSpec& output(std::string name, std::string doc = {}) {
     return add_port(outputs_, std::move(name), std::string(T::kType), std::move(doc), false);
+  }
+  // Typed port constants (ports.hpp).
+  template <class T>
+  PortSpec& input(const In<T>& port) {
+    return input<T>(port.name, port.doc);
+  }
+  template <class T>
+  PortSpec& input(const OptionalIn<T>& port) {
+    return optional_input<T>(port.name, port.doc);
+  }
+  template <class T>
+  PortSpec& output(const Out<T>& port) {
+    return output<T>(port.name, port.doc);
   }
 
   // Declares a parameter bound to a member; the member holds the default until bound.
