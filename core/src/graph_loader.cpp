@@ -542,7 +542,12 @@ std::string path_problem(const ParamSpec& spec, const ParamValue& v) {
 // Unknown plugins: the nearest installed kinds and where plugins are looked for.
 std::string unknown_plugin_message(const std::string& kind, const std::vector<std::string>& kinds) {
   std::string msg = "unknown plugin '" + kind + "'" + suggest(kind, kinds);
-  const std::vector<std::string> near = nearest_names(kind, kinds, 5);
+  // Kinds of the same area (the part before the '.') first: they are what was meant.
+  const std::string area = kind.substr(0, kind.find('.') + 1);
+  std::vector<std::string> same_area;
+  for (const auto& k : kinds)
+    if (!area.empty() && k.compare(0, area.size(), area) == 0) same_area.push_back(k);
+  const std::vector<std::string> near = nearest_names(kind, same_area.empty() ? kinds : same_area, 5);
   msg += near.empty() ? "; no plugins are installed" : "; nearest installed: " + list(near);
   return msg + " (see `perspecta plugins`; add a folder with --plugin-path or the config's plugin_path)";
 }

@@ -199,3 +199,22 @@ TEST(Variables, ADefaultIsUsedWhenTheVariableIsUnset) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(UnknownPlugin, NamesTheNearestKindsOfItsAreaAndThePluginPath) {
+  const std::string text = kChain + "  n: { plugin: test.scal, inputs: { in: count.value } }\n";
+  const auto r = run_perspecta("validate " + write_config("unknown-plugin", text).string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(":" + place_of(text, "test.scal") + ": nodes.n.plugin: unknown plugin 'test.scal' (did you mean "
+                       "'test.scale'?); nearest installed: test.scale, "),
+            std::string::npos)
+      << r.err;
+  // Only the nearest kinds, all of the same area, and where plugins come from.
+  const std::string line = r.err.substr(r.err.find("nearest installed: "), r.err.find(" (see") - r.err.find("nearest installed: "));
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 4) << line;
+  EXPECT_EQ(line.find("tracker."), std::string::npos) << line;
+  EXPECT_NE(r.err.find("add a folder with --plugin-path or the config's plugin_path"), std::string::npos) << r.err;
+}
+
+}  // namespace
