@@ -1,4 +1,9 @@
 perspecta_add_test(test_sdk SOURCES test_params.cpp test_harness.cpp test_messages.cpp test_ports.cpp)
+# The optional OpenCV interop header, where OpenCV is installed.
+find_package(OpenCV QUIET COMPONENTS core)
+if(OpenCV_FOUND)
+  perspecta_add_test(test_sdk_interop_opencv SOURCES test_interop_opencv.cpp LIBRARIES opencv_core)
+endif()
 
 # The example plugin in sdk/examples/, built against the *installed* SDK and run by the
 # installed `perspecta` from a YAML config.
