@@ -127,6 +127,14 @@ class Reader {
   void positive(const YAML::Node& m, const std::string& path, const char* key, double& out) {
     real(m, path, key, out, 1e-9, 1e300, "must be > 0");
   }
+  // > 0 and at most `hi` (sizes: a value beyond any room is refused, issue 16).
+  void positive_at_most(const YAML::Node& m, const std::string& path, const char* key, double& out, double hi,
+                        const char* hi_text) {
+    double v = out;
+    positive(m, path, key, v);
+    if (v > hi) return real(m, path, key, out, -1e300, hi, hi_text);
+    out = v;
+  }
   void angle_deg(const YAML::Node& m, const std::string& path, const char* key, double& out_rad) {
     double d = rad2deg(out_rad);
     real(m, path, key, d);
@@ -518,7 +526,7 @@ void head(Reader& r, const YAML::Node& n, const std::string& p, HeadSpec& h, con
       r.error(n, p, "model: obj needs 'file'");
     else
       h.obj_file = r.file_path(n["file"], Reader::join(p, "file"));
-    r.real(n, p, "scale", h.obj_scale, 1e-9, 1e4, "must be > 0 and at most 10000");
+    r.positive_at_most(n, p, "scale", h.obj_scale, 1e4, "at most 10000");
     if (n["ypr_deg"])
       if (auto v = r.ypr_deg(n["ypr_deg"], Reader::join(p, "ypr_deg"))) h.obj_ypr = *v;
   } else {
@@ -687,19 +695,19 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
       } else if (shape == "cylinder") {
         o.shape = Shape::cylinder;
         if (!n["radius"] || !n["height"]) r.error(n, p, "shape: cylinder needs 'radius' and 'height' (metres)");
-        r.real(n, p, "radius", o.radius, 1e-9, Reader::kMaxCoordinateM, "must be > 0 and at most 100 m");
-        r.real(n, p, "height", o.height, 1e-9, Reader::kMaxCoordinateM, "must be > 0 and at most 100 m");
+        r.positive_at_most(n, p, "radius", o.radius, Reader::kMaxCoordinateM, "at most 100 m");
+        r.positive_at_most(n, p, "height", o.height, Reader::kMaxCoordinateM, "at most 100 m");
         unused({"size", "mesh", "scale"});
       } else if (shape == "sphere") {
         o.shape = Shape::sphere;
         if (!n["radius"]) r.error(n, p, "shape: sphere needs 'radius' (metres)");
-        r.real(n, p, "radius", o.radius, 1e-9, Reader::kMaxCoordinateM, "must be > 0 and at most 100 m");
+        r.positive_at_most(n, p, "radius", o.radius, Reader::kMaxCoordinateM, "at most 100 m");
         unused({"size", "height", "mesh", "scale"});
       } else if (shape == "mesh") {
         o.shape = Shape::mesh;
         if (!n["mesh"]) r.error(n, p, "shape: mesh needs 'mesh' (an OBJ file)");
         else o.mesh_file = r.file_path(n["mesh"], p + ".mesh");
-        r.real(n, p, "scale", o.mesh_scale, 1e-9, 1e4, "must be > 0 and at most 10000");
+        r.positive_at_most(n, p, "scale", o.mesh_scale, 1e4, "at most 10000");
         unused({"size", "radius", "height"});
       } else if (n["shape"]) {
         r.error(n["shape"], p + ".shape", "unknown shape '" + shape + "' (box, cylinder, sphere, mesh)");
