@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../core/cli_runner.hpp"
+#include "../plugins/perspective/markerless/final_metrics.hpp"
 #include "perspecta/data.hpp"
 
 namespace fs = std::filesystem;
@@ -65,16 +66,7 @@ constexpr double kDemoL = 0.30;                   // measured 0.383 (46/120): th
 constexpr double kDemoP = 0.30;                   // measured 0.383
 constexpr double kDemoTruthP = 1.0;               // variant truth: measured 120/120
 
-std::map<std::string, double> final_metrics(const fs::path& run) {
-  std::map<std::string, double> v;
-  std::istringstream m(slurp(run / "metrics.jsonl"));
-  for (std::string line; std::getline(m, line);) {
-    const auto j = nlohmann::json::parse(line);
-    if (j["node"] == "evaluate" && j.value("final", false) && !j["value"].is_null())
-      v[j["metric"].get<std::string>()] = j["value"].get<double>();
-  }
-  return v;
-}
+using perspecta_test::final_metrics;
 
 TEST(Demo, MarkerlessPerspectiveTakingScoresEveryStageAgainstTheTruth) {
   const fs::path cfg = kConfigs / "perspective_taking.yaml";

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "../../../core/cli_runner.hpp"
+#include "final_metrics.hpp"
 #include "perspecta/synthetic/scene_generator.hpp"
 
 namespace fs = std::filesystem;
@@ -31,14 +31,7 @@ std::map<std::string, double> run_scene(const fs::path& scene, const fs::path& o
                                    std::to_string(kFrames) + " --quiet --out " + out.string(),
                                false);
   EXPECT_EQ(r.exit_code, 0) << scene << "\n" << r.err << r.out;
-  std::map<std::string, double> v;
-  std::istringstream m(slurp(out / "metrics.jsonl"));
-  for (std::string line; std::getline(m, line);) {
-    const auto j = nlohmann::json::parse(line);
-    if (j["node"] == "evaluate" && j.value("final", false) && !j["value"].is_null())
-      v[j["metric"].get<std::string>()] = j["value"].get<double>();
-  }
-  return v;
+  return perspecta_test::final_metrics(out);
 }
 
 // Levels: measured by this test (it prints the figures; the run is deterministic, the

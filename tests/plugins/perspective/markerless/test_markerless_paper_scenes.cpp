@@ -12,7 +12,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "../../../core/cli_runner.hpp"
+#include "final_metrics.hpp"
 #include "perspecta/data.hpp"
 
 namespace fs = std::filesystem;
@@ -39,12 +39,7 @@ SceneRun run_scene(const std::string& scene, int frames, const std::string& vari
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   SceneRun out;
   out.log = r.out + r.err;
-  std::istringstream m(slurp(dir / "run" / "metrics.jsonl"));
-  for (std::string line; std::getline(m, line);) {
-    const auto j = nlohmann::json::parse(line);
-    if (j["node"] == "evaluate" && j.value("final", false))
-      out.final[j["metric"].get<std::string>()] = j["value"].is_null() ? NAN : j["value"].get<double>();
-  }
+  out.final = perspecta_test::final_metrics(dir / "run");
   std::istringstream p(slurp(dir / "run" / "perception" / "perception.jsonl"));
   for (std::string line; std::getline(p, line);) out.perception.push_back(nlohmann::json::parse(line));
   fs::remove_all(dir);
