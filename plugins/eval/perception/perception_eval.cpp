@@ -180,10 +180,19 @@ Metrics to_metrics(const PerceptionScore& s, std::int64_t index) {
   m.set("spurious_objects", double(s.spurious_objects));
   m.set("person_parts", double(s.person_parts));
   m.set("person_part_frames", double(s.frames_with_person_part));
+  // Counts, so that figures over several runs can be summed.
+  m.set("frames", double(s.frames));
   m.set("true_heads", double(s.true_heads));
+  m.set("found_heads", double(s.found_heads));
   m.set("true_objects", double(s.true_objects));
   m.set("found_objects", double(s.found_objects));
+  m.set("right_labels", double(s.right_labels));
   m.set("entries", double(s.entries));
+  m.set("S_right", double(s.s_right));
+  m.set("L_right", double(s.l_right));
+  m.set("P_right", double(s.p_right));
+  m.set("central_true", double(s.central_true));
+  m.set("central_right", double(s.central_right));
   m.set("S_accuracy", s.s_accuracy());
   m.set("L_accuracy", s.l_accuracy());
   m.set("P_accuracy", s.p_accuracy());
