@@ -1,0 +1,59 @@
+// The committed models/heads.forest (camera views; it misses issue 11's 6 deg, see the docs)
+// behind head_pose.normalise (defaults: robot_frame,
+// head-top anchors), from the robot's camera with Kinect-like noise, on the demo scene
+// (parametric heads) and the Fig. 8 scene (MakeHuman heads), the robot moved so that the
+// first person stands 1.0, 1.5, 2.0 and 2.5 m ahead. The figures of docs/head_pose.md,
+// "The committed forest for normalised views", reproduced by
+//   perspecta-train-forest --evaluate-scenes models/heads.forest --frame-step 6
+// Frames and noise are fixed (seed 1): the run is deterministic, so the bounds are the
+// measured values plus 0.3 deg (rounding and float differences between builds); the 95%
+// confidence interval of each mean (Student's t over the heads, core/ab) is in the docs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "perspecta/data.hpp"
+#include "scene_evaluation.hpp"
+
+using namespace perspecta;
+using namespace perspecta::head_pose;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Measured {
+  double distance_m, mean_angle_deg, detection;
+};
+
+void check(const fs::path& scene, int frame_step, const std::vector<Measured>& measured) {
+  SceneEvaluationOptions o;
+  o.scene = scene;
+  o.frame_step = frame_step;
+  const std::vector<DistanceBand> bands = evaluate_on_scene(o);
+  ASSERT_EQ(bands.size(), measured.size());
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    const DistanceBand& b = bands[i];
+    SCOPED_TRACE(scene.filename().string() + " at " + std::to_string(b.distance_m) + " m");
+    EXPECT_DOUBLE_EQ(b.distance_m, measured[i].distance_m);
+    EXPECT_GE(b.detection(), measured[i].detection);
+    EXPECT_LE(b.angle_deg.mean, measured[i].mean_angle_deg + 0.3);
+    EXPECT_EQ(b.false_positives, 0);
+  }
+}
+
+const fs::path kScenes = fs::path(PERSPECTA_SOURCE_DIR) / "configs" / "scenes";
+
+}  // namespace
+
+TEST(CommittedForest, DemoSceneParametricHeadsAtOneToTwoAndAHalfMetres) {
+  // Measured 2026-12-16: 30/30 heads per band (15 frames x 2 people).
+  check(kScenes / "two_people_table.yaml", 6, {{1.0, 28.98, 1.0}, {1.5, 21.58, 1.0}, {2.0, 17.45, 1.0}, {2.5, 15.97, 1.0}});
+}
+
+TEST(CommittedForest, Fig8SceneMakeHumanHeadsAtOneToTwoAndAHalfMetres) {
+  if (!fs::exists(data_path("makehuman") / "base.obj"))
+    GTEST_SKIP() << "MakeHuman data missing: " << data_path("makehuman");
+  // Measured 2026-12-16: 10/10 heads per band.
+  check(kScenes / "fig8_focal_points.yaml", 6, {{1.0, 7.09, 1.0}, {1.5, 7.54, 1.0}, {2.0, 7.41, 1.0}, {2.5, 7.77, 1.0}});
+}
