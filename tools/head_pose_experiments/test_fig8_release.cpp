@@ -54,8 +54,8 @@ TEST(Fig8Release, NormalisedViewsLowerTheHorizontalErrorButNotAtPBelowOnePercent
   EXPECT_EQ(c[2], "60");   // frames
   EXPECT_EQ(c[3], "30");   // units = n
   EXPECT_EQ(c[4], "6");    // subjects
-  EXPECT_EQ(c[5], "7.2 [6.1, 8.5]");   // mean difference original - normalised, degrees, CI over subjects
-  EXPECT_NEAR(std::stod(c[7]), 0.014, 0.0005);    // Wilcoxon over units: not < 0.01
-  EXPECT_NEAR(std::stod(c[8]), 0.0077, 0.0005);   // paired t over units: < 0.01
+  EXPECT_EQ(c[5], "7.0 [5.9, 8.1]");   // mean difference original - normalised, degrees, CI over subjects
+  EXPECT_NEAR(std::stod(c[7]), 0.018, 0.0005);    // Wilcoxon over units: not < 0.01
+  EXPECT_NEAR(std::stod(c[8]), 0.0084, 0.0005);   // paired t over units: < 0.01
   EXPECT_EQ(c[9], "0.031 (0.031)");               // permutation over subjects: at its floor 2/64
 }

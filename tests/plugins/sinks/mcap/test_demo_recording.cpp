@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../../../support/config_copy.hpp"
 #include "../../../support/node_client.hpp"
 #include "perspecta/testing/temp_dir.hpp"
 
@@ -20,6 +21,7 @@ fs::path demo_config_with_mcap_sink(const fs::path& dir, const fs::path& file, i
   const fs::path configs = fs::path(PERSPECTA_SOURCE_DIR) / "configs";
   YAML::Node cfg = YAML::LoadFile((configs / "perspective_taking.yaml").string());
   cfg.remove("variants");
+  perspecta::testing::absolutise_parent_paths(cfg["nodes"], configs);
   cfg["nodes"]["camera"]["params"]["scene"] = (configs / "scenes" / "two_people_table.yaml").string();
   cfg["nodes"]["camera"]["params"]["frames"] = frames;
   YAML::Node sink;
@@ -31,8 +33,8 @@ fs::path demo_config_with_mcap_sink(const fs::path& dir, const fs::path& file, i
   sink["inputs"]["visibility"] = "visibility.visibility";
   sink["inputs"]["views"] = "views.views";
   sink["inputs"]["perception"] = "perception.perception";
-  sink["inputs"]["metrics"] = "eval_visibility.metrics";
-  sink["inputs"]["metrics2"] = "eval_sides.metrics";
+  sink["inputs"]["metrics"] = "evaluate.metrics";
+  sink["inputs"]["metrics2"] = "objects.metrics";
   sink["params"]["path"] = file.string();
   cfg["nodes"]["mcap"] = sink;
   const fs::path out = dir / "demo_mcap.yaml";

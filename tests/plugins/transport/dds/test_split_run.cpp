@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../../../support/config_copy.hpp"
+
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -42,6 +44,7 @@ fs::path split_config(const fs::path& dir) {
     it->second["process"] = source ? "camera" : "perception";
   }
   root.remove("variants");
+  perspecta::testing::absolutise_parent_paths(root["nodes"], configs);
   const fs::path file = dir / "perspective_taking_split.yaml";
   std::ofstream(file) << YAML::Dump(root) << "\n";
   return file;
