@@ -2,6 +2,7 @@
 #pragma once
 
 #include "perspecta/learning/gmr.hpp"
+#include "perspecta/learning/phase_params.hpp"
 #include "perspecta/learning/trajectory_convert.hpp"
 #include "perspecta/roles/trajectory_learner.hpp"
 
@@ -14,9 +15,9 @@ class GmrLearner : public TrajectoryLearner {
     o.gmm.components = components_;
     o.gmm.max_iterations = iterations_;
     o.gmm.ridge = ridge_;
-    o.alignment = learning::parse_phase_method(alignment_, "learner.gmr");
-    o.dtw_band = dtw_band_;
-    o.output_samples = output_samples_;
+    o.alignment = learning::parse_phase_method(phase_.alignment, "learner.gmr");
+    o.dtw_band = phase_.dtw_band;
+    o.output_samples = phase_.output_samples;
     const std::vector<std::string> dims = learning::columns_of(demos);
     o.angle_columns = learning::angle_columns(dims);
     return learning::to_trajectory(learning::learn_gmr(learning::to_demonstrations(demos), o).generalised, dims);
@@ -32,18 +33,13 @@ class GmrLearner : public TrajectoryLearner {
     s.param(iterations_, "em_iterations", "maximum EM iterations", 200).range(1, 100000);
     s.param(ridge_, "ridge", "added to every covariance, as a fraction of each dimension's variance", 1e-4)
         .range(1e-12, 1);
-    s.param(alignment_, "alignment", "how the demonstrations get a common phase", "dtw_to_medoid")
-        .choices({"dtw_to_medoid", "time_normalised"});
-    s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the medoid's length (-1: none)", -1.0)
-        .range(-1, 1);
-    s.param(output_samples_, "output_samples", "samples of the result (0: the reference demonstration's)", 0)
-        .range(0, 1000000);
+    phase_.declare(s);
   }
 
  private:
-  int components_ = 8, iterations_ = 200, output_samples_ = 0;
-  double ridge_ = 1e-4, dtw_band_ = -1.0;
-  std::string alignment_ = "dtw_to_medoid";
+  int components_ = 8, iterations_ = 200;
+  double ridge_ = 1e-4;
+  learning::PhaseParams phase_;
 };
 
 }  // namespace perspecta

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "perspecta/learning/promp.hpp"
+#include "perspecta/learning/phase_params.hpp"
 #include "perspecta/learning/trajectory_convert.hpp"
 #include "perspecta/roles/trajectory_learner.hpp"
 
@@ -22,9 +23,9 @@ class PrompLearner : public TrajectoryLearner {
     o.width = width_;
     o.ridge = ridge_;
     o.weight_prior = weight_prior_;
-    o.alignment = learning::parse_phase_method(alignment_, "learner.promp");
-    o.dtw_band = dtw_band_;
-    o.output_samples = output_samples_;
+    o.alignment = learning::parse_phase_method(phase_.alignment, "learner.promp");
+    o.dtw_band = phase_.dtw_band;
+    o.output_samples = phase_.output_samples;
     o.angle_columns = learning::angle_columns(dims);
     return o;
   }
@@ -40,18 +41,13 @@ class PrompLearner : public TrajectoryLearner {
     s.param(ridge_, "ridge", "ridge on the per-demonstration least squares (relative)", 1e-6).range(0, 1);
     s.param(weight_prior_, "weight_prior", "added to the weight covariance's diagonal (fraction of its mean)", 1e-2)
         .range(1e-9, 100);
-    s.param(alignment_, "alignment", "how the demonstrations get a common phase", "dtw_to_medoid")
-        .choices({"dtw_to_medoid", "time_normalised"});
-    s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the medoid's length (-1: none)", -1.0)
-        .range(-1, 1);
-    s.param(output_samples_, "output_samples", "samples of the result (0: the reference demonstration's)", 0)
-        .range(0, 1000000);
+    phase_.declare(s);
   }
 
  private:
-  int basis_ = 20, output_samples_ = 0;
-  double width_ = 1.0, ridge_ = 1e-6, weight_prior_ = 1e-2, dtw_band_ = -1.0;
-  std::string alignment_ = "dtw_to_medoid";
+  int basis_ = 20;
+  double width_ = 1.0, ridge_ = 1e-6, weight_prior_ = 1e-2;
+  learning::PhaseParams phase_;
 };
 
 }  // namespace perspecta
