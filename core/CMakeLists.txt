@@ -20,10 +20,12 @@ target_include_directories(perspecta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(perspecta_core PUBLIC perspecta_sdk perspecta_ab yaml-cpp Boost::filesystem TBB::tbb CLI11::CLI11
                                      nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
                                      PRIVATE perspecta_rosbag2)
-target_compile_definitions(perspecta_core PRIVATE
-  PERSPECTA_BUILD_PLUGIN_DIR="${PERSPECTA_PLUGIN_OUTPUT_DIR}"
-  PERSPECTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  PERSPECTA_BUILD_ID="${PERSPECTA_BUILD_ID}")
+# Absolute paths only on the two sources that use them, so that ccache serves every other
+# object of the core to another clone of the same code.
+set_source_files_properties(src/plugin_registry.cpp PROPERTIES
+  COMPILE_DEFINITIONS PERSPECTA_BUILD_PLUGIN_DIR="${PERSPECTA_PLUGIN_OUTPUT_DIR}")
+set_source_files_properties(src/executor.cpp PROPERTIES
+  COMPILE_DEFINITIONS PERSPECTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(perspecta src/cli/main.cpp)
 target_link_libraries(perspecta PRIVATE perspecta_core)

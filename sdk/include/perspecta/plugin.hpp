@@ -57,8 +57,11 @@ struct PluginDescriptor {
 #define PERSPECTA_STDLIB_ID "unknown"
 #endif
 
+// The build id: a plugin built with perspecta_add_plugin gets it from a generated source file
+// (perspecta_plugin_build_id); one built otherwise may define PERSPECTA_BUILD_ID itself.
 #ifndef PERSPECTA_BUILD_ID
-#define PERSPECTA_BUILD_ID "unknown"
+extern "C" const char perspecta_plugin_build_id[];
+#define PERSPECTA_BUILD_ID perspecta_plugin_build_id
 #endif
 
 // The SDK ABI a plugin claims; tests override it to build a deliberately mismatched plugin.
