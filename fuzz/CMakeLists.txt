@@ -27,3 +27,7 @@ perspecta_fuzz_if_built(lasa_mat lasa_mat.cpp lasa_reader_algo)
 perspecta_fuzz_if_built(tum_index tum_index.cpp tum_rgbd_algo)
 perspecta_fuzz_if_built(icl_index icl_index.cpp icl_nuim_algo)
 perspecta_fuzz_if_built(image image.cpp sensor_image_files)
+# Issue 18's readers (issue 16): MCAP, a ROS 2 bag's storage (.mcap / .db3), one CDR message.
+perspecta_fuzz_if_built(mcap mcap.cpp perspecta_mcap)
+perspecta_fuzz_if_built(rosbag2 rosbag2.cpp perspecta_rosbag2)
+perspecta_fuzz_if_built(cdr cdr.cpp perspecta_cdr)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -43,6 +44,27 @@ void expect_clean(F&& parse, const std::string& must_name) {
   try {
     parse();
   } catch (const InvalidInput& e) {
+    const std::string msg = e.what();
+    if (invalid_utf8_at(msg)) {
+      std::fprintf(stderr, "finding: the error message is not UTF-8: %s\n", quoted_text(msg, 400).c_str());
+      std::abort();
+    }
+    if (!must_name.empty() && msg.find(must_name) == std::string::npos) {
+      std::fprintf(stderr, "finding: the error message does not name %s: %s\n", must_name.c_str(), msg.c_str());
+      std::abort();
+    }
+  }
+}
+
+// For libraries below the SDK (formats/: MCAP, CDR, rosbag2), whose documented error types are
+// standard exceptions: `Errors...` are the clean answers, held to the same rules as InvalidInput
+// above (UTF-8, and naming `must_name` when it is not empty). Anything else escapes: a finding.
+template <class... Errors, class F>
+void expect_clean_as(F&& parse, const std::string& must_name) {
+  try {
+    parse();
+  } catch (const std::exception& e) {
+    if (!(... || (dynamic_cast<const Errors*>(&e) != nullptr))) throw;
     const std::string msg = e.what();
     if (invalid_utf8_at(msg)) {
       std::fprintf(stderr, "finding: the error message is not UTF-8: %s\n", quoted_text(msg, 400).c_str());
