@@ -22,12 +22,13 @@ std::filesystem::path dir_for(const std::string& name) { return perspecta::testi
 
 std::string describe(const PeerProcess& p) { return "stdout:\n" + p.out() + "\nstderr:\n" + p.err(); }
 
-// Drops `per_mille` of the UDP packets leaving any socket of this namespace.
+// Drops `per_mille` of the UDP packets arriving at any socket of this namespace (silently,
+// as a lossy network does: see HalfAPercentPacketLossBestEffortCountsGaps).
 bool drop_packets(int per_mille) {
   const std::string cmd =
       "nft add table inet perspecta_loss && "
-      "nft add chain inet perspecta_loss output '{ type filter hook output priority 0; }' && "
-      "nft add rule inet perspecta_loss output meta l4proto udp numgen random mod 1000 lt " +
+      "nft add chain inet perspecta_loss input '{ type filter hook input priority 0; }' && "
+      "nft add rule inet perspecta_loss input meta l4proto udp numgen random mod 1000 lt " +
       std::to_string(per_mille) + " counter drop";
   return std::system(cmd.c_str()) == 0;
 }
@@ -134,11 +135,13 @@ TEST(DdsMultiProcess, HalfAPercentPacketLossReliableLosesNothing) {
   EXPECT_GT(dropped_reliable, 0) << "the rule dropped nothing: the test proved nothing";
 }
 
-// Disabled on 2026-12-16 (merge of the DDS branch): on an idle machine nft drops ~40
-// datagrams during this run, yet the best-effort (`sensor_data`) subscriber receives 149 of
-// 150 frames with no index gap, so either the profile is not best effort on the wire or the
-// lost fragments are recovered. Under load (earlier runs) it counted 50 gaps. Open on issue 13.
-TEST(DdsMultiProcess, DISABLED_HalfAPercentPacketLossBestEffortCountsGaps) {
+// The loss is injected at the receiving end (nft's input hook): a drop in the output hook
+// makes the sender's sendmsg fail with EPERM, and Cyclone then sends the datagram again, so
+// nothing was ever lost on the wire (the first version of this test dropped there and saw 149
+// of 150 frames with no gap). Measured on 2026-12-22 with the input hook, 2-core machine under
+// load: 42 datagrams dropped, 93 frames received, 55 counted lost (a datagram can carry parts of
+// two frames, and the loaded receiver also loses datagrams in its socket buffer).
+TEST(DdsMultiProcess, HalfAPercentPacketLossBestEffortCountsGaps) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   ASSERT_TRUE(drop_packets(5)) << "nft could not add the loss rule";
   const auto dir = dir_for("loss_be");
