@@ -44,23 +44,40 @@ BridgeWriter::~BridgeWriter() {
 
 void BridgeWriter::wait_for_readers(int count, double timeout_s) {
   if (count <= 0) return;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  std::vector<dds_entity_t> all = writers_;
-  if (tick_writer_) all.push_back(tick_writer_);
-  for (;;) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  // Readers are counted on the parts a subscriber must take (the ROS 2 message itself). A ROS 2
+  // node (another vendor, rclcpp) subscribes to those alone, never to perspecta's optional extras
+  // (frame_info, TF) or the tick topic, so waiting for every writer would wait for ever on it.
+  std::vector<dds_entity_t> required, optional;
+  for (std::size_t i = 0; i < writers_.size(); ++i)
+    (codec_.parts()[i].required ? required : optional).push_back(writers_[i]);
+  if (tick_writer_) optional.push_back(tick_writer_);
+  const auto least_matched = [&](const std::vector<dds_entity_t>& ws) {
     int least = count;
-    for (dds_entity_t w : all) {
+    for (dds_entity_t w : ws) {
       dds_publication_matched_status_t st;
       check(dds_get_publication_matched_status(w, &st), "topic '" + topic_ + "'");
       least = std::min(least, int(st.current_count));
     }
-    if (least >= count) return;
-    if (std::chrono::steady_clock::now() > deadline)
+    return least;
+  };
+  for (;;) {
+    const int least = least_matched(required);
+    if (least >= count) break;
+    if (Clock::now() > deadline)
       throw InvalidInput("topic '" + topic_ + "': " + std::to_string(least) + " of " + std::to_string(count) +
                          " expected subscribers after " + std::to_string(timeout_s) +
                          " s (is the other process running, on the same DDS domain and network?)");
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  // A perspecta subscriber takes the extras too and discovers them in the same exchange: give
+  // their writers a moment to match so that the first frame keeps its extras; a ROS 2 peer
+  // never matches them, which is not an error.
+  const Clock::time_point grace = std::min(deadline, Clock::time_point(Clock::now() + std::chrono::milliseconds(500)));
+  while (!optional.empty() && least_matched(optional) < count && Clock::now() < grace)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
 void BridgeWriter::write(const Message& m, const EncodeOptions& o, std::int64_t tick, bool finishing) {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -19,6 +20,8 @@ namespace perspecta::dds::testing {
 // Moves this process into a new network namespace with `lo` up. Returns "" or why not.
 inline std::string enter_private_network() {
   static std::string result = [] {
+    // Already inside a namespace made for it (e.g. `unshare -n` with a packet capture on its lo).
+    if (const char* e = std::getenv("PERSPECTA_DDS_NETNS_READY"); e && std::string(e) == "1") return std::string();
     if (::unshare(CLONE_NEWNET) != 0)
       return std::string("cannot create a network namespace (unshare(CLONE_NEWNET): ") + std::strerror(errno) +
              "; needs root or CAP_SYS_ADMIN)";

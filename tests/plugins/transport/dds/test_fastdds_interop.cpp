@@ -32,11 +32,12 @@ std::string fnv1a_hex(const std::vector<std::uint8_t>& d) {
 
 }  // namespace
 
-// DISABLED: not working yet. Cyclone receives the Fast DDS participant's SPDP (seen in a
-// Cyclone discovery trace), but endpoint discovery (SEDP) never completes, so the writer
-// and readers do not match within the wait. Run it by hand with
-// --gtest_also_run_disabled_tests while investigating; it is not claimed as passing.
-TEST(DdsInterop, DISABLED_FastDdsReceivesPerspectasImageAndSendsOneBackBitExact) {
+// A ROS 2 node on Fast DDS subscribes to the image topic alone, never to perspecta's optional
+// extras (frame_info): the publisher counts subscribers on the parts a subscriber must take. Until
+// 2026-12-22 it waited for readers on every part, so this test timed out with discovery complete
+// (a packet capture showed SEDP finishing within 1.2 s; `PERSPECTA_DDS_NETNS_READY=1` under
+// `unshare -n` lets tcpdump on that namespace's lo see the test's traffic).
+TEST(DdsInterop, FastDdsReceivesPerspectasImageAndSendsOneBackBitExact) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   const auto dir = perspecta::testing::fresh_test_dir("dds", "interop");
   dds::testing::PeerProcess fast({FASTDDS_PEER_PATH, "/interop/to_fastdds", "/interop/from_fastdds", "20"}, dir, "fastdds");

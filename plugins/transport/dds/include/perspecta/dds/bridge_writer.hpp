@@ -19,7 +19,8 @@ class BridgeWriter {
                bool ticks);
   ~BridgeWriter();
 
-  // Blocks until `count` readers matched every part (InvalidInput naming the topic after `timeout_s`).
+  // Blocks until `count` readers matched every required part (InvalidInput naming the topic after
+  // `timeout_s`), then up to 0.5 s more for the optional parts and the tick topic to match too.
   void wait_for_readers(int count, double timeout_s);
   void write(const Message& m, const EncodeOptions& o, std::int64_t tick, bool finishing);
   // The end of the stream (tick mode), then waits until readers acknowledged everything.
