@@ -1,6 +1,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 #include "perspecta/rosbag2/storage.hpp"
@@ -8,30 +9,44 @@
 namespace perspecta::rosbag2 {
 namespace {
 
+// Owners of the connection and the statement: a constructor that throws half-way (a file that
+// is not a database, a missing table) must still close what it opened (found by fuzz_rosbag2).
+struct CloseDb {
+  void operator()(sqlite3* db) const { sqlite3_close(db); }
+};
+struct FinalizeStmt {
+  void operator()(sqlite3_stmt* s) const { sqlite3_finalize(s); }
+};
+using DbHandle = std::unique_ptr<sqlite3, CloseDb>;
+using StmtHandle = std::unique_ptr<sqlite3_stmt, FinalizeStmt>;
+
 // sqlite3 storage (rosbag2_storage_sqlite3): tables topics, messages and, since Iron,
 // message_definitions. Rows stream through one statement, in timestamp order.
 class Db3Storage final : public Storage {
  public:
   // From a file, or from an in-memory image (`image` non-null) for fuzzing.
   Db3Storage(const std::string& name, const std::uint8_t* image, std::size_t size) : name_(name) {
+    // sqlite3_open_v2 hands out a handle even when it fails: owned before it is checked.
+    sqlite3* db = nullptr;
     if (image) {
-      check(sqlite3_open_v2(":memory:", &db_, SQLITE_OPEN_READWRITE, nullptr), "open in memory");
+      const int rc = sqlite3_open_v2(":memory:", &db, SQLITE_OPEN_READWRITE, nullptr);
+      db_.reset(db);
+      check(rc, "open in memory");
       auto* copy = static_cast<unsigned char*>(sqlite3_malloc64(size));
       if (!copy && size) throw std::runtime_error(name_ + ": out of memory");
       std::copy(image, image + size, copy);
-      check(sqlite3_deserialize(db_, "main", copy, size, size,
+      // FREEONCLOSE: sqlite owns `copy` from here on, also when it refuses it.
+      check(sqlite3_deserialize(db_.get(), "main", copy, size, size,
                                 SQLITE_DESERIALIZE_FREEONCLOSE | SQLITE_DESERIALIZE_READONLY),
             "load");
     } else {
-      check(sqlite3_open_v2(name.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr), "open");
+      const int rc = sqlite3_open_v2(name.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+      db_.reset(db);
+      check(rc, "open");
     }
     read_topics();
     read_definitions();
-    prepare(&messages_, "SELECT topic_id, timestamp, data FROM messages ORDER BY timestamp, id");
-  }
-  ~Db3Storage() override {
-    sqlite3_finalize(messages_);
-    sqlite3_close(db_);
+    messages_ = prepare("SELECT topic_id, timestamp, data FROM messages ORDER BY timestamp, id");
   }
 
   const std::vector<TopicInfo>& topics() const override { return topics_; }
@@ -47,10 +62,11 @@ class Db3Storage final : public Storage {
   }
 
   std::optional<BagMessage> next() override {
-    const int rc = sqlite3_step(messages_);
+    sqlite3_stmt* const stmt = messages_.get();
+    const int rc = sqlite3_step(stmt);
     if (rc == SQLITE_DONE) return std::nullopt;
     if (rc != SQLITE_ROW) check(rc, "read messages");
-    const sqlite3_int64 topic_id = sqlite3_column_int64(messages_, 0);
+    const sqlite3_int64 topic_id = sqlite3_column_int64(stmt, 0);
     const auto it = std::find(topic_ids_.begin(), topic_ids_.end(), topic_id);
     if (it == topic_ids_.end()) {
       throw std::runtime_error(name_ + ": a message refers to topic id " + std::to_string(topic_id) +
@@ -58,20 +74,25 @@ class Db3Storage final : public Storage {
     }
     BagMessage m;
     m.topic = static_cast<std::size_t>(it - topic_ids_.begin());
-    m.log_time = static_cast<std::uint64_t>(sqlite3_column_int64(messages_, 1));
-    const auto* blob = static_cast<const std::uint8_t*>(sqlite3_column_blob(messages_, 2));
-    m.data.assign(blob, blob + sqlite3_column_bytes(messages_, 2));
+    m.log_time = static_cast<std::uint64_t>(sqlite3_column_int64(stmt, 1));
+    const auto* blob = static_cast<const std::uint8_t*>(sqlite3_column_blob(stmt, 2));
+    if (blob) m.data.assign(blob, blob + sqlite3_column_bytes(stmt, 2));
     return m;
   }
 
  private:
   void check(int rc, const char* what) const {
     if (rc != SQLITE_OK) {
-      throw std::runtime_error(name_ + ": sqlite3 " + what + ": " + (db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc)));
+      throw std::runtime_error(name_ + ": sqlite3 " + what + ": " +
+                               (db_ ? sqlite3_errmsg(db_.get()) : sqlite3_errstr(rc)));
     }
   }
-  void prepare(sqlite3_stmt** stmt, const char* sql) const {
-    check(sqlite3_prepare_v2(db_, sql, -1, stmt, nullptr), sql);
+  StmtHandle prepare(const char* sql) const {
+    sqlite3_stmt* s = nullptr;
+    const int rc = sqlite3_prepare_v2(db_.get(), sql, -1, &s, nullptr);
+    StmtHandle owned(s);
+    check(rc, sql);
+    return owned;
   }
   static std::string text(sqlite3_stmt* s, int col) {
     const auto* t = sqlite3_column_text(s, col);
@@ -79,33 +100,32 @@ class Db3Storage final : public Storage {
   }
 
   void read_topics() {
-    sqlite3_stmt* s = nullptr;
-    prepare(&s, "SELECT id, name, type, serialization_format FROM topics ORDER BY id");
+    const StmtHandle owned = prepare("SELECT id, name, type, serialization_format FROM topics ORDER BY id");
+    sqlite3_stmt* const s = owned.get();
     int rc;
     while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
       topic_ids_.push_back(sqlite3_column_int64(s, 0));
       topics_.push_back({text(s, 1), text(s, 2), text(s, 3), 0});
     }
-    sqlite3_finalize(s);
     if (rc != SQLITE_DONE) check(rc, "read topics");
   }
 
   void read_definitions() {
-    sqlite3_stmt* s = nullptr;
+    sqlite3_stmt* raw = nullptr;
     // Bags before Iron have no message_definitions table: the built-in definitions serve then.
-    if (sqlite3_prepare_v2(db_, "SELECT topic_type, encoding, encoded_message_definition FROM message_definitions",
-                           -1, &s, nullptr) != SQLITE_OK) {
-      return;
-    }
+    const int rc = sqlite3_prepare_v2(
+        db_.get(), "SELECT topic_type, encoding, encoded_message_definition FROM message_definitions", -1, &raw, nullptr);
+    const StmtHandle owned(raw);
+    if (rc != SQLITE_OK) return;
+    sqlite3_stmt* const s = owned.get();
     while (sqlite3_step(s) == SQLITE_ROW) {
       if (text(s, 1) == "ros2msg" && !text(s, 2).empty()) definitions_.emplace_back(text(s, 0), text(s, 2));
     }
-    sqlite3_finalize(s);
   }
 
   std::string name_;
-  sqlite3* db_ = nullptr;
-  sqlite3_stmt* messages_ = nullptr;
+  DbHandle db_;
+  StmtHandle messages_;
   std::vector<sqlite3_int64> topic_ids_;
   std::vector<TopicInfo> topics_;
   std::vector<std::pair<std::string, std::string>> definitions_;
