@@ -13,3 +13,10 @@ if(PERSPECTA_BUILD_CORE AND NOT PERSPECTA_PLUGINS AND TARGET synthetic_world_alg
   target_link_libraries(test_perspective_markerless_generated PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(test_perspective_markerless_generated perspecta perspecta_all_plugins)
 endif()
+# Fig. 8's focal points judged with the estimated head (issue 11 acceptance).
+if(PERSPECTA_BUILD_CORE AND NOT PERSPECTA_PLUGINS)
+  perspecta_add_test(test_perspective_markerless_fig8 SOURCES test_markerless_fig8.cpp)
+  target_compile_definitions(test_perspective_markerless_fig8 PRIVATE TEST_PLUGIN_DIR="")
+  target_link_libraries(test_perspective_markerless_fig8 PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(test_perspective_markerless_fig8 perspecta perspecta_all_plugins)
+endif()
