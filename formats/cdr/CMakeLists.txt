@@ -6,3 +6,5 @@ add_library(perspecta_cdr STATIC
   src/msg_definition.cpp
   src/value.cpp)
 target_include_directories(perspecta_cdr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Header-only use of the SDK's text helpers (perspecta/data_text.hpp) for error messages.
+target_include_directories(perspecta_cdr PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)

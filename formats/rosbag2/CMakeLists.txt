@@ -8,3 +8,5 @@ add_library(perspecta_rosbag2 STATIC
   src/mcap_storage.cpp)
 target_include_directories(perspecta_rosbag2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(perspecta_rosbag2 PUBLIC perspecta_mcap perspecta_cdr PRIVATE PkgConfig::PERSPECTA_SQLITE3 yaml-cpp)
+# Header-only use of the SDK's text helpers (perspecta/data_text.hpp) for error messages.
+target_include_directories(perspecta_rosbag2 PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "perspecta/data_text.hpp"
+
 namespace perspecta::cdr {
 namespace {
 
@@ -53,8 +55,9 @@ class Decoder {
   }
 
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw std::runtime_error("CDR " + type_ + (path.empty() ? "" : " field '" + path + "'") + " at byte " +
-                             std::to_string(pos_) + ": " + what);
+    // The type and field names come from the bag's own definitions: never let them break UTF-8.
+    throw std::runtime_error(escape_invalid_utf8("CDR " + type_ + (path.empty() ? "" : " field '" + path + "'")) +
+                             " at byte " + std::to_string(pos_) + ": " + what);
   }
 
   void align(std::size_t n) {

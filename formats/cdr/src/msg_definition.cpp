@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "perspecta/data_text.hpp"
+
 namespace perspecta::cdr {
 namespace {
 
@@ -48,7 +50,7 @@ std::uint64_t parse_size(const std::string& s, const std::string& where) {
     if (used != s.size()) throw std::invalid_argument(s);
     return v;
   } catch (const std::exception&) {
-    throw std::invalid_argument(where + ": array size '" + s + "' is not a number");
+    throw std::invalid_argument(where + ": array size '" + escape_invalid_utf8(s) + "' is not a number");
   }
 }
 
@@ -59,7 +61,7 @@ FieldDef parse_field(const std::string& type_token, const std::string& name, con
   std::string base = type_token;
   const auto bracket = base.find('[');
   if (bracket != std::string::npos) {
-    if (base.back() != ']') throw std::invalid_argument(where + ": unclosed '[' in type '" + type_token + "'");
+    if (base.back() != ']') throw std::invalid_argument(where + ": unclosed '[' in type '" + escape_invalid_utf8(type_token) + "'");
     const std::string inside = base.substr(bracket + 1, base.size() - bracket - 2);
     base = base.substr(0, bracket);
     if (inside.empty()) {
@@ -111,7 +113,9 @@ void MessageRegistry::add_definition(const std::string& root_type, const std::st
   bool expect_msg_line = false;
   while (std::getline(in, line)) {
     ++line_no;
-    const std::string where = root_type + " definition line " + std::to_string(line_no) + " '" + trim(line) + "'";
+    // Definition text comes from the bag: invalid UTF-8 in it is escaped, never copied into a message.
+    const std::string where = escape_invalid_utf8(root_type) + " definition line " + std::to_string(line_no) + " '" +
+                              escape_invalid_utf8(trim(line)) + "'";
     std::string content = trim(strip_comment(line));
     if (content.empty()) continue;
     if (content.find_first_not_of('=') == std::string::npos && content.size() >= 3) {
@@ -135,13 +139,14 @@ void MessageRegistry::add_definition(const std::string& root_type, const std::st
     if (name.find('=') != std::string::npos || rest.rfind("=", 0) == 0) continue;  // a constant
     current.fields.push_back(parse_field(type_token, name, package_of(current.name), where));
   }
-  if (expect_msg_line) throw std::invalid_argument(root_type + " definition: separator without a 'MSG:' line");
+  if (expect_msg_line)
+    throw std::invalid_argument(escape_invalid_utf8(root_type) + " definition: separator without a 'MSG:' line");
   finish();
 }
 
 const MessageDef& MessageRegistry::get(const std::string& type) const {
   const auto it = types_.find(normalise_type(type));
-  if (it == types_.end()) throw std::out_of_range("no message definition for type '" + type + "'");
+  if (it == types_.end()) throw std::out_of_range("no message definition for type '" + escape_invalid_utf8(type) + "'");
   return it->second;
 }
 

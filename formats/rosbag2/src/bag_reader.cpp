@@ -8,6 +8,7 @@
 
 #include "perspecta/cdr/builtin_definitions.hpp"
 #include "perspecta/cdr/cdr_decoder.hpp"
+#include "perspecta/data_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -83,7 +84,7 @@ std::size_t BagReader::topic_index(const std::string& name) const {
     if (topics_[i].name == name) return i;
   }
   std::string have;
-  for (const auto& t : topics_) have += (have.empty() ? "" : ", ") + t.name;
+  for (const auto& t : topics_) have += (have.empty() ? "" : ", ") + escape_invalid_utf8(t.name);
   throw std::runtime_error(path_ + ": no topic '" + name + "' (the bag has: " + (have.empty() ? "none" : have) + ")");
 }
 
@@ -116,17 +117,18 @@ std::optional<BagMessage> BagReader::next() {
 cdr::Value BagReader::decode(const BagMessage& message) const {
   const TopicInfo& topic = topics_.at(message.topic);
   if (!registry_.has(topic.type)) {
-    throw std::runtime_error(path_ + ": topic '" + topic.name + "' has type '" + topic.type +
+    throw std::runtime_error(path_ + ": topic '" + escape_invalid_utf8(topic.name) + "' has type '" +
+                             escape_invalid_utf8(topic.type) +
                              "', which has no message definition in the bag and none built in");
   }
   if (topic.serialization_format != "cdr") {
-    throw std::runtime_error(path_ + ": topic '" + topic.name + "' is serialised as '" +
-                             topic.serialization_format + "', expected cdr");
+    throw std::runtime_error(path_ + ": topic '" + escape_invalid_utf8(topic.name) + "' is serialised as '" +
+                             escape_invalid_utf8(topic.serialization_format) + "', expected cdr");
   }
   try {
     return cdr::decode_cdr(registry_, topic.type, message.data.data(), message.data.size());
   } catch (const std::exception& e) {
-    throw std::runtime_error(path_ + ": topic '" + topic.name + "' at " + std::to_string(message.log_time) +
+    throw std::runtime_error(path_ + ": topic '" + escape_invalid_utf8(topic.name) + "' at " + std::to_string(message.log_time) +
                              " ns: " + e.what());
   }
 }

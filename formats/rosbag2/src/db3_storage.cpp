@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "perspecta/data_text.hpp"
 #include "perspecta/rosbag2/storage.hpp"
 
 namespace perspecta::rosbag2 {
@@ -83,8 +84,9 @@ class Db3Storage final : public Storage {
  private:
   void check(int rc, const char* what) const {
     if (rc != SQLITE_OK) {
+      // sqlite's message may quote the file's own bytes (a schema name): escaped if not UTF-8.
       throw std::runtime_error(name_ + ": sqlite3 " + what + ": " +
-                               (db_ ? sqlite3_errmsg(db_.get()) : sqlite3_errstr(rc)));
+                               escape_invalid_utf8(db_ ? sqlite3_errmsg(db_.get()) : sqlite3_errstr(rc)));
     }
   }
   StmtHandle prepare(const char* sql) const {

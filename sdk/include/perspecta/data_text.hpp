@@ -52,6 +52,26 @@ inline std::optional<std::size_t> invalid_utf8_at(std::string_view s) {
   return std::nullopt;
 }
 
+// `s` with every byte that is not part of well-formed UTF-8 written as \xNN and the rest as is:
+// for text from a file that goes into a message as it stands (a topic name, a definition line).
+inline std::string escape_invalid_utf8(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  while (!s.empty()) {
+    const auto bad = invalid_utf8_at(s);
+    if (!bad) {
+      out += s;
+      break;
+    }
+    out += s.substr(0, *bad);
+    char hex[8];
+    std::snprintf(hex, sizeof(hex), "\\x%02X", static_cast<unsigned char>(s[*bad]));
+    out += hex;
+    s.remove_prefix(*bad + 1);
+  }
+  return out;
+}
+
 // `s` in single quotes for an error message: printable ASCII as is, other bytes as \xNN,
 // cut after `max_chars` characters of `s` (then "...").
 inline std::string quoted_text(std::string_view s, std::size_t max_chars = 80) {

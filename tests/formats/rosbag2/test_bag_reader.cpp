@@ -7,6 +7,8 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
+#include "perspecta/data_text.hpp"
+
 #include "perspecta/cdr/cdr_decoder.hpp"
 #include "perspecta/rosbag2/bag_info.hpp"
 #include "perspecta/rosbag2/bag_reader.hpp"
@@ -164,6 +166,49 @@ TEST(Rosbag2, Db3WithAnUnknownTypeIsListedAndItsDecodeNamesFileAndTopic) {
     break;
   }
   EXPECT_TRUE(named);
+}
+
+// fuzz_rosbag2's finding (2026-12-22): sqlite's message quoted a schema name of the file whose
+// bytes were not UTF-8. Names read from a bag go into messages escaped (\xNN), so every error
+// stays valid UTF-8 (run.json's writer refuses anything else); a topic whose type has invalid
+// bytes is the same case through the reader.
+TEST(Rosbag2, Db3NamesThatAreNotUtf8AreEscapedInErrors) {
+  PERSPECTA_REQUIRE_DATA(bags, "ros2-bags");
+  const auto dir = perspecta::testing::fresh_test_dir("rosbag2", "not-utf8");
+  const fs::path db = dir / "not_utf8.db3";
+  fs::copy_file(bags / "sqlite3-cdr_test" / "cdr_test_0.db3", db);
+  fs::permissions(db, fs::perms::owner_read | fs::perms::owner_write);
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(h,
+                         "UPDATE topics SET name=CAST(X'2F746F70FF' AS TEXT), type=CAST(X'61FE2F6D73672F42' AS TEXT) "
+                         "WHERE name='/test_topic';",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(h);
+  BagReader reader(db.string());
+  bool checked = false;
+  while (auto m = reader.next()) {
+    if (reader.topics()[m->topic].name != "/top\xFF") continue;
+    try {
+      reader.decode(*m);
+      ADD_FAILURE() << "a type without a definition decoded";
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_FALSE(perspecta::invalid_utf8_at(what).has_value()) << perspecta::quoted_text(what, 300);
+      EXPECT_NE(what.find("'/top\\xFF'"), std::string::npos) << what;
+      EXPECT_NE(what.find("'a\\xFE/msg/B'"), std::string::npos) << what;
+      checked = true;
+    }
+    break;
+  }
+  EXPECT_TRUE(checked);
+  try {
+    reader.topic_index("/nowhere");
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_FALSE(perspecta::invalid_utf8_at(e.what()).has_value());
+  }
 }
 
 TEST(Rosbag2, Db3BufferEntryPointCountsMessagesAndRejectsGarbage) {
