@@ -76,9 +76,13 @@ BridgeReader::~BridgeReader() {
   if (waitset_ > 0) dds_delete(waitset_);
 }
 
-void BridgeReader::drain(PartReader& r, const Part& part) {
+void BridgeReader::drain(PartReader& r, const Part& part, std::size_t index) {
+  const bool pixels = index != kNoPart;
   for (;;) {
     auto s = std::make_unique<OwnedSample>(part.descriptor);
+    // Pixels are deserialised straight into storage the image takes over (no copy after
+    // Cyclone's deserialisation), sized like the part's last sample.
+    if (pixels) codec_.prime(index, *s, r.last_pixel_size);
     void* buf = s->get();
     dds_sample_info_t info;
     const dds_return_t n = dds_take(r.reader, &buf, &info, 1, 1);
@@ -88,6 +92,7 @@ void BridgeReader::drain(PartReader& r, const Part& part) {
       continue;
     }
     r.writer_left = false;
+    if (pixels) r.last_pixel_size = codec_.pixel_size(index, s->get());
     r.queue.push_back(std::move(s));
   }
 }
@@ -168,20 +173,22 @@ void BridgeReader::count(const Message& m) {
 }
 
 MessagePtr BridgeReader::decode_front(const std::vector<bool>& use) {
-  std::vector<const void*> samples(parts_.size(), nullptr);
+  std::vector<OwnedSample*> samples(parts_.size(), nullptr);
   for (std::size_t k = 0; k < parts_.size(); ++k)
-    if (use[k] && !parts_[k].queue.empty()) samples[k] = parts_[k].queue.front()->get();
+    if (use[k] && !parts_[k].queue.empty()) samples[k] = parts_[k].queue.front().get();
   auto pop = [&] {
     for (std::size_t k = 0; k < parts_.size(); ++k)
       if (use[k] && !parts_[k].queue.empty()) parts_[k].queue.pop_front();
   };
   MessagePtr m;
   try {
-    m = codec_.decode(samples, topic_);
+    m = codec_.decode_owned(samples, topic_);
   } catch (...) {
     pop();   // a malformed sample is reported once, not again at the next call
     throw;
   }
+  for (const OwnedSample* s : samples)
+    if (s && s->pixels().taken) ++zero_copy_;
   pop();
   count(*m);
   return m;
@@ -201,7 +208,7 @@ Received BridgeReader::tick_message(std::int64_t tick, bool finishing) {
   };
   for (;;) {
     if (!pending_tick_) {
-      drain(tick_, kTickPart);
+      drain(tick_, kTickPart, kNoPart);
       if (tick_.queue.empty()) {
         if (!publisher_alive(parts_.size())) throw gone();
         wait(std::chrono::milliseconds(50));
@@ -225,7 +232,7 @@ Received BridgeReader::tick_message(std::int64_t tick, bool finishing) {
                            std::to_string(tick) + " (the two parts of the graph are out of step)");
     bool complete = true;
     for (std::size_t k = 0; k < parts_.size(); ++k) {
-      drain(parts_[k], codec_.parts()[k]);
+      drain(parts_[k], codec_.parts()[k], k);
       complete = complete && !parts_[k].queue.empty();
     }
     if (complete) {
@@ -246,7 +253,7 @@ Received BridgeReader::stamped_message() {
     std::vector<bool> use(parts_.size());
     bool any_alive = false;
     for (std::size_t k = 0; k < parts_.size(); ++k) {
-      drain(parts_[k], codec_.parts()[k]);
+      drain(parts_[k], codec_.parts()[k], k);
       const bool alive = publisher_alive(k);
       any_alive = any_alive || (codec_.parts()[k].required && alive);
       use[k] = codec_.parts()[k].required || alive || !parts_[k].queue.empty();

@@ -21,6 +21,13 @@ const std::vector<const Codec*>& all_codecs() {
 
 }  // namespace
 
+MessagePtr Codec::decode_owned(const std::vector<OwnedSample*>& samples, const std::string& topic) const {
+  std::vector<const void*> raw(samples.size(), nullptr);
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    if (samples[k]) raw[k] = samples[k]->get();
+  return decode(raw, topic);
+}
+
 const Codec* find_codec(std::string_view type) {
   for (const Codec* c : all_codecs())
     if (c->perspecta_type() == type) return c;

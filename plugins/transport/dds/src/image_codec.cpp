@@ -35,9 +35,24 @@ class ImageCodec final : public Codec {
     write(1, &fi);
   }
   MessagePtr decode(const std::vector<const void*>& s, const std::string& topic) const override {
+    return decode_with(s, topic, nullptr);
+  }
+  MessagePtr decode_owned(const std::vector<OwnedSample*>& s, const std::string& topic) const override {
+    std::vector<const void*> raw(s.size(), nullptr);
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (s[k]) raw[k] = s[k]->get();
+    return decode_with(raw, topic, s[0] ? &s[0]->pixels() : nullptr);
+  }
+  void prime(std::size_t part, OwnedSample& s, PixelSize last) const override {
+    if (part == 0) prime_color(*static_cast<sensor_msgs_msg_dds__Image_*>(s.get()), s.pixels(), last);
+  }
+  PixelSize pixel_size(std::size_t part, const void* sample) const override {
+    return part == 0 ? dds::pixel_size(*static_cast<const sensor_msgs_msg_dds__Image_*>(sample)) : PixelSize{};
+  }
+  MessagePtr decode_with(const std::vector<const void*>& s, const std::string& topic, PixelBuffer* pixels) const {
     const auto& img = *static_cast<const sensor_msgs_msg_dds__Image_*>(s[0]);
     auto out = std::make_shared<ImageMessage>();
-    out->image = read_color(img, topic);
+    out->image = read_color(img, topic, pixels);
     out->name = img.header.frame_id ? img.header.frame_id : "";
     if (s[1]) out->index = static_cast<const perspecta_msgs_msg_dds__FrameInfo_*>(s[1])->index;
     return out;

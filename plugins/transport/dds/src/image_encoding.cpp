@@ -1,7 +1,9 @@
 #include "perspecta/dds/image_encoding.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "perspecta/errors.hpp"
 
@@ -74,7 +76,41 @@ void fill_depth(sensor_msgs_msg_dds__Image_& out, const DepthImage& img, const s
   }
 }
 
-ColorImage read_color(const sensor_msgs_msg_dds__Image_& in, const std::string& topic) {
+void prime_color(sensor_msgs_msg_dds__Image_& s, PixelBuffer& b, PixelSize last) {
+  if (last.bytes == 0 || last.bytes > 0xFFFFFFFFu) return;
+  b.bytes.resize(last.bytes);
+  s.data._buffer = b.bytes.data();
+  s.data._maximum = static_cast<std::uint32_t>(last.bytes);
+  s.data._length = 0;
+  s.data._release = false;
+}
+
+void prime_depth(sensor_msgs_msg_dds__Image_& s, PixelBuffer& b, PixelSize last) {
+  if (last.bytes == 0 || last.bytes > 0xFFFFFFFFu) return;
+  // A float per pixel (16UC1 is widened in place), and room for all the bytes Cyclone writes.
+  b.floats.resize(std::max(last.pixels, (last.bytes + 3) / 4));
+  s.data._buffer = reinterpret_cast<std::uint8_t*>(b.floats.data());
+  s.data._maximum = static_cast<std::uint32_t>(last.bytes);
+  s.data._length = 0;
+  s.data._release = false;
+}
+
+PixelSize pixel_size(const sensor_msgs_msg_dds__Image_& s) {
+  return {s.data._length, std::size_t(s.width) * s.height};
+}
+
+namespace {
+
+// Rows of `row_bytes` at a stride of `step` moved together at the front of `p` (in place: each
+// row moves towards the front, over rows already moved).
+void pack_rows(std::uint8_t* p, std::uint32_t height, std::size_t row_bytes, std::size_t step) {
+  if (step == row_bytes) return;
+  for (std::uint32_t v = 1; v < height; ++v) std::memmove(p + v * row_bytes, p + v * step, row_bytes);
+}
+
+}  // namespace
+
+ColorImage read_color(const sensor_msgs_msg_dds__Image_& in, const std::string& topic, PixelBuffer* b) {
   const std::string enc = in.encoding ? in.encoding : "";
   if (enc != "bgr8" && enc != "rgb8")
     throw InvalidInput("topic '" + topic + "': colour image encoding '" + enc + "' is not supported (expected bgr8 or rgb8)");
@@ -83,13 +119,26 @@ ColorImage read_color(const sensor_msgs_msg_dds__Image_& in, const std::string& 
   if (in.width == 0 || in.height == 0) return img;
   img.width = int(in.width);
   img.height = int(in.height);
-  img.data.resize(std::size_t(in.width) * in.height * 3);
   const bool swap = enc == "rgb8";
+  const std::size_t row = std::size_t(in.width) * 3;
+  if (b && !b->bytes.empty() && in.data._buffer == b->bytes.data()) {
+    // The pixels are in our storage already: pack, swap, and hand it to the image.
+    std::uint8_t* p = b->bytes.data();
+    pack_rows(p, in.height, row, in.step);
+    const std::size_t n = row * in.height;
+    if (swap)
+      for (std::size_t i = 0; i < n; i += 3) std::swap(p[i], p[i + 2]);
+    b->bytes.resize(n);
+    img.data = std::move(b->bytes);
+    b->taken = true;
+    return img;
+  }
+  img.data.resize(row * in.height);
   for (std::uint32_t v = 0; v < in.height; ++v) {
     const std::uint8_t* src = in.data._buffer + std::size_t(v) * in.step;
     std::uint8_t* dst = img.row(int(v));
     if (!swap) {
-      std::memcpy(dst, src, std::size_t(in.width) * 3);
+      std::memcpy(dst, src, row);
       continue;
     }
     for (std::uint32_t u = 0; u < in.width; ++u) {
@@ -101,7 +150,7 @@ ColorImage read_color(const sensor_msgs_msg_dds__Image_& in, const std::string& 
   return img;
 }
 
-DepthImage read_depth(const sensor_msgs_msg_dds__Image_& in, const std::string& topic) {
+DepthImage read_depth(const sensor_msgs_msg_dds__Image_& in, const std::string& topic, PixelBuffer* b) {
   const std::string enc = in.encoding ? in.encoding : "";
   const bool mm = enc == "16UC1" || enc == "mono16";
   if (!mm && enc != "32FC1")
@@ -111,7 +160,32 @@ DepthImage read_depth(const sensor_msgs_msg_dds__Image_& in, const std::string& 
   if (in.width == 0 || in.height == 0) return img;
   img.width = int(in.width);
   img.height = int(in.height);
-  img.data.resize(std::size_t(in.width) * in.height);
+  const std::size_t n = std::size_t(in.width) * in.height;
+  if (b && !b->floats.empty() && in.data._buffer == reinterpret_cast<const std::uint8_t*>(b->floats.data()) &&
+      b->floats.size() >= n) {
+    auto* p = reinterpret_cast<std::uint8_t*>(b->floats.data());
+    float* f = b->floats.data();
+    if (mm) {
+      pack_rows(p, in.height, std::size_t(in.width) * 2, in.step);
+      // Widened from the last pixel backwards: pixel i's float (bytes 4i..4i+3) only covers
+      // 16-bit pixels at index >= 2i, which are converted already.
+      for (std::size_t i = n; i-- > 0;) {
+        std::uint16_t d;
+        std::memcpy(&d, p + 2 * i, 2);
+        f[i] = float(d) * 0.001f;
+      }
+    } else {
+      pack_rows(p, in.height, std::size_t(in.width) * 4, in.step);
+      // perspecta's convention: invalid depth is 0, never NaN or infinite.
+      for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(f[i]) || f[i] < 0) f[i] = 0.f;
+    }
+    b->floats.resize(n);
+    img.data = std::move(b->floats);
+    b->taken = true;
+    return img;
+  }
+  img.data.resize(n);
   for (std::uint32_t v = 0; v < in.height; ++v) {
     const std::uint8_t* src = in.data._buffer + std::size_t(v) * in.step;
     float* dst = img.row(int(v));

@@ -105,12 +105,31 @@ class RgbdFrameCodec final : public Codec {
   }
 
   MessagePtr decode(const std::vector<const void*>& s, const std::string& topic) const override {
+    return decode_with(s, topic, nullptr, nullptr);
+  }
+  MessagePtr decode_owned(const std::vector<OwnedSample*>& s, const std::string& topic) const override {
+    std::vector<const void*> raw(s.size(), nullptr);
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (s[k]) raw[k] = s[k]->get();
+    return decode_with(raw, topic, s[0] ? &s[0]->pixels() : nullptr, s[1] ? &s[1]->pixels() : nullptr);
+  }
+  void prime(std::size_t part, OwnedSample& s, PixelSize last) const override {
+    auto& img = *static_cast<sensor_msgs_msg_dds__Image_*>(s.get());
+    if (part == 0) prime_color(img, s.pixels(), last);
+    if (part == 1) prime_depth(img, s.pixels(), last);
+  }
+  PixelSize pixel_size(std::size_t part, const void* sample) const override {
+    if (part > 1) return {};
+    return dds::pixel_size(*static_cast<const sensor_msgs_msg_dds__Image_*>(sample));
+  }
+  MessagePtr decode_with(const std::vector<const void*>& s, const std::string& topic, PixelBuffer* color_pixels,
+                         PixelBuffer* depth_pixels) const {
     const auto& color = *static_cast<const sensor_msgs_msg_dds__Image_*>(s[0]);
     const auto& depth = *static_cast<const sensor_msgs_msg_dds__Image_*>(s[1]);
     const auto& info = *static_cast<const sensor_msgs_msg_dds__CameraInfo_*>(s[2]);
     auto f = std::make_shared<RgbdFrame>();
-    f->rgb = read_color(color, topic + "/color/image_raw");
-    f->depth = read_depth(depth, topic + "/depth/image_raw");
+    f->rgb = read_color(color, topic + "/color/image_raw", color_pixels);
+    f->depth = read_depth(depth, topic + "/depth/image_raw", depth_pixels);
     f->stamp = seconds_of(color.header.stamp);
     const std::string info_topic = topic + "/camera_info";
     if (!(info.k[0] > 0) || !(info.k[4] > 0) || !std::isfinite(info.k[2]) || !std::isfinite(info.k[5]))

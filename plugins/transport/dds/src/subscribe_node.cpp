@@ -68,6 +68,7 @@ void DdsSubscribe::finish(Context& c) {
     m->set("dds_received", double(reader_->received()));
     m->set("dds_lost", double(reader_->lost()));
     m->set("dds_dropped", double(reader_->dropped()));
+    m->set("dds_zero_copy_images", double(reader_->zero_copy_images()));
     c.emit("loss", m);
   }
 }

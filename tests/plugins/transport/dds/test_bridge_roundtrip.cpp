@@ -74,6 +74,51 @@ TEST(DdsRoundTrip, FrameIsBitExactWithBgr8And32FC1) {
   EXPECT_EQ(g.stamp, f->stamp);
 }
 
+// Issue 13: no copy of the pixels after Cyclone's deserialisation. From the second frame of a
+// stream on, each part's sample is primed with storage sized like the last one, Cyclone
+// deserialises the pixels into it, and the image takes it over (rows packed, rgb8 swapped,
+// 16UC1 widened in place). Both encodings of each kind, bit-exact as through the copying path.
+TEST(DdsRoundTrip, PixelsAreDeserialisedIntoTheImagesOwnStorage) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  for (const auto& [color, depth] : {std::pair<const char*, const char*>{"bgr8", "32FC1"}, {"rgb8", "16UC1"}}) {
+    const std::string topic = std::string("/rt/zero_copy_") + color;
+    Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
+    on_loopback(pub, topic, "perspecta.RgbdFrame").param("color_encoding", color).param("depth_encoding", depth);
+    pub.param("qos", "lossless");
+    pub.open();
+    Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
+    on_loopback(sub, topic, "perspecta.RgbdFrame").param("wait_for_publisher_s", 5.0).param("qos", "lossless");
+    sub.param("report_loss", true);
+    sub.open();
+    constexpr int kFrames = 4;
+    for (int i = 0; i < kFrames; ++i) {
+      auto f = dds::testing::test_frame(i);
+      pub.push("in", f);
+      pub.tick();
+      ASSERT_TRUE(sub.tick()) << color << " frame " << i;
+      const auto g = sub.output<RgbdFrame>("out");
+      ASSERT_TRUE(g);
+      EXPECT_EQ(g->rgb.data, f->rgb.data) << color << " frame " << i;
+      if (std::string(depth) == "32FC1") {
+        EXPECT_EQ(g->depth.data, f->depth.data) << "frame " << i;
+      } else {
+        ASSERT_EQ(g->depth.data.size(), f->depth.data.size());
+        for (std::size_t k = 0; k < f->depth.data.size(); ++k)
+          ASSERT_NEAR(g->depth.data[k], f->depth.data[k], 0.0005f + 1e-6f) << "pixel " << k << " frame " << i;
+      }
+    }
+    pub.finish();
+    sub.finish();
+    const auto loss = sub.output<Metrics>("loss");
+    ASSERT_TRUE(loss);
+    double zero_copy = -1;
+    for (const auto& [k, v] : loss->values)
+      if (k == "dds_zero_copy_images") zero_copy = v;
+    // Colour and depth of every frame but the first (its size is not known before it arrives).
+    EXPECT_EQ(zero_copy, 2.0 * (kFrames - 1)) << color << " / " << depth;
+  }
+}
+
 TEST(DdsRoundTrip, Rgb8And16UC1AreRos2sConventions) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   auto f = dds::testing::test_frame(3);

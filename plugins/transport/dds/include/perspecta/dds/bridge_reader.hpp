@@ -11,23 +11,10 @@
 
 #include "perspecta/dds/codec.hpp"
 #include "perspecta/dds/domain.hpp"
+#include "perspecta/dds/owned_sample.hpp"
 #include "perspecta/dds/qos.hpp"
 
 namespace perspecta::dds {
-
-// A sample deserialised into memory we own (kept while waiting for the other parts).
-class OwnedSample {
- public:
-  explicit OwnedSample(const dds_topic_descriptor_t* d);
-  ~OwnedSample();
-  OwnedSample(const OwnedSample&) = delete;
-  OwnedSample& operator=(const OwnedSample&) = delete;
-  void* get() const { return p_; }
-
- private:
-  const dds_topic_descriptor_t* d_;
-  void* p_;
-};
 
 struct ReaderOptions {
   bool ticks = false;                  // the other end is a perspecta bridge writing tick markers
@@ -59,14 +46,20 @@ class BridgeReader {
   std::int64_t received() const { return received_; }
   std::int64_t lost() const { return lost_; }          // gaps in the messages' index
   std::int64_t dropped() const { return dropped_; }    // stamp mode: parts without partners
+  // Images whose pixels Cyclone deserialised straight into the message's own storage (every
+  // image of a stream but the first, whose size is not known before it arrives).
+  std::int64_t zero_copy_images() const { return zero_copy_; }
 
  private:
   struct PartReader {
     dds_entity_t topic = 0, reader = 0, condition = 0;
     std::deque<std::unique_ptr<OwnedSample>> queue;
     bool writer_left = false;          // an invalid sample said the writer is gone
+    PixelSize last_pixel_size;         // of the part's last sample: the size the next one is primed for
   };
-  void drain(PartReader& r, const Part& part);
+  static constexpr std::size_t kNoPart = std::size_t(-1);
+  // `index`: the part's index in the codec's parts, or kNoPart for the tick topic.
+  void drain(PartReader& r, const Part& part, std::size_t index);
   bool wait(std::chrono::milliseconds d);
   bool publisher_alive(std::size_t part) const;
   void check_discovery() const;
@@ -85,7 +78,7 @@ class BridgeReader {
   dds_entity_t waitset_ = 0, publications_ = 0;
   std::optional<std::pair<std::int64_t, bool>> pending_tick_;   // (tick, finishing)
   bool ever_matched_ = false, ended_ = false;
-  std::int64_t received_ = 0, lost_ = 0, dropped_ = 0, last_index_ = -1;
+  std::int64_t received_ = 0, lost_ = 0, dropped_ = 0, last_index_ = -1, zero_copy_ = 0;
 };
 
 }  // namespace perspecta::dds

@@ -10,6 +10,7 @@
 
 #include <dds/dds.h>
 
+#include "perspecta/dds/owned_sample.hpp"
 #include "perspecta/message.hpp"
 
 namespace perspecta::dds {
@@ -39,6 +40,15 @@ class Codec {
   // The message from one sample per part (nullptr where an optional part is absent).
   // Throws InvalidInput naming `topic` for a malformed sample.
   virtual MessagePtr decode(const std::vector<const void*>& samples, const std::string& topic) const = 0;
+  // The same from the reader's own samples (nullptr where absent); codecs with images override it
+  // to take over pixels deserialised into the samples' PixelBuffers instead of copying them.
+  virtual MessagePtr decode_owned(const std::vector<OwnedSample*>& samples, const std::string& topic) const;
+  // Before a take: points part `part`'s pixel sequence in `s` at `s.pixels()`, sized like `last`
+  // (the part's previous sample), so that Cyclone deserialises into it. No-op for parts without
+  // pixels and before the first sample.
+  virtual void prime(std::size_t part, OwnedSample& s, PixelSize last) const {}
+  // The pixel data size of a taken sample of part `part` (the next prime's size); 0 without pixels.
+  virtual PixelSize pixel_size(std::size_t part, const void* sample) const { return {}; }
   // Header stamp of a part's sample in nanoseconds (time matching of ROS 2 peers' parts).
   virtual std::int64_t stamp_ns(std::size_t part, const void* sample) const { return 0; }
   // The message's frame / tick index (gap counting), -1 if it has none.
