@@ -4,7 +4,7 @@
 
 #include "perspecta/errors.hpp"
 #include "perspecta/messages.hpp"
-#include "perspecta/sinks/foxglove_json.hpp"
+#include "perspecta/sinks/foxglove_channels.hpp"
 
 namespace perspecta::sinks {
 
@@ -49,23 +49,13 @@ void McapSink::open(Context& c) {
   ticks_ = 0;
 }
 
-void McapSink::write_json(const std::string& topic, const std::string& schema, const nlohmann::json& message, double stamp) {
-  write_text(topic, schema, message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), stamp);
-}
-
-void McapSink::write_json(const std::string& topic, const std::string& schema, const JsonWithData& message, double stamp) {
-  write_text(topic, schema, message.text(), stamp);
-}
-
 void McapSink::write_text(const std::string& topic, const std::string& schema, const std::string& bytes, double stamp) {
   auto channel = channel_of_topic_.find(topic);
   if (channel == channel_of_topic_.end()) {
     auto schema_id = schema_ids_.find(schema);
     if (schema_id == schema_ids_.end()) {
       const auto id = static_cast<std::uint16_t>(schema_ids_.size() + 1);
-      const std::string text = schema.rfind("foxglove.", 0) == 0
-                                   ? foxglove_schema(schema)
-                                   : nlohmann::json{{"title", schema}, {"type", "object"}}.dump();
+      const std::string text = channel_schema(schema);
       writer_->add_schema({id, schema, "jsonschema", mcap::Bytes(text.begin(), text.end())});
       schema_id = schema_ids_.emplace(schema, id).first;
     }
@@ -80,39 +70,9 @@ void McapSink::write_text(const std::string& topic, const std::string& schema, c
 }
 
 void McapSink::process(Context& c) {
-  const auto frame = c.get_if<RgbdFrame>("frame");
-  const auto cloud = c.get_if<PointCloud>("cloud");
-  const auto heads = c.get_if<HeadPoses>("heads");
-  const auto objects = c.get_if<Objects>("objects");
-  const auto visibility = c.get_if<VisibilityMatrix>("visibility");
-  // Log time: the frame's stamp; without a frame (or a stamp), the tick at 30 Hz.
-  const double stamp = frame && frame->stamp > 0 ? frame->stamp : double(ticks_) / 30.0;
-  ++ticks_;
-  if (frame) {
-    if (!frame->rgb.empty()) write_json("/camera/rgb", "foxglove.RawImage", raw_image(frame->rgb, stamp, "K_optical"), stamp);
-    if (!frame->depth.empty()) {
-      write_json("/camera/depth", "foxglove.RawImage", raw_depth_image(frame->depth, stamp, "K_optical"), stamp);
-    }
-    write_json("/camera/calibration", "foxglove.CameraCalibration", camera_calibration(frame->intrinsics, stamp), stamp);
-  }
-  if (frame || heads) write_json("/tf", "foxglove.FrameTransforms", frame_transforms(frame.get(), heads.get(), stamp), stamp);
-  if (cloud) write_json("/cloud", "foxglove.PointCloud", point_cloud(*cloud, stamp), stamp);
-  if (heads || objects || visibility) {
-    write_json("/scene", "foxglove.SceneUpdate", scene_update(heads.get(), objects.get(), visibility.get(), stamp), stamp);
-  }
-  if (const auto views = c.get_if<ImageSet>("views")) {
-    for (std::size_t k = 0; k < views->images.size() && k < views->names.size(); ++k) {
-      write_json("/views/" + views->names[k], "foxglove.RawImage", raw_image(views->images[k], stamp, "K_optical"), stamp);
-    }
-  }
-  for (const auto& [port, topic] : {std::pair{"perception", "/perception"}, std::pair{"metrics", "/metrics"},
-                                     std::pair{"metrics2", "/metrics2"}}) {
-    if (const MessagePtr m = c.get_message(port)) {
-      nlohmann::json j;
-      m->to_json(j);
-      write_json(topic, std::string(m->type_name()), j, stamp);
-    }
-  }
+  const FoxgloveTick t = foxglove_tick(c);
+  const double stamp = foxglove_stamp(t, ticks_++);
+  for (const FoxgloveMessage& m : foxglove_messages(t, stamp)) write_text(m.topic, m.schema, m.text(), stamp);
 }
 
 void McapSink::finish(Context& c) {

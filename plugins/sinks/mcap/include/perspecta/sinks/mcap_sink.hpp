@@ -8,8 +8,6 @@
 #include <memory>
 #include <string>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "perspecta/mcap/writer.hpp"
 #include "perspecta/node.hpp"
 #include "perspecta/sinks/foxglove_json.hpp"
@@ -30,8 +28,6 @@ class McapSink : public Node {
   const std::map<std::string, std::string>& channels() const { return schema_of_topic_; }
 
  private:
-  void write_json(const std::string& topic, const std::string& schema, const nlohmann::json& message, double stamp);
-  void write_json(const std::string& topic, const std::string& schema, const JsonWithData& message, double stamp);
   void write_text(const std::string& topic, const std::string& schema, const std::string& text, double stamp);
 
   std::string path_, compression_;

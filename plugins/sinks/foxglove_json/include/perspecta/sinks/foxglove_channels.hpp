@@ -1,0 +1,49 @@
+// The Foxglove channels of one tick, shared by sink.mcap (a file) and sink.foxglove (a live
+// view): which topic carries which input under which schema (docs/foxglove.md, "Channels").
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "perspecta/context.hpp"
+#include "perspecta/messages.hpp"
+
+namespace perspecta::sinks {
+
+// One tick's inputs of a Foxglove sink; each may be null.
+struct FoxgloveTick {
+  std::shared_ptr<const RgbdFrame> frame;
+  std::shared_ptr<const PointCloud> cloud;
+  std::shared_ptr<const HeadPoses> heads;
+  std::shared_ptr<const Objects> objects;
+  std::shared_ptr<const VisibilityMatrix> visibility;
+  std::shared_ptr<const ImageSet> views;
+  std::vector<std::pair<std::string, MessagePtr>> as_json;  // topic -> message written as its own JSON
+};
+
+// Reads the optional inputs frame, cloud, heads, objects, visibility, views, perception,
+// metrics and metrics2 (the ports both sinks declare).
+FoxgloveTick foxglove_tick(const Context& c);
+
+// Log time of a tick: the frame's stamp; without a frame (or a stamp), tick / 30 Hz.
+double foxglove_stamp(const FoxgloveTick& t, std::int64_t tick);
+
+struct FoxgloveMessage {
+  std::string topic;
+  std::string schema;                 // "foxglove.RawImage", ... or the perspecta type name
+  std::function<std::string()> text;  // the JSON text, built on demand (holds its inputs)
+};
+
+// The messages of a tick, in a fixed order: /camera/rgb, /camera/depth, /camera/calibration,
+// /tf, /cloud, /scene, /views/<name>, /perception, /metrics, /metrics2 (those with input).
+std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double stamp);
+
+// The JSON schema text of a channel's schema: foxglove_schema() for "foxglove.*", else an
+// object schema titled with the perspecta type name.
+std::string channel_schema(const std::string& schema);
+
+}  // namespace perspecta::sinks
