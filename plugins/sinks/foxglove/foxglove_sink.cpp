@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "perspecta/errors.hpp"
 #include "perspecta/sinks/foxglove_channels.hpp"
@@ -130,12 +131,12 @@ void FoxgloveSink::process(Context& c) {
       }
       wanted.push_back(it->second);
     }
-    c.log("sink.foxglove: waiting up to " + std::to_string(wait_timeout_s_) + " s for a client subscribed to the "
-          "wait_for topics");
+    std::ostringstream seconds;
+    seconds << wait_timeout_s_ << " s";
+    c.log("sink.foxglove: waiting up to " + seconds.str() + " for a client subscribed to the wait_for topics");
     const auto timeout = std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(wait_timeout_s_ * 1000)));
     if (!server_->wait_for_subscriptions(wanted, timeout)) {
-      c.log("sink.foxglove: no client subscribed to the wait_for topics within " + std::to_string(wait_timeout_s_) +
-            " s; going on");
+      c.log("sink.foxglove: no client subscribed to the wait_for topics within " + seconds.str() + "; going on");
     }
   }
   for (std::size_t k = 0; k < messages.size(); ++k) {
