@@ -348,7 +348,15 @@ struct FoxgloveServer::Impl {
     }
     log("sink.foxglove: " + who(*s) + " disconnected: " + reason);
     close_socket(s);
-    if (last) timer.cancel();
+    if (last) finish_stop();
+  }
+
+  // Stopping and no client left: nothing more to do. Beast's own timers (the closing
+  // handshake's) may still be pending on sockets closed under them: stop the loop rather
+  // than wait for them; their handlers are destroyed with the io_context.
+  void finish_stop() {
+    timer.cancel();
+    ioc.stop();
   }
 
   // Stopping: a close frame (bounded by the handshake timeout) once no write is in flight.
@@ -394,7 +402,7 @@ struct FoxgloveServer::Impl {
       std::lock_guard<std::mutex> lock(mutex);
       for (const auto& s : sessions) none = none && !s->open;
     }
-    if (none) timer.cancel();
+    if (none) finish_stop();
   }
 };
 

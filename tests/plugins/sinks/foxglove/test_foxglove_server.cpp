@@ -186,3 +186,21 @@ TEST(FoxgloveServer, AClientThatNeverReadsLosesFramesAloneAndDoesNotHoldTheStop)
   std::cout << "stalled client: " << stats[1].sent << " sent, " << stats[1].dropped << " dropped of " << kFrames
             << "; stop took " << stop_s << " s\n";
 }
+// stop() with a client that still reads: the client gets a close frame (1001 going away).
+TEST(FoxgloveServer, StopSendsACloseFrameToAClientThatReads) {
+  FoxgloveServer server(local());
+  WsTestClient client(server.port());
+  EXPECT_EQ(client.read_json()["op"], "serverInfo");
+  std::thread reader([&] {
+    try {
+      for (;;) client.read();
+    } catch (const boost::system::system_error& e) {
+      EXPECT_EQ(e.code(), boost::beast::websocket::error::closed) << e.what();
+    }
+  });
+  server.stop();
+  reader.join();
+  EXPECT_EQ(client.close_code(), 1001);
+  ASSERT_EQ(server.clients().size(), 1u);
+  EXPECT_FALSE(server.clients()[0].connected);
+}

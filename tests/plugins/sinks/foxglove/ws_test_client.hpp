@@ -48,6 +48,8 @@ class WsTestClient {
   }
 
   const std::string& subprotocol() const { return subprotocol_; }
+  // The close code of the server's close frame (after a read failed with error::closed).
+  int close_code() const { return static_cast<int>(ws_.reason().code); }
 
   std::variant<nlohmann::json, Data> read() {
     boost::beast::flat_buffer buffer;
