@@ -21,15 +21,7 @@ void FoxgloveSink::setup(Spec& s) {
       "that reads too slowly loses the oldest frames of its own bounded queue, counted in `stats`; the graph "
       "never waits for a client (unless `wait_for` asks it to, once, before the first tick is sent). See "
       "docs/foxglove.md.");
-  s.optional_input<RgbdFrame>("frame", "camera frame: /camera/rgb, /camera/depth, /camera/calibration, /tf");
-  s.optional_input<PointCloud>("cloud", "the frame's cloud or the map: /cloud");
-  s.optional_input<HeadPoses>("heads", "the people (frame K): /scene and /tf (H<id>)");
-  s.optional_input<Objects>("objects", "the objects (frame R): /scene");
-  s.optional_input<VisibilityMatrix>("visibility", "lines of sight (frame K): /scene");
-  s.optional_input<ImageSet>("views", "each person's rendered view: /views/<name>");
-  s.optional_input<PerceptionMatrix>("perception", "P: /perception");
-  s.optional_input<Metrics>("metrics", "metrics: /metrics");
-  s.optional_input<Metrics>("metrics2", "more metrics: /metrics2");
+  declare_foxglove_inputs(s);
   s.output(kStats);
   s.param(port_, "port", "TCP port to serve on (0: any free port; the bound one is logged, in `stats` and in port_file)",
           8765)

@@ -6,6 +6,18 @@
 
 namespace perspecta::sinks {
 
+void declare_foxglove_inputs(Spec& s) {
+  s.optional_input<RgbdFrame>("frame", "camera frame: /camera/rgb, /camera/depth, /camera/calibration, /tf");
+  s.optional_input<PointCloud>("cloud", "the frame's cloud or the map: /cloud");
+  s.optional_input<HeadPoses>("heads", "the people (frame K): /scene and /tf (H<id>)");
+  s.optional_input<Objects>("objects", "the objects (frame R): /scene");
+  s.optional_input<VisibilityMatrix>("visibility", "lines of sight (frame K): /scene");
+  s.optional_input<ImageSet>("views", "each person's rendered view: /views/<name>");
+  s.optional_input<PerceptionMatrix>("perception", "P: /perception");
+  s.optional_input<Metrics>("metrics", "metrics: /metrics");
+  s.optional_input<Metrics>("metrics2", "more metrics: /metrics2");
+}
+
 FoxgloveTick foxglove_tick(const Context& c) {
   FoxgloveTick t;
   t.frame = c.get_if<RgbdFrame>("frame");

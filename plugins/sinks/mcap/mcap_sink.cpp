@@ -15,15 +15,7 @@ void McapSink::setup(Spec& s) {
       "frames W, R, K, K_optical and every H_j (foxglove.FrameTransforms), the cloud (foxglove.PointCloud), "
       "heads with gaze arrows, objects and lines of sight green / red (foxglove.SceneUpdate), each person's "
       "rendered view, P and metrics (JSON). See docs/foxglove.md.");
-  s.optional_input<RgbdFrame>("frame", "camera frame: /camera/rgb, /camera/depth, /camera/calibration, /tf");
-  s.optional_input<PointCloud>("cloud", "the frame's cloud or the map: /cloud");
-  s.optional_input<HeadPoses>("heads", "the people (frame K): /scene and /tf (H<id>)");
-  s.optional_input<Objects>("objects", "the objects (frame R): /scene");
-  s.optional_input<VisibilityMatrix>("visibility", "lines of sight (frame K): /scene");
-  s.optional_input<ImageSet>("views", "each person's rendered view: /views/<name>");
-  s.optional_input<PerceptionMatrix>("perception", "P: /perception");
-  s.optional_input<Metrics>("metrics", "metrics: /metrics");
-  s.optional_input<Metrics>("metrics2", "more metrics: /metrics2");
+  declare_foxglove_inputs(s);
   s.param(path_, "path", "output file (default: run.mcap in the node's run folder)", "").output_path();
   s.param(compression_, "compression", "chunk compression", "zstd").choices({"zstd", "lz4", "none"});
   s.param(chunk_kb_, "chunk_kb", "uncompressed chunk size (KiB)", 1024).range(1, 1 << 20);

@@ -11,6 +11,7 @@
 
 #include "perspecta/context.hpp"
 #include "perspecta/messages.hpp"
+#include "perspecta/spec.hpp"
 
 namespace perspecta::sinks {
 
@@ -25,8 +26,10 @@ struct FoxgloveTick {
   std::vector<std::pair<std::string, MessagePtr>> as_json;  // topic -> message written as its own JSON
 };
 
-// Reads the optional inputs frame, cloud, heads, objects, visibility, views, perception,
-// metrics and metrics2 (the ports both sinks declare).
+// Declares the optional inputs frame, cloud, heads, objects, visibility, views, perception,
+// metrics and metrics2, each documented with the topics it feeds.
+void declare_foxglove_inputs(Spec& s);
+// Reads those inputs.
 FoxgloveTick foxglove_tick(const Context& c);
 
 // Log time of a tick: the frame's stamp; without a frame (or a stamp), tick / 30 Hz.
