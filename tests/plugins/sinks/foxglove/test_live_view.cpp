@@ -111,7 +111,8 @@ TEST(LiveView, TheOfficialClientReceivesAndDecodesAnImageAndASceneUpdate) {
   const std::map<std::string, std::string> advertised = {
       {"/camera/rgb", "foxglove.RawImage"},         {"/camera/depth", "foxglove.RawImage"},
       {"/camera/calibration", "foxglove.CameraCalibration"}, {"/tf", "foxglove.FrameTransforms"},
-      {"/cloud", "foxglove.PointCloud"},            {"/scene", "foxglove.SceneUpdate"}};
+      {"/cloud", "foxglove.PointCloud"},            {"/scene", "foxglove.SceneUpdate"},
+      {"/perception", "perspecta.PerceptionMatrix"}};
   for (const auto& [topic, schema] : advertised) EXPECT_EQ(r["advertised"].value(topic, ""), schema) << topic;
   const json& rgb = r["received"]["/camera/rgb"];
   EXPECT_TRUE(rgb["valid"].get<bool>());
