@@ -123,9 +123,17 @@ struct FoxgloveServer::Impl {
   std::mutex log_mutex;
   std::vector<std::string> log_lines;
 
+  // Lines wait for take_log(); past kMaxLogLines (a client flooding bad messages between two
+  // ticks) they are counted, and the count is one line.
+  static constexpr std::size_t kMaxLogLines = 1000;
+  std::size_t log_suppressed = 0;
   void log(std::string line) {
     std::lock_guard<std::mutex> lock(log_mutex);
-    log_lines.push_back(std::move(line));
+    if (log_lines.size() < kMaxLogLines) {
+      log_lines.push_back(std::move(line));
+    } else {
+      ++log_suppressed;
+    }
   }
   static std::string who(const Session& s) { return "client " + std::to_string(s.stats.id) + " (" + s.stats.remote + ")"; }
 
@@ -140,6 +148,13 @@ struct FoxgloveServer::Impl {
     o.payload = text_of(message);
     s->control.push_back(std::move(o));
     schedule_kick(s);
+  }
+
+  // A status answer to a client's message. A client that sends faster than it reads gets no
+  // more than kMaxQueuedStatus of them queued (the rest are only logged).
+  static constexpr std::size_t kMaxQueuedStatus = 64;
+  void send_status(const SessionPtr& s, int level, const std::string& message) {
+    if (s->control.size() < kMaxQueuedStatus) send_control(s, status(level, message));
   }
 
   // ---- the I/O thread ----
@@ -240,7 +255,7 @@ struct FoxgloveServer::Impl {
       } else {
         log("sink.foxglove: " + who(*s) + ": binary message ignored (client publish is not supported)");
         std::lock_guard<std::mutex> lock(mutex);
-        send_control(s, status(kWarning, "binary client messages (client publish) are not supported; ignored"));
+        send_status(s, kWarning, "binary client messages (client publish) are not supported; ignored");
       }
       read(s);
     });
@@ -288,12 +303,12 @@ struct FoxgloveServer::Impl {
       } else {
         problems.push_back("op '" + op + "' is not supported by this server; ignored");
       }
-      for (const auto& p : problems) send_control(s, status(kWarning, p));
+      for (const auto& p : problems) send_status(s, kWarning, p);
     } catch (const std::exception& e) {
       const std::string what = "malformed client message ignored (" + std::string(e.what()) + "): " + text.substr(0, 200);
       problems = {what};
       std::lock_guard<std::mutex> lock(mutex);
-      send_control(s, status(kError, what));
+      send_status(s, kError, what);
     }
     for (const auto& p : problems) log("sink.foxglove: " + who(*s) + ": " + p);
   }
@@ -509,6 +524,10 @@ std::vector<std::string> FoxgloveServer::take_log() {
   std::lock_guard<std::mutex> lock(impl_->log_mutex);
   std::vector<std::string> out;
   out.swap(impl_->log_lines);
+  if (impl_->log_suppressed) {
+    out.push_back("sink.foxglove: " + std::to_string(impl_->log_suppressed) + " more lines not shown");
+    impl_->log_suppressed = 0;
+  }
   return out;
 }
 
