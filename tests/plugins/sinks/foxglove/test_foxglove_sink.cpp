@@ -94,6 +94,14 @@ TEST(FoxgloveSink, ServesTheChannelsOfSinkMcapAndSendsOnlySubscribedOnes) {
   EXPECT_EQ(got[1]["entities"][0]["id"], "heads");
   EXPECT_EQ(got[2]["values"].size(), 1u);
   EXPECT_EQ(log_time, std::uint64_t((10.0 + 1.0 / 30.0) * 1e9 + 0.5));  // the frame's stamp in ns, as sink.mcap writes it
+  // A channel that first appears later (a person's rendered view) is advertised then.
+  auto views = std::make_shared<ImageSet>();
+  views->names = {"person_3"};
+  views->images = {ColorImage(4, 3, 50)};
+  push_tick(h, 2);
+  h.push("views", views);
+  h.tick();
+  EXPECT_GT(client.read_advertised({"/views/person_3"}).count("/views/person_3"), 0u);
   h.finish();
   const auto final_stats = h.output<Metrics>("stats");
   EXPECT_EQ(stat(*final_stats, "clients"), 0);
