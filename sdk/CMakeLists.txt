@@ -21,18 +21,37 @@ set_source_files_properties(src/data.cpp PROPERTIES
 set_target_properties(perspecta_sdk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1
                                                EXPORT_NAME sdk OUTPUT_NAME perspecta_sdk)
 
-# GTest-based helpers for plugin tests (conformance suites, data skips).
+# GTest-based helpers for plugin tests: the harness (in perspecta_sdk), the role
+# conformance suites and data skips (headers under perspecta/testing/). Installed and
+# exported as perspecta::testing: find_package(perspecta COMPONENTS testing).
+if(NOT TARGET GTest::gtest)
+  find_package(GTest QUIET)
+endif()
 add_library(perspecta_testing INTERFACE)
+add_library(perspecta::testing ALIAS perspecta_testing)
 target_link_libraries(perspecta_testing INTERFACE perspecta_sdk)
+if(TARGET GTest::gtest)
+  target_link_libraries(perspecta_testing INTERFACE GTest::gtest)
+endif()
+set_target_properties(perspecta_testing PROPERTIES EXPORT_NAME testing)
 
-# ---- install: headers, library, CMake package with perspecta_add_plugin ----
+# ---- install (component `sdk`): headers, library, CMake package with perspecta_add_plugin ----
+# `cmake --install <build> --component sdk` installs only this, enough to build and test a
+# plugin out of tree (tests/sdk/installed_occlusion_tracer.sh).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS perspecta_sdk EXPORT perspectaTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT perspectaTargets NAMESPACE perspecta:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/perspecta)
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
+install(EXPORT perspectaTargets NAMESPACE perspecta:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/perspecta
+        COMPONENT sdk)
+# perspecta::testing in its own export set: the package loads it only where GTest is found.
+if(TARGET GTest::gtest)
+  install(TARGETS perspecta_testing EXPORT perspectaTestingTargets COMPONENT sdk)
+  install(EXPORT perspectaTestingTargets NAMESPACE perspecta:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/perspecta
+          COMPONENT sdk)
+endif()
 configure_package_config_file(cmake/perspectaConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/perspectaConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/perspecta)
@@ -41,4 +60,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/perspectaConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/perspectaConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/perspectaConfigVersion.cmake
               cmake/PerspectaPlugin.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/perspecta)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/perspecta COMPONENT sdk)

@@ -4,6 +4,7 @@
 //
 //   #include "perspecta/testing/conformance/head_pose_estimator.hpp"
 //   using perspecta::testing::conformance::HeadPoseCase;
+//   using perspecta::testing::conformance::HeadPoseEstimatorConformance;
 //   INSTANTIATE_TEST_SUITE_P(Forest, HeadPoseEstimatorConformance,
 //       ::testing::Values(HeadPoseCase{"release", [] { return std::make_unique<MyEstimator>(); },
 //                                      {{"forest", std::string("...")}}, {}, sample_frame}),

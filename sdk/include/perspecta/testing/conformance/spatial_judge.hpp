@@ -4,6 +4,7 @@
 //
 //   #include "perspecta/testing/conformance/spatial_judge.hpp"
 //   using perspecta::testing::conformance::JudgeCase;
+//   using perspecta::testing::conformance::SpatialJudgeConformance;
 //   INSTANTIATE_TEST_SUITE_P(LeftRight, SpatialJudgeConformance,
 //       ::testing::Values(JudgeCase{"default", [] { return std::make_unique<MyJudge>(); }, {}}),
 //       perspecta::testing::conformance::judge_case_name);
