@@ -14,6 +14,24 @@ if(PERSPECTA_BUILD_CORE)
   set_tests_properties(sdk.installed_example_plugin PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 endif()
 
+# A role plugin with its conformance test (sdk/examples/occlusion_tracer), built out of tree
+# against the installed SDK component (perspecta::sdk + perspecta::testing) and run by ctest.
+add_test(NAME sdk.installed_occlusion_tracer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_occlusion_tracer.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(sdk.installed_occlusion_tracer PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+# The occlusion conformance header's usage snippet is the example's test file, verbatim;
+# docs/plugin_authors.md shows the example's files as they are built.
+set(_tracer_example ${CMAKE_SOURCE_DIR}/sdk/examples/occlusion_tracer)
+add_test(NAME sdk.occlusion_snippet_is_the_example
+         COMMAND ${CMAKE_COMMAND}
+                 -DSNIPPET_OF=${CMAKE_SOURCE_DIR}/sdk/include/perspecta/testing/conformance/occlusion_tracer.hpp
+                 -DEXPECTED=${_tracer_example}/test_conformance.cpp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_verbatim.cmake)
+add_test(NAME sdk.plugin_authors_shows_the_tracer_example
+         COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_SOURCE_DIR}/docs/plugin_authors.md
+                 "-DFILES=${_tracer_example}/straight_line_tracer.hpp|${_tracer_example}/plugin.cpp|${_tracer_example}/test_conformance.cpp|${_tracer_example}/CMakeLists.txt"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_verbatim.cmake)
+
 # Typed ports are checked at compile time: a value of another type does not compile.
 get_target_property(_sdk_includes perspecta_sdk INTERFACE_INCLUDE_DIRECTORIES)
 get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)

@@ -1,12 +1,19 @@
 // Conformance suite for the occlusion-tracer role (perspecta::OcclusionTracer).
 //
 // Any implementation runs the same checks by instantiating the suite in ONE test file
-// (other files of the executable may use the scene helpers: see the end of this header):
+// (other files of the executable may use the scene helpers: see the end of this header),
+// as sdk/examples/occlusion_tracer/test_conformance.cpp does for its tracer, verbatim
+// (tests/sdk: sdk.occlusion_snippet_is_the_example; built against the installed SDK
+// with perspecta::testing by sdk.installed_occlusion_tracer):
 //
-//   #include "perspecta/testing/conformance/occlusion_tracer.hpp"
+//   #include <perspecta/testing/conformance/occlusion_tracer.hpp>
+//   #include "straight_line_tracer.hpp"
+//   using perspecta::testing::conformance::OcclusionTracerConformance;
 //   using perspecta::testing::conformance::TracerCase;
-//   INSTANTIATE_TEST_SUITE_P(VoxelTraversal, OcclusionTracerConformance,
-//       ::testing::Values(TracerCase{"default", [] { return std::make_unique<MyTracer>(); }, {}}),
+//   INSTANTIATE_TEST_SUITE_P(StraightLine, OcclusionTracerConformance,
+//       ::testing::Values(TracerCase{"defaults", [] { return std::make_unique<StraightLineTracer>(); }, {}},
+//                         TracerCase{"thin", [] { return std::make_unique<StraightLineTracer>(); },
+//                                    {{"radius_m", perspecta::ParamValue(0.005)}}}),
 //       perspecta::testing::conformance::tracer_case_name);
 //
 // The scenes are small synthetic clouds: a 1 m x 1 m wall, a person's head (a shell of
