@@ -6,6 +6,15 @@ if(OpenCV_FOUND)
   perspecta_add_test(test_sdk_interop_opencv SOURCES test_interop_opencv.cpp LIBRARIES opencv_core)
 endif()
 
+# The optional PCL interop header, where PCL is installed (a PCL filter runs on a cloud).
+find_package(PCL 1.10 QUIET COMPONENTS common filters)
+if(PCL_FOUND)
+  perspecta_add_test(test_sdk_interop_pcl SOURCES test_interop_pcl.cpp
+                     LIBRARIES ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES})
+  target_include_directories(test_sdk_interop_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(test_sdk_interop_pcl PRIVATE ${PCL_DEFINITIONS})
+endif()
+
 # The example plugin in sdk/examples/, built against the *installed* SDK and run by the
 # installed `perspecta` from a YAML config.
 if(PERSPECTA_BUILD_CORE)
