@@ -10,6 +10,7 @@ NodeInstance::NodeInstance(std::unique_ptr<Node, Deleter> node, std::string name
   node_->setup(spec_);
   for (const auto& p : spec_.inputs()) ctx_.inputs().push_back({p.name, p.type, nullptr});
   for (const auto& p : spec_.outputs()) ctx_.outputs().push_back({p.name, p.type, nullptr});
+  declared_inputs_ = spec_.inputs().size();
 }
 
 NodeInstance::~NodeInstance() {
@@ -87,7 +88,26 @@ std::vector<std::string> NodeInstance::bind(const std::map<std::string, ParamVal
     p.assign(*v);
     resolved_[p.name()] = *v;
   }
+  add_named_inputs(errors);
   return errors;
+}
+
+void NodeInstance::add_named_inputs(std::vector<std::string>& errors) {
+  spec_.inputs_.erase(spec_.inputs_.begin() + std::ptrdiff_t(declared_inputs_), spec_.inputs_.end());
+  ctx_.inputs().erase(ctx_.inputs().begin() + std::ptrdiff_t(declared_inputs_), ctx_.inputs().end());
+  for (const auto& p : spec_.params()) {
+    if (!p.names_input_ports()) continue;
+    auto it = resolved_.find(p.name());   // absent when the value failed its check (reported)
+    if (it == resolved_.end()) continue;
+    for (const auto& port : std::get<std::vector<std::string>>(it->second)) {
+      if (spec_.find_input(port)) {
+        errors.push_back(p.name() + ": '" + port + "' is already an input port (named twice, or declared)");
+        continue;
+      }
+      spec_.inputs_.push_back(PortSpec{port, "*", "named by the parameter '" + p.name() + "'", false});
+      ctx_.inputs().push_back({port, "*", nullptr});
+    }
+  }
 }
 
 void NodeInstance::open() {

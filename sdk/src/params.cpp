@@ -1,5 +1,7 @@
 #include "perspecta/params.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -50,8 +52,21 @@ ParamSpec& ParamSpec::size_or_empty(std::size_t n) {
 }
 ParamSpec& ParamSpec::nested_node(std::string role) { plugin_role_ = std::move(role); return *this; }
 ParamSpec& ParamSpec::nested_params(std::string kind_param) { params_of_ = std::move(kind_param); return *this; }
+ParamSpec& ParamSpec::input_ports() {
+  if (type_ != ParamType::string_list)
+    throw RuntimeFailure("parameter '" + name_ + "': input_ports() needs a string list, not a " + to_string(type_));
+  input_ports_ = true;
+  return *this;
+}
 
 namespace {
+
+// A port name: letters, digits and '_', not empty, not starting with a digit.
+bool is_port_name(const std::string& name) {
+  return !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
+         std::all_of(name.begin(), name.end(),
+                     [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
+}
 
 std::string fmt_number(double v) {
   std::ostringstream os;
@@ -139,6 +154,15 @@ std::string ParamSpec::check(const ParamValue& v) const {
         bool ok = false;
         for (const auto& c : choices_) ok = ok || c == s;
         if (!ok) return "'" + s + "' is not one of: " + join(choices_);
+      }
+    if (input_ports_)
+      for (std::size_t k = 0; k < l->size(); ++k) {
+        const std::string& port = (*l)[k];
+        if (!is_port_name(port))
+          return "element " + std::to_string(k) + ": '" + port +
+                 "' is not a port name (letters, digits and '_', not starting with a digit)";
+        if (std::find(l->begin(), l->begin() + std::ptrdiff_t(k), port) != l->begin() + std::ptrdiff_t(k))
+          return "element " + std::to_string(k) + ": the port '" + port + "' is named twice";
       }
     return {};
   }

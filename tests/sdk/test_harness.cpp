@@ -106,3 +106,63 @@ TEST(Context, WrongTypeAndUnknownPortAreNamed) {
 }
 
 }  // namespace
+
+namespace {
+// Counts the messages on every input, declared or named by the parameter `extra`.
+class Tally : public Node {
+ public:
+  void setup(Spec& s) override {
+    s.optional_input<AnyMessage>("base");
+    s.param(extra_, "extra", "more inputs", std::vector<std::string>{"one"}).input_ports();
+  }
+  void process(Context& c) override {
+    for (const auto& slot : c.inputs())
+      if (slot.message) seen.push_back(slot.name);
+  }
+  std::vector<std::string> seen;
+
+ private:
+  std::vector<std::string> extra_;
+};
+}  // namespace
+
+TEST(NodeInstance, InputPortsNamedByAParameterFollowTheDeclaredOnes) {
+  NodeInstance inst(std::unique_ptr<Node, NodeInstance::Deleter>(new Tally, [](Node* n) { delete n; }), "tally");
+  ASSERT_EQ(inst.spec().inputs().size(), 1u);   // before bind: the declared ports only
+  EXPECT_TRUE(inst.bind({}).empty());           // the default names `one`
+  ASSERT_EQ(inst.spec().inputs().size(), 2u);
+  EXPECT_EQ(inst.spec().inputs()[1].name, "one");
+  EXPECT_EQ(inst.spec().inputs()[1].type, "*");
+  EXPECT_FALSE(inst.spec().inputs()[1].required);
+  // Binding again replaces the named ports, it does not add to them.
+  EXPECT_TRUE(inst.bind({{"extra", ParamValue(std::vector<std::string>{"b", "a"})}}).empty());
+  ASSERT_EQ(inst.spec().inputs().size(), 3u);
+  EXPECT_EQ(inst.spec().inputs()[1].name, "b");
+  EXPECT_EQ(inst.spec().inputs()[2].name, "a");
+  EXPECT_EQ(inst.context().inputs().size(), 3u);
+  EXPECT_EQ(inst.spec().find_input("one"), nullptr);
+  inst.open();
+  inst.set_input("a", std::make_shared<Objects>());
+  inst.set_input("base", std::make_shared<HeadPoses>());
+  inst.process();
+  EXPECT_EQ(static_cast<Tally&>(inst.node()).seen, (std::vector<std::string>{"base", "a"}));
+  EXPECT_THROW(inst.set_input("one", std::make_shared<Objects>()), RuntimeFailure);
+  // A name that is a declared port is an error of the parameter.
+  const auto errors = inst.bind({{"extra", ParamValue(std::vector<std::string>{"base"})}});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], "extra: 'base' is already an input port (named twice, or declared)");
+}
+
+TEST(Params, InputPortsNeedAStringListOfPortNames) {
+  Spec s;
+  double d = 0;
+  EXPECT_THROW(s.param(d, "d", "a number", 1.0).input_ports(), RuntimeFailure);
+  std::vector<std::string> names;
+  auto& p = s.param(names, "ports", "names", {}).input_ports();
+  EXPECT_TRUE(p.names_input_ports());
+  using L = std::vector<std::string>;
+  EXPECT_EQ(p.check(ParamValue(L{"a", "b_2", "_c"})), "");
+  EXPECT_EQ(p.check(ParamValue(L{"a", "b-c"})), "element 1: 'b-c' is not a port name (letters, digits and '_', not starting with a digit)");
+  EXPECT_EQ(p.check(ParamValue(L{"9a"})), "element 0: '9a' is not a port name (letters, digits and '_', not starting with a digit)");
+  EXPECT_EQ(p.check(ParamValue(L{"a", "b", "a"})), "element 2: the port 'a' is named twice");
+}

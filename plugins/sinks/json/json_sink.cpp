@@ -32,13 +32,19 @@ void JsonSink::setup(Spec& s) {
       "Writes every message it receives as one JSON line (the message's to_json). layout: combined = one file "
       "(records.jsonl, or `path`) of {\"tick\", \"port\", \"type\", \"message\"} lines in port order within a "
       "tick; per_port = one <port>.jsonl per connected port (in the folder `path`) of {\"tick\", \"type\", "
-      "\"message\"} lines. Output bytes depend only on the messages.");
+      "\"message\"} lines. Output bytes depend only on the messages. Inputs of any other name: list them in "
+      "`ports`.");
   for (const auto& p : json_sink_ports()) s.optional_input<AnyMessage>(p, "any message, written as it arrives");
   s.param(layout_, "layout", "combined (one file) or per_port (one file per input port)", "combined")
       .choices({"combined", "per_port"});
   s.param(path_, "path", "output file (combined) or folder (per_port); default: records.jsonl / the node's run folder",
           "")
       .output_path();
+  s.param(ports_, "ports",
+          "more input ports, by name (optional, any message type), after the ports above in record order; e.g. "
+          "[left, right]",
+          std::vector<std::string>{})
+      .input_ports();
 }
 
 void JsonSink::open(Context& c) {

@@ -30,7 +30,8 @@ class NodeInstance : public EmbeddedNode {
 
   // Binds the given values and the defaults of the rest to the node's members.
   // Checks type, range, choices, required and file parameters; returns every problem
-  // as "key: message" (empty when all is well).
+  // as "key: message" (empty when all is well). Then adds the input ports named by
+  // ParamSpec::input_ports parameters (optional, any type) after the declared ones.
   std::vector<std::string> bind(const std::map<std::string, ParamValue>& values);
   // The value of every parameter after bind (for run.json).
   const std::map<std::string, ParamValue>& resolved() const { return resolved_; }
@@ -46,12 +47,15 @@ class NodeInstance : public EmbeddedNode {
   bool opened() const { return opened_; }
 
  private:
+  void add_named_inputs(std::vector<std::string>& errors);
+
   std::shared_ptr<const void> keep_alive_;   // declared first: destroyed last
   std::unique_ptr<Node, Deleter> node_;
   std::string name_;
   Spec spec_;
   Context ctx_;
   std::map<std::string, ParamValue> resolved_;
+  std::size_t declared_inputs_ = 0;   // inputs declared in setup; the rest are named by parameters
   bool opened_ = false, closed_ = false;
 };
 

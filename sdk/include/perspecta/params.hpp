@@ -36,6 +36,11 @@ class ParamSpec {
   ParamSpec& size_or_empty(std::size_t n);        // lists: exact length, or empty (= not given)
   ParamSpec& nested_node(std::string role);       // string names a plugin of this role
   ParamSpec& nested_params(std::string kind_param);  // table: params of the plugin named by kind_param
+  // String lists: each entry names one more optional input port of the node, of any message
+  // type, added after the ports declared in setup when the parameters are bound (sink.json's
+  // `ports`). Entries must be port names (letters, digits, '_', not starting with a digit),
+  // each once, and not a declared input.
+  ParamSpec& input_ports();
 
   const std::string& name() const { return name_; }
   ParamType type() const { return type_; }
@@ -50,6 +55,7 @@ class ParamSpec {
   bool list_may_be_empty() const { return size_or_empty_; }
   const std::string& plugin_role() const { return plugin_role_; }
   const std::string& params_of() const { return params_of_; }
+  bool names_input_ports() const { return input_ports_; }
 
   // Checks a value (type already converted): range, choices, size. Returns the
   // problem in words ("12 is above the maximum 10") or an empty string.
@@ -83,6 +89,7 @@ class ParamSpec {
   bool size_or_empty_ = false;
   std::string plugin_role_;
   std::string params_of_;
+  bool input_ports_ = false;
   Target target_;
 };
 

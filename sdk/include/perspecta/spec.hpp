@@ -71,6 +71,7 @@ class Spec {
   const ParamSpec* find_param(std::string_view name) const;
 
  private:
+  friend class NodeInstance;   // adds the input ports named by parameters (ParamSpec::input_ports) at bind
   PortSpec& add_port(std::vector<PortSpec>& ports, std::string name, std::string type, std::string doc,
                      bool required);
   ParamSpec& add_param(std::string name, ParamType type, std::string doc);

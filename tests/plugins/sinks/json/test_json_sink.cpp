@@ -171,4 +171,67 @@ TEST(JsonSink, UnwritablePathIsRejected) {
   EXPECT_THROW(g.open(), InvalidInput);
 }
 
+TEST(JsonSink, PortsParameterNamesMoreInputs) {
+  const fs::path d = fresh_dir("named");
+  perspecta::testing::Harness h(std::make_unique<JsonSink>(), "records");
+  h.param("ports", ParamValue(std::vector<std::string>{"right", "left_2"})).param("path", (d / "r.jsonl").string());
+  h.open();
+  // The named ports follow the declared ones, in the order of `ports`.
+  const auto& ins = h.spec().inputs();
+  ASSERT_EQ(ins.size(), sinks::json_sink_ports().size() + 2);
+  EXPECT_EQ(ins[ins.size() - 2].name, "right");
+  EXPECT_EQ(ins.back().name, "left_2");
+  EXPECT_EQ(ins.back().type, "*");
+  EXPECT_FALSE(ins.back().required);
+  h.push("left_2", objects(0)).push("right", heads(0)).push("heads", heads(1));
+  h.tick();
+  h.finish();
+  const auto lines = lines_of(d / "r.jsonl");
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("{\"tick\":0,\"port\":\"heads\",", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1].rfind("{\"tick\":0,\"port\":\"right\",\"type\":\"perspecta.HeadPoses\"", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("{\"tick\":0,\"port\":\"left_2\",\"type\":\"perspecta.Objects\"", 0), 0u) << lines[2];
+}
+
+TEST(JsonSink, NamedPortsGetTheirOwnFilesPerPort) {
+  const fs::path d = fresh_dir("named-per-port");
+  perspecta::testing::Harness h(std::make_unique<JsonSink>(), "records");
+  h.param("ports", ParamValue(std::vector<std::string>{"table"}))
+      .param("layout", "per_port")
+      .param("path", (d / "out").string());
+  h.open();
+  h.push("table", objects(0));
+  h.tick();
+  h.push("table", objects(1));
+  h.tick();
+  h.finish();
+  const auto lines = lines_of(d / "out" / "table.jsonl");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(lines[1])["tick"], 1);
+}
+
+// A bad `ports` entry is an InvalidInput naming the parameter, the entry and the rule.
+std::string open_error(const std::vector<std::string>& ports) {
+  perspecta::testing::Harness h(std::make_unique<JsonSink>(), "records");
+  h.param("ports", ParamValue(ports));
+  try {
+    h.open();
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsonSink, BadPortNamesAreRejectedNamingTheEntry) {
+  EXPECT_NE(open_error({"ok", "not a name"}).find("ports: element 1: 'not a name' is not a port name"),
+            std::string::npos)
+      << open_error({"ok", "not a name"});
+  EXPECT_NE(open_error({"2nd"}).find("'2nd' is not a port name"), std::string::npos);
+  EXPECT_NE(open_error({""}).find("'' is not a port name"), std::string::npos);
+  EXPECT_NE(open_error({"left", "left"}).find("ports: element 1: the port 'left' is named twice"), std::string::npos);
+  EXPECT_NE(open_error({"heads"}).find("ports: 'heads' is already an input port (named twice, or declared)"), std::string::npos)
+      << open_error({"heads"});
+  EXPECT_EQ(open_error({"left", "right"}), "");
+}
+
 }  // namespace

@@ -13,7 +13,8 @@
 
 namespace perspecta::sinks {
 
-// The input ports of sink.json (all optional, any message type), in record order.
+// The input ports sink.json declares (all optional, any message type), in record order; the
+// parameter `ports` names more, which follow in its order.
 const std::vector<std::string>& json_sink_ports();
 
 // One JSON line: {"tick":N,"port":"p","type":"perspecta.X","message":{...}} (keys in this
@@ -35,6 +36,7 @@ class JsonSink : public Node {
 
   std::string layout_ = "combined";
   std::string path_;
+  std::vector<std::string> ports_;
   std::filesystem::path folder_, combined_file_;
   std::ofstream combined_;
   std::map<std::string, std::ofstream> per_port_;
