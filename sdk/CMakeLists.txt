@@ -2,6 +2,7 @@
 add_library(perspecta_sdk SHARED
   src/context.cpp
   src/data.cpp
+  src/dataset_player.cpp
   src/harness.cpp
   src/messages_json.cpp
   src/node_instance.cpp

@@ -25,31 +25,22 @@ void PcdPlayer::configure(Spec& s) {
   s.param(max_fit_rms_px_, "max_fit_rms_px",
           "largest residual (pixels) of the fitted intrinsics before the cloud is refused as not a pinhole image", 0.5)
       .range(0, 1e3);
-  s.param(fps_, "fps", "frame rate used for time stamps: stamp = frame index / fps", 30.0).range(1e-3, 1e4);
-  s.param(mount_height_m_, "mount_height_m", "height of the camera body K above the robot root R (m)", 0.0)
-      .range(-100, 100);
-  s.param(mount_tilt_deg_, "mount_tilt_deg", "downward pitch of K relative to R (degrees)", 0.0).range(-90, 90);
-  s.param(mount_forward_m_, "mount_forward_m", "forward offset of K from R (m)", 0.0).range(-100, 100);
-  s.param(first_frame_, "first_frame", "position (in sorted order) of the first file played", 0).range(0, 1e9);
-  s.param(max_frames_, "max_frames", "number of frames played (0 = all)", 0).range(0, 1e9);
-  s.param(sequence_, "sequence", "sequence number written into every frame", 0).range(0, 1e6);
+  declare_player_params(s, "position (in sorted order) of the first file played", "stamp = frame index / fps");
 }
 
-void PcdPlayer::open(Context& c) {
+std::size_t PcdPlayer::open_dataset(Context& c) {
   if (!intrinsics_.empty() && intrinsics_.size() != 4)
     throw InvalidInput(c.node_name() + ": intrinsics: expected [fx, fy, cx, cy] or [], got " +
                        std::to_string(intrinsics_.size()) + " values");
   if (project_unorganized_ && intrinsics_.empty())
     throw InvalidInput(c.node_name() + ": project_unorganized needs intrinsics: [fx, fy, cx, cy]");
   files_ = list_pcd_files(path_);
-  T_R_K_ = camera_mount(mount_height_m_, deg2rad(mount_tilt_deg_), mount_forward_m_);
-  next_ = std::size_t(first_frame_);
-  played_ = 0;
+  T_R_K_ = mount_T_R_K();
+  return files_.size();
 }
 
-std::shared_ptr<const RgbdFrame> PcdPlayer::grab(Context& c) {
-  if (next_ >= files_.size() || (max_frames_ > 0 && played_ >= max_frames_)) return nullptr;
-  const std::filesystem::path file = files_[next_++];
+std::shared_ptr<RgbdFrame> PcdPlayer::read_frame(Context&, std::size_t i, std::int64_t index) {
+  const std::filesystem::path& file = files_[i];
   PointCloud cloud = load_pcd_cloud(file);
   cloud.T_R_K = T_R_K_;
   std::shared_ptr<RgbdFrame> f;
@@ -78,12 +69,9 @@ std::shared_ptr<const RgbdFrame> PcdPlayer::grab(Context& c) {
                        "sensor.pcd_player emits frames, so set project_unorganized: true and intrinsics: "
                        "[fx, fy, cx, cy] to project it");
   }
-  f->index = played_++;
-  f->stamp = double(f->index) / fps_;
-  f->sequence = sequence_;
+  f->stamp = double(index) / fps();
   f->T_R_K = T_R_K_;
   f->source = file.string();
-  (void)c;
   return f;
 }
 
