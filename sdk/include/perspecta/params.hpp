@@ -89,8 +89,8 @@ class ParamSpec {
   bool size_or_empty_ = false;
   std::string plugin_role_;
   std::string params_of_;
-  bool input_ports_ = false;
   Target target_;
+  bool input_ports_ = false;   // last: the members before it keep their places
 };
 
 // Parses text (a value of a ParamTable, a --set override) as the declared type:

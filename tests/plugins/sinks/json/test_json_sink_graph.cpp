@@ -53,24 +53,26 @@ TEST(JsonSinkGraph, PortsParameterTakesAnyInputNames) {
   EXPECT_NE(run.find("json.right"), std::string::npos) << run;
 }
 
-TEST(JsonSinkGraph, AnInputNotNamedInPortsIsALocatedError) {
+// Validates kGraph with `from` replaced by `to`: exit code 2 and `message` at line `line`.
+void expect_located_error(const std::string& name, const std::string& from, const std::string& to, int line,
+                          const std::string& message) {
   std::string text = kGraph;
-  text.replace(text.find("left: count.value"), 4, "lift");
-  const fs::path config = write_config("sink-json-unnamed", text);
+  text.replace(text.find(from), from.size(), to);
+  const fs::path config = write_config(name, text);
   const auto r = run_perspecta("validate " + config.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(config.string() + ":12:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("has no input port 'lift'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(config.string() + ":" + std::to_string(line) + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+}
+
+TEST(JsonSinkGraph, AnInputNotNamedInPortsIsALocatedError) {
+  expect_located_error("sink-json-unnamed", "left: count.value", "lift: count.value", 12,
+                       "has no input port 'lift'");
 }
 
 TEST(JsonSinkGraph, ABadPortNameIsALocatedError) {
-  std::string text = kGraph;
-  text.replace(text.find("[left, right]"), 13, "[left, right, left]");
-  const fs::path config = write_config("sink-json-twice", text);
-  const auto r = run_perspecta("validate " + config.string());
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(config.string() + ":11:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("the port 'left' is named twice"), std::string::npos) << r.err;
+  expect_located_error("sink-json-twice", "[left, right]", "[left, right, left]", 11,
+                       "the port 'left' is named twice");
 }
 
 }  // namespace
