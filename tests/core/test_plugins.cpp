@@ -33,7 +33,7 @@ TEST(Plugins, RefusesALibraryBuiltAgainstAnotherSdkAbiNamingBothVersions) {
         } catch (const perspecta::InvalidInput& e) {
           const std::string m = e.what();
           EXPECT_NE(m.find("SDK ABI 999"), std::string::npos) << m;
-          EXPECT_NE(m.find("this host has SDK ABI 1"), std::string::npos) << m;
+          EXPECT_NE(m.find("this host has SDK ABI " + std::to_string(PERSPECTA_SDK_ABI_VERSION)), std::string::npos) << m;
           EXPECT_NE(m.find("rebuild"), std::string::npos) << m;
           throw;
         }
