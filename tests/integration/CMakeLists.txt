@@ -4,3 +4,11 @@ if(PERSPECTA_BUILD_CORE AND NOT PERSPECTA_PLUGINS)
   target_compile_definitions(test_integration PRIVATE TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins")
   add_dependencies(test_integration perspecta perspecta_all_plugins)
 endif()
+
+# The papers' experiments (configs/experiments/*.yaml) through `perspecta ab`, each headline
+# figure asserted at its measured level (issue 15).
+if(PERSPECTA_BUILD_CORE AND NOT PERSPECTA_PLUGINS)
+  perspecta_add_test(test_experiments SOURCES test_experiments.cpp)
+  target_compile_definitions(test_experiments PRIVATE TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins")
+  add_dependencies(test_experiments perspecta perspecta_all_plugins)
+endif()

@@ -20,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "perspecta/ab/run_directory.hpp"
 #include "perspecta/data.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta/eval/head_pose_eval.hpp"
@@ -199,14 +200,16 @@ void scene_experiment(const fs::path& scene_file, double distance, double skelet
   std::fprintf(stderr, "\n");
 }
 
+// prefix: of the plot files ("head_pose_" for the simulation here, "head_pose_ab_" for an ab run);
+// scene_text: where the frames come from.
 std::string report_scene(const std::vector<Method*>& methods, std::map<std::string, std::vector<Record>>& records,
-                         double distance, std::uint64_t seed, const fs::path& images) {
+                         double distance, const std::string& scene_text, const fs::path& images,
+                         const std::string& prefix) {
   std::ostringstream md;
   const std::string tag = "_" + fmt(distance) + "m";
   // ---- Fig. 5 table ----
   md << "### Fig. 5 in simulation, subjects at " << fmt(distance) << " m: 6 subjects x 5 horizontal head angles\n\n"
-     << "Scene `configs/scenes/fig8_focal_points.yaml` (synthetic world, Kinect-like noise, seed " << seed
-     << ") with the subjects moved to " << fmt(distance) << " m: six MakeHuman subjects in front of the robot, the camera 57.5 cm above the robot root and pitched "
+     << scene_text << " with the subjects at " << fmt(distance) << " m: six MakeHuman subjects in front of the robot, the camera 57.5 cm above the robot root and pitched "
         "26° down; each subject looks at five focal points (horizontal head angles about ±33°, ±20°, 0°), two "
         "frames each (60 frames). Detection: a head within 25 cm of the true centre. Errors over detected heads; "
         "yaw and pitch of the head frame in the robot frame R.\n\n"
@@ -271,13 +274,15 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
     a.y_label = "estimated angle (deg)";
     a.x_min = -50, a.x_max = 50, a.y_min = -60, a.y_max = 60, a.x_step = 10, a.y_step = 10;
     a.identity_line = true;
-    plot::line_plot(images / ("head_pose_fig5_" + fname + tag + ".png"), a, scatter);
+    bool any_point = false;   // an ab run records errors, not the estimated angles: no scatter then
+    for (const plot::Series& sc : scatter) any_point = any_point || !sc.x.empty();
+    if (any_point) plot::line_plot(images / (prefix + "fig5_" + fname + tag + ".png"), a, scatter);
     plot::Axes b;
     b.title = "Fig. 5: heads detected per focal point (" + fname + " forest, " + fmt(distance) + " m)";
     b.x_label = "focal point (horizontal head angle)";
     b.y_label = "detected (%)";
     b.y_min = 0, b.y_max = 130, b.y_step = 20;
-    plot::bar_plot(images / ("head_pose_fig5_detection_" + fname + tag + ".png"), b,
+    plot::bar_plot(images / (prefix + "fig5_detection_" + fname + tag + ".png"), b,
                    {"far left", "left", "centre", "right", "far right"}, det_bars);
   }
 
@@ -339,7 +344,7 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
     a.x_label = "focal point";
     a.y_label = "horizontal error (deg), mean +- sd";
     a.y_min = 0, a.y_max = 60, a.y_step = 10;
-    plot::bar_plot(images / ("head_pose_fig8_" + fname + tag + ".png"), a, {"far left", "left", "centre", "right", "far right"},
+    plot::bar_plot(images / (prefix + "fig8_" + fname + tag + ".png"), a, {"far left", "left", "centre", "right", "far right"},
                    bars);
   }
   return md.str();
@@ -348,7 +353,7 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
 // Detection and yaw error against the subjects' distance, per method.
 std::string distance_summary(const std::vector<Method*>& methods,
                              std::map<double, std::map<std::string, std::vector<Record>>>& by_distance,
-                             const fs::path& images) {
+                             const fs::path& images, const std::string& prefix) {
   std::ostringstream md;
   md << "### Against the subjects' distance\n\nThe same 60 frames with the subjects at each distance from the "
         "robot root (the camera is mounted straight above the robot root, so this is also the horizontal camera-to-head distance). Cells: detected / 60, mean yaw error "
@@ -387,12 +392,12 @@ std::string distance_summary(const std::vector<Method*>& methods,
     a.y_label = "detected (%)";
     a.x_min = 1.0, a.x_max = 2.6, a.x_step = 0.2, a.y_min = 0, a.y_max = 110, a.y_step = 20;
     a.legend_bottom = true;
-    plot::line_plot(images / ("head_pose_distance_detection_" + f + ".png"), a, det_plot[f]);
+    plot::line_plot(images / (prefix + "distance_detection_" + f + ".png"), a, det_plot[f]);
     a.title = "Mean yaw error against distance (" + f + " forest)";
     a.y_label = "mean yaw error (deg)";
     a.y_max = 40, a.y_step = 5;
     a.legend_bottom = false;
-    plot::line_plot(images / ("head_pose_distance_yaw_" + f + ".png"), a, yaw_plot[f]);
+    plot::line_plot(images / (prefix + "distance_yaw_" + f + ".png"), a, yaw_plot[f]);
   }
   return md.str();
 }
@@ -445,8 +450,73 @@ std::string biwi_experiment(const std::vector<std::pair<std::string, std::string
   return md.str();
 }
 
-void replace_section(const fs::path& doc, const std::string& content) {
-  const std::string begin = "<!-- experiments:begin -->", end = "<!-- experiments:end -->";
+// Records of a `perspecta ab configs/experiments/fig8_distance_release.yaml` run: per variant
+// (original, normalised, normalised_skeleton) and evaluator eval_<d> (d = 1m0 for 1.0 m) the
+// per-frame detection, yaw / pitch / centre and Fig. 8 horizontal errors; the scene's frame k
+// is subject k / 10 looking at focal point (k % 10) / 2. Latency of heads_<d> into the methods.
+std::map<double, std::map<std::string, std::vector<Record>>> records_from_ab(const fs::path& dir,
+                                                                              std::vector<Method>& methods) {
+  std::vector<std::pair<std::string, std::string>> dirs;
+  for (const char* v : {"original", "normalised", "normalised_skeleton"})
+    if (fs::is_directory(dir / "variants" / v)) dirs.emplace_back(v, (dir / "variants" / v).string());
+  if (dirs.empty())
+    throw InvalidInput("--from-ab " + dir.string() +
+                       ": no variants/original, variants/normalised or variants/normalised_skeleton run folder");
+  const ab::RunMetrics rm = ab::load_run_directories(dirs);
+  std::map<double, std::string> tags;   // distance -> evaluator suffix
+  for (const std::string& name : rm.metric_names()) {
+    if (name.rfind("eval_", 0) != 0) continue;
+    const std::string t = name.substr(5, name.find('.') - 5);   // "1m0"
+    std::string number = t;
+    const auto m = number.find('m');
+    if (m == std::string::npos || m == 0) continue;
+    number[m] = '.';
+    tags[std::stod(number)] = t;
+  }
+  if (tags.empty()) throw InvalidInput("--from-ab " + dir.string() + ": no eval_<distance>.* metrics in the runs");
+  std::map<double, std::map<std::string, std::vector<Record>>> out;
+  for (const auto& [variant, _] : dirs) {
+    methods.push_back(Method{"release " + variant, "release", variant, nullptr, 0, 0});
+    const ab::VariantData& vd = rm.variant(variant);
+    double ms = 0;
+    int calls = 0;
+    for (const auto& [d, t] : tags) {
+      const auto series = [&](const std::string& metric) -> const ab::FrameSeries& {
+        static const ab::FrameSeries none;
+        const auto it = vd.metrics.find("eval_" + t + "." + metric);
+        return it == vd.metrics.end() ? none : it->second;
+      };
+      const auto at = [](const ab::FrameSeries& s, std::int64_t k) {
+        const auto it = s.find(k);
+        return it == s.end() ? NAN : it->second;
+      };
+      const ab::FrameSeries& det = series("detection");
+      std::vector<Record>& rs = out[d][methods.back().name];
+      for (const auto& [k, detected] : det) {
+        Record r;
+        r.subject = int(k / 10);
+        r.focal = int(k % 10) / 2;
+        r.detected = detected >= 1.0;
+        if (r.detected) {
+          r.yaw_err = at(series("yaw_error_deg"), k);
+          r.pitch_err = at(series("pitch_error_deg"), k);
+          r.position_mm = at(series("position_error_mm"), k);
+          r.horizontal_err = at(series("horizontal_error_deg"), k);
+        }
+        rs.push_back(r);
+      }
+      if (const auto it = vd.latency.find("heads_" + t); it != vd.latency.end()) {
+        const ab::LatencySummary l = ab::summarize_latency(it->second);
+        ms += 1000.0 * l.mean_s * double(l.count), calls += int(l.count);
+      }
+    }
+    methods.back().total_ms = ms, methods.back().calls = calls;
+  }
+  return out;
+}
+
+void replace_section(const fs::path& doc, const std::string& content, const std::string& marker = "experiments") {
+  const std::string begin = "<!-- " + marker + ":begin -->", end = "<!-- " + marker + ":end -->";
   std::string text;
   if (fs::exists(doc)) {
     std::ifstream in(doc);
@@ -486,8 +556,32 @@ int main(int argc, char** argv) {
   app.add_option("--variants", variants, "methods (original, normalised, normalised_skeleton)")->delimiter(',');
   app.add_option("--forests", forest_set, "forests to run")->check(CLI::IsMember({"both", "release", "own"}));
   app.add_flag("!--no-biwi", biwi, "skip the Biwi-from-a-robot-camera experiment");
+  std::string from_ab;
+  app.add_option("--from-ab", from_ab,
+                 "tabulate a `perspecta ab configs/experiments/fig8_distance_release.yaml` folder instead of running "
+                 "the estimators (writes the ab-experiments section of head_pose.md and head_pose_ab_*.png)");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!from_ab.empty()) {
+      std::vector<Method> methods;
+      auto by_distance = records_from_ab(from_ab, methods);
+      std::vector<Method*> ptrs;
+      for (Method& m : methods) ptrs.push_back(&m);
+      std::ostringstream md;
+      md << "Generated by `perspecta-head-pose-experiments --from-ab DIR` from `perspecta ab "
+            "configs/experiments/fig8_distance_release.yaml --out DIR` (release trees; the config's seed 1). "
+            "ms / frame: the heads node's mean latency in the ab run on the shared machine (not a speed figure).\n\n";
+      const std::string scene_text =
+          "Scenes `configs/experiments/scenes/fig8_focal_points_<d>m.yaml` (synthetic world, Kinect-like noise, "
+          "skeleton head joint 2 cm per coordinate)";
+      for (auto& [d, recs] : by_distance)
+        if (std::find(main_distances.begin(), main_distances.end(), d) != main_distances.end())
+          md << report_scene(ptrs, recs, d, scene_text, fs::path(docs) / "images", "head_pose_ab_") << "\n";
+      md << distance_summary(ptrs, by_distance, fs::path(docs) / "images", "head_pose_ab_") << "\n";
+      replace_section(fs::path(docs) / "head_pose.md", md.str(), "ab-experiments");
+      std::cout << md.str();
+      return 0;
+    }
     std::vector<std::pair<std::string, std::string>> forests;
     const fs::path release = data_path("fanelli-forest") / "trees";
     if (fs::exists(release) && forest_set != "own") forests.emplace_back("release", release.string());
@@ -514,9 +608,12 @@ int main(int argc, char** argv) {
       for (Method& m : methods) m.total_ms = 0, m.calls = 0;
       scene_experiment(scene, d, skeleton_noise, ptrs, seed, by_distance[d]);
       if (std::find(main_distances.begin(), main_distances.end(), d) != main_distances.end())
-        md << report_scene(ptrs, by_distance[d], d, seed, fs::path(docs) / "images") << "\n";
+        md << report_scene(ptrs, by_distance[d], d,
+                           "Scene `configs/scenes/fig8_focal_points.yaml` (synthetic world, Kinect-like noise, seed " +
+                               std::to_string(seed) + ") moved",
+                           fs::path(docs) / "images", "head_pose_") << "\n";
     }
-    md << distance_summary(ptrs, by_distance, fs::path(docs) / "images") << "\n";
+    md << distance_summary(ptrs, by_distance, fs::path(docs) / "images", "head_pose_") << "\n";
     if (biwi) md << biwi_experiment(forests) << "\n";
     replace_section(fs::path(docs) / "head_pose.md", md.str());
     std::cout << md.str();

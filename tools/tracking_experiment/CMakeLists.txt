@@ -5,7 +5,7 @@ if(NOT TARGET template_tracking_algo OR NOT TARGET synthetic_demo_algo OR NOT TA
 endif()
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_executable(tracking_experiment main.cpp plot.cpp)
-target_link_libraries(tracking_experiment PRIVATE perspecta_sdk template_tracking_algo synthetic_demo_algo
+target_link_libraries(tracking_experiment PRIVATE perspecta_sdk perspecta_ab template_tracking_algo synthetic_demo_algo
   rgbd_object_pose_algo tracking_eval_algo CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs)
 if(TARGET opencv_tracking_algo)
   target_link_libraries(tracking_experiment PRIVATE opencv_tracking_algo)

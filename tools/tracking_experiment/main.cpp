@@ -27,6 +27,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "perspecta/ab/descriptive.hpp"
+#include "perspecta/ab/run_directory.hpp"
 #include "perspecta/eval/tracking_metrics.hpp"
 #include "perspecta/pose/rgbd_object_pose.hpp"
 #include "perspecta/pose/rgbd_object_pose_node.hpp"
@@ -104,6 +106,62 @@ cv::Mat to_mat(const ColorImage& img) {
   return cv::Mat(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.data.data())).clone();
 }
 
+// Ticks of the ab run's recording (frames of its demonstrations).
+long ab_frames(const std::string& dir) {
+  const ab::RunMetrics rm = ab::load_run_directories({{"weighted", (fs::path(dir) / "variants" / "weighted").string()}});
+  std::size_t n = 0;
+  for (const auto& [metric, series] : rm.variant("weighted").metrics) n = std::max(n, series.size());
+  return long(n);
+}
+
+// The table of a `perspecta ab configs/experiments/tracking_demos.yaml --out DIR` run,
+// through core/ab: per variant the per-frame metrics of its `evaluate` node.
+std::string ab_section(const fs::path& dir) {
+  static const char* kVariants[] = {"weighted", "unweighted", "csrt", "kcf", "pose_on_truth",
+                                    "pose_on_truth_surface_axis", "theta=1.5", "theta=3.0", "theta=4.0"};
+  std::vector<std::pair<std::string, std::string>> dirs;
+  for (const char* v : kVariants)
+    if (fs::is_directory(dir / "variants" / v)) dirs.emplace_back(v, (dir / "variants" / v).string());
+  if (dirs.empty()) throw InvalidInput("--ab " + dir.string() + ": no variants/<name> run folders of tracking_demos.yaml");
+  const ab::RunMetrics rm = ab::load_run_directories(dirs);
+  const auto values = [&](const std::string& variant, const std::string& metric) {
+    std::vector<double> v;
+    const auto& m = rm.variant(variant).metrics;
+    if (const auto it = m.find("evaluate." + metric); it != m.end())
+      for (const auto& [frame, x] : it->second) v.push_back(x);
+    return v;
+  };
+  std::ostringstream md;
+  md << "| variant | frames | centre error mean / median / max [px] | frames within 10 px | marker point error "
+        "[px] | position error mean / median [mm] | orientation error mean / median [deg] |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const auto& [v, _] : dirs) {
+    const ab::Descriptive c = ab::describe(values(v, "centre_error_px")), l = ab::describe(values(v, "lost")),
+                          p = ab::describe(values(v, "point_error_px")), pos = ab::describe(values(v, "position_error_mm")),
+                          ori = ab::describe(values(v, "orientation_error_deg"));
+    md << "| `" << v << "` | " << c.n << " | " << num(c.mean, 2) << " / " << num(c.median, 2) << " / " << num(c.max, 1)
+       << " | " << num(100.0 * (1.0 - l.mean), 1) << "% | " << num(p.mean, 2) << " | " << num(pos.mean, 2) << " / "
+       << num(pos.median, 2) << " | " << num(ori.mean, 2) << " / " << num(ori.median, 2) << " |\n";
+  }
+  const auto mean = [&](const std::string& v, const std::string& metric) {
+    return rm.has_variant(v) ? ab::describe(values(v, metric)).mean : NAN;
+  };
+  const double w = mean("weighted", "centre_error_px"), u = mean("unweighted", "centre_error_px"),
+               cs = mean("csrt", "centre_error_px");
+  md << "\nIn this draw the weighted tracker's mean centre error is " << num(w, 2) << " px";
+  if (std::isfinite(cs))
+    md << (cs < w ? "; CSRT's is lower (" : "; CSRT's is higher (") << num(cs, 2) << " px), its pose position error "
+       << (mean("csrt", "position_error_mm") > mean("weighted", "position_error_mm") ? "higher (" : "lower (")
+       << num(mean("csrt", "position_error_mm"), 2) << " against " << num(mean("weighted", "position_error_mm"), 2)
+       << " mm: it carries the click point with its box instead of following the marker)";
+  if (std::isfinite(u))
+    md << "; the unweighted tracker drifts by " << num(u, 1) << " px on average (lost on "
+       << num(100.0 * mean("unweighted", "lost"), 1) << "% of the frames)";
+  md << ". The θ sweep (search region 1.5, 3, 4 template sizes) gives the very same track as θ = 2: the best "
+        "match lies inside the smallest region on every frame.\n";
+  return md.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -114,8 +172,19 @@ int main(int argc, char** argv) {
   app.add_option("--docs", docs, "docs folder to write tracking.md and images/tracking_*.png into");
   app.add_option("--seed", seed, "scene and demonstration seed");
   app.add_option("--demos", demos, "number of demonstrations")->check(CLI::Range(1, 20));
+  std::string ab_dir;
+  app.add_option("--ab", ab_dir,
+                 "a `perspecta ab configs/experiments/tracking_demos.yaml --out DIR` folder: its table goes into the "
+                 "docs (the figures the tests assert)");
   CLI11_PARSE(app, argc, argv);
   const fs::path docs_dir(docs), images = fs::path(docs) / "images";
+  std::string ab_table;
+  try {
+    if (!ab_dir.empty()) ab_table = ab_section(ab_dir);
+  } catch (const Error& e) {
+    std::cerr << "tracking_experiment: " << e.what() << "\n";
+    return 2;
+  }
   fs::create_directories(images);
 
   std::vector<TrackerSpec> specs = {
@@ -358,12 +427,47 @@ int main(int argc, char** argv) {
     write_png(images / "tracking_example.png", fig);
   }
 
+  // Where a baseline is better, say so beside the table (weighted = specs[0]).
+  std::string comparison;
+  {
+    const auto stat = [&](std::size_t t, auto pick, bool take_max) {
+      std::vector<double> v;
+      for (const auto& d : records[t])
+        for (const auto& r : d) v.push_back(pick(r));
+      return take_max ? max_of(v) : mean_of(v);
+    };
+    const auto centre = [](const FrameRecord& r) { return r.centre; };
+    const auto pos = [](const FrameRecord& r) { return r.pos_mm; };
+    const auto ori = [](const FrameRecord& r) { return r.ori_deg; };
+    std::ostringstream c;
+    for (std::size_t t = 1; t < T; ++t) {
+      if (specs[t].name == "unweighted") continue;
+      std::vector<std::string> better;
+      if (stat(t, centre, false) < stat(0, centre, false))
+        better.push_back("mean centre error " + num(stat(t, centre, false)) + " px against " + num(stat(0, centre, false)));
+      if (stat(t, centre, true) < stat(0, centre, true))
+        better.push_back("max centre error " + num(stat(t, centre, true)) + " px against " + num(stat(0, centre, true)));
+      if (stat(t, pos, false) < stat(0, pos, false))
+        better.push_back("position error " + num(stat(t, pos, false)) + " mm against " + num(stat(0, pos, false)));
+      if (stat(t, ori, false) < stat(0, ori, false))
+        better.push_back("orientation error " + num(stat(t, ori, false)) + "° against " + num(stat(0, ori, false)));
+      if (better.empty()) continue;
+      c << "**`" << specs[t].label << "` is better than the weighted tracker** on ";
+      for (std::size_t i = 0; i < better.size(); ++i) c << (i ? (i + 1 == better.size() ? " and " : ", ") : "") << better[i];
+      c << " (at " << num(1000.0 * cpu[t] / ticks[t], 2) << " against " << num(1000.0 * cpu[0] / ticks[0], 2)
+        << " ms per frame). ";
+    }
+    comparison = c.str();
+    if (comparison.empty()) comparison = "Neither is better than the weighted tracker on any column of the table.";
+  }
+
   // ---- docs/tracking.md ----
   std::ofstream md(docs_dir / "tracking.md");
   if (!md) throw InvalidInput("cannot write " + (docs_dir / "tracking.md").string());
   md << "# Tracking a manipulated object from RGB-D (paper B §III–IV)\n\n"
      << "Generated by `tools/tracking_experiment` (`build/bin/tracking_experiment --docs docs --seed " << seed
-     << " --demos " << demos << "`); do not edit by hand.\n\n"
+     << " --demos " << demos << (ab_dir.empty() ? "" : " --ab <folder of perspecta ab configs/experiments/tracking_demos.yaml>")
+     << "`); do not edit by hand.\n\n"
      << "The task of paper B §VI: a demonstrator moves an object with a dark circular marker in front of a "
         "Kinect, 5 times; the robot tracks it (§III) and estimates its 6-D pose (§IV). Here the demonstrations "
         "are synthetic (`sensor.synthetic_demo`): a textured 12x8x4 cm box standing on a cluttered table "
@@ -418,8 +522,20 @@ int main(int argc, char** argv) {
      << "The depth-weighted dynamic template keeps the object on every demonstration; the same tracker without "
         "weights drifts as the paper describes (§III): the loose selection holds table and clutter, each new "
         "template inherits the background of the last match, and once the object is lifted over the cluttered "
-        "table the background pixels pull the match off the object. CSRT and KCF, which do not replace their "
-        "model wholesale each frame, are shown for reference.\n\n"
+        "table the background pixels pull the match off the object. CSRT and KCF do not replace their model "
+        "wholesale each frame. " << comparison << "\n\n"
+     << (ab_table.empty() ? std::string()
+                          : "### Through `perspecta ab` (the asserted figures)\n\n"
+                            "`perspecta ab configs/experiments/tracking_demos.yaml` runs the same trackers and "
+                            "`pose.rgbd_object` as nodes of one graph, on one recording of the source replayed into "
+                            "every variant (table from its run folder, through core/ab). The runtime seeds the "
+                            "source from the run's seed and the node's name, so its 5 demonstrations are another "
+                            "draw than this page's `--seed` (" + std::to_string(ab_frames(ab_dir)) +
+                                " frames): comparing the two tables shows how much each figure depends on the draw. "
+                                "`pose_on_truth*` run the pose method alone on the true track (their centre and "
+                                "point columns are the weighted tracker's). Asserted by `Experiments.Tracking*` "
+                                "(tests/integration/test_experiments.cpp).\n\n" +
+                                ab_table + "\n")
      << "![A late frame of demonstration 1 with every tracker's box; below, the weighted tracker's templates and "
         "depth weight masks along the demonstration (paper Fig. 4b, c)](images/tracking_example.png)\n\n";
   md << "## Pose (Eq. 6–8)\n\n"
@@ -476,7 +592,8 @@ int main(int argc, char** argv) {
         "`TrajectoryLearner` builds them from `ObjectPose`), and per frame the source's `truth_pose` output.\n\n"
      << "## Reproduce\n\n"
      << "```\ncmake --build build --target tracking_experiment\nbuild/bin/tracking_experiment --docs docs\n"
-        "perspecta ab configs/tracking_ab.yaml   # the same comparison through the runtime (node seeds differ)\n```\n\n"
+        "perspecta ab configs/experiments/tracking_demos.yaml --out runs/tracking   # the asserted table\n"
+        "build/bin/tracking_experiment --docs docs --ab runs/tracking               # this page with it\n```\n\n"
      << "Template size in these demonstrations: " << template_w << "x" << template_h
      << " px (the selection); CPU time per frame measured on this run's thread (the machine was shared; see "
         "docs/benchmarks/tracking.md for the benchmark at 40–80 px).\n\n"

@@ -43,6 +43,28 @@ std::vector<HeadPoseError> compare_head_poses(const HeadPoses& est, const HeadPo
   return out;
 }
 
+double focal_horizontal_error_deg(const HeadPose& estimate, const Eigen::Isometry3d& est_T_R_K, const HeadPose& truth,
+                                  const Eigen::Isometry3d& truth_T_R_K, const Objects& objects,
+                                  const std::string& prefix) {
+  // The focal point looked at: the labelled object nearest the true gaze direction (the x
+  // axis of the true H_j in R, from the true nose tip).
+  const Eigen::Isometry3d T_R_Ht = truth_T_R_K * truth.T_K_H;
+  const Eigen::Vector3d gaze = T_R_Ht.linear().col(0);
+  const Object* focal = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Object& o : objects.objects) {
+    if (o.label.rfind(prefix, 0) != 0) continue;
+    const Eigen::Vector3d d = o.position_R - T_R_Ht.translation();
+    if (d.norm() <= 0) continue;
+    const double angle = std::acos(std::clamp(gaze.dot(d.normalized()), -1.0, 1.0));
+    if (angle < best) best = angle, focal = &o;
+  }
+  if (!focal) return std::numeric_limits<double>::quiet_NaN();
+  // Eq. 14: o^H = (T_R_H)^-1 o^R in the estimated head frame; Eq. 13: azimuth atan2(o_y, o_x).
+  const Eigen::Vector3d o_H = (est_T_R_K * estimate.T_K_H).inverse() * focal->position_R;
+  return std::abs(rad2deg(std::atan2(o_H.y(), o_H.x())));
+}
+
 Metrics head_pose_metrics(const std::vector<HeadPoseError>& errors, const HeadPoses& est, const HeadPoses& truth,
                           bool per_head) {
   Metrics m;
@@ -91,6 +113,10 @@ void HeadPoseEvaluator::setup(Spec& s) {
   s.param(radius_m_, "radius_m", "an estimated head counts for a true one when their centres are this close", 0.25)
       .range(0.01, 5);
   s.param(per_head_, "per_head", "also emit head<id>.<metric> for every true head", false);
+  s.param(focal_prefix_, "focal_prefix",
+          "when set: also emit horizontal_error_deg (paper A Fig. 8), the |azimuth| (Eq. 13) in the estimated head "
+          "frame of the truth object with this label prefix that the true head looks at (truth input needed)",
+          "");
 }
 
 void HeadPoseEvaluator::process(Context& c) {
@@ -106,6 +132,22 @@ void HeadPoseEvaluator::process(Context& c) {
   const auto errors = compare_head_poses(*est, truth, radius_m_);
   Metrics m = head_pose_metrics(errors, *est, truth, per_head_);
   m.index = est->index;
+  if (!focal_prefix_.empty()) {
+    auto st = c.get_if<SceneTruth>("truth");
+    if (!st)
+      throw InvalidInput("eval.head_pose: focal_prefix '" + focal_prefix_ +
+                         "' needs the 'truth' input (a SceneTruth with the focal points as objects)");
+    double sum = 0;
+    int n = 0;
+    for (const HeadPoseError& e : errors) {
+      if (!e.detected()) continue;
+      const double h = focal_horizontal_error_deg(est->heads[std::size_t(e.estimate_index)], est->T_R_K,
+                                                  truth.heads[std::size_t(e.truth_index)], truth.T_R_K, st->objects,
+                                                  focal_prefix_);
+      if (std::isfinite(h)) sum += h, ++n;
+    }
+    m.set("horizontal_error_deg", n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN());
+  }
   for (const HeadPoseError& e : errors) {
     ++truths_;
     if (!e.detected()) continue;

@@ -119,3 +119,50 @@ TEST(HeadPoseEval, NodeReadsSceneTruthOrTruthHeads) {
   h.push("heads", est);
   EXPECT_THROW(h.tick(), RuntimeFailure);
 }
+
+TEST(HeadPoseEval, HorizontalErrorOfTheFocalPointLookedAt) {
+  // Paper A Fig. 8: a head at 2 m facing the robot (yaw pi) looks at the focal point straight
+  // ahead of it; two more focal points 30 degrees to either side and one unrelated object.
+  // An estimate turned 10 degrees sees the looked-at point at 10 degrees azimuth.
+  HeadPoses truth, est;
+  truth.heads.push_back(head(0, {2.0, 0.0, 0.0}, kPi));
+  est.heads.push_back(head(0, {2.0, 0.0, 0.0}, kPi + deg2rad(10)));
+  const Eigen::Vector3d nose = truth.heads[0].nose_K();
+  est.heads[0].T_K_H.translation() = nose;   // the same nose tip: the azimuth is the yaw error alone
+  Objects objects;
+  const auto add = [&](const std::string& label, double az_deg) {
+    Object o;
+    o.label = label;
+    o.position_R = nose + Eigen::Vector3d(-std::cos(deg2rad(az_deg)), std::sin(deg2rad(az_deg)), 0.0);
+    objects.objects.push_back(o);
+  };
+  add("focal_left", 30);
+  add("focal_centre", 0);
+  add("focal_right", -30);
+  add("cup", 2);
+  EXPECT_NEAR(focal_horizontal_error_deg(est.heads[0], est.T_R_K, truth.heads[0], truth.T_R_K, objects, "focal_"),
+              10.0, 1e-6);
+  EXPECT_NEAR(focal_horizontal_error_deg(truth.heads[0], truth.T_R_K, truth.heads[0], truth.T_R_K, objects, "focal_"),
+              0.0, 1e-6);
+  EXPECT_TRUE(std::isnan(
+      focal_horizontal_error_deg(est.heads[0], est.T_R_K, truth.heads[0], truth.T_R_K, objects, "target_")));
+
+  perspecta::testing::Harness h(std::make_unique<HeadPoseEvaluator>());
+  h.param("focal_prefix", std::string("focal_"));
+  h.open();
+  auto e = std::make_shared<HeadPoses>(est);
+  auto st = std::make_shared<SceneTruth>();
+  st->heads = truth;
+  st->objects = objects;
+  h.push("heads", e).push("truth", st);
+  h.tick();
+  EXPECT_NEAR(metric(*h.output<Metrics>("metrics"), "horizontal_error_deg"), 10.0, 1e-6);
+  // Without the scene truth the prefix cannot be resolved: a clear error naming it.
+  h.push("heads", e).push("truth_heads", std::make_shared<HeadPoses>(truth));
+  try {
+    h.tick();
+    ADD_FAILURE() << "expected an error";
+  } catch (const InvalidInput& x) {
+    EXPECT_NE(std::string(x.what()).find("focal_prefix 'focal_'"), std::string::npos) << x.what();
+  }
+}

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "perspecta/messages/head_poses.hpp"
@@ -40,6 +41,14 @@ std::vector<HeadPoseError> compare_head_poses(const HeadPoses& estimate, const H
 Metrics head_pose_metrics(const std::vector<HeadPoseError>& errors, const HeadPoses& estimate, const HeadPoses& truth,
                           bool per_head);
 
+// Paper A Fig. 8, horizontal error of spatial perspective taking: of the objects whose
+// label starts with `prefix`, the one the true head looks at (nearest the true gaze, the x
+// axis of the true H_j in R); its |azimuth| (Eq. 13) in the estimated head frame (Eq. 14).
+// NaN when no object carries the prefix.
+double focal_horizontal_error_deg(const HeadPose& estimate, const Eigen::Isometry3d& est_T_R_K, const HeadPose& truth,
+                                  const Eigen::Isometry3d& truth_T_R_K, const Objects& objects,
+                                  const std::string& prefix);
+
 class HeadPoseEvaluator : public Node {
  public:
   static constexpr const char* kRole = "evaluator";
@@ -50,6 +59,7 @@ class HeadPoseEvaluator : public Node {
  private:
   double radius_m_ = 0.25;
   bool per_head_ = false;
+  std::string focal_prefix_;
   std::int64_t truths_ = 0, detected_ = 0, false_positives_ = 0;
   double sum_position_ = 0, sum_yaw_ = 0, sum_pitch_ = 0, sum_angle_ = 0;
 };
