@@ -46,3 +46,83 @@ double mean_of(const nlohmann::json& report, const std::string& metric, const st
 }
 
 }  // namespace
+
+// Paper A Fig. 6a-c (docs/experiments.md): level-1 accuracy of every tracer and of
+// Algorithm 1 at every leaf size, all 30 frames of each scene. Measured: every variant 100%
+// on Fig. 6a and 6b; on Fig. 6c every grid tracer 100% and surface_march 80.0% (it calls
+// one of the two hidden objects visible on 18 of the 30 frames, false visible).
+TEST(Experiments, Level1Fig6TracersAndLeafSizes) {
+  const std::vector<std::string> variants = {"voxel_traversal", "octomap",     "field_of_view", "surface_march",
+                                             "leaf_m=0.005",    "leaf_m=0.01", "leaf_m=0.015",  "leaf_m=0.03"};
+  for (const std::string scene : {"fig6a", "fig6b", "fig6c"}) {
+    const auto report = run_ab("level1_" + scene);
+    ASSERT_FALSE(report.is_null()) << scene;
+    EXPECT_TRUE(report["input_hashes"]["identical"].get<bool>()) << scene;
+    for (const auto& v : variants) {
+      const double want = (scene == "fig6c" && v == "surface_march") ? 0.8 : 1.0;
+      EXPECT_NEAR(mean_of(report, "eval_visibility.accuracy", v), want, 1e-9) << scene << " " << v;
+      EXPECT_EQ(report["metrics"]["eval_visibility.accuracy"]["per_variant"][v]["n"].get<int>(), 30) << scene << " " << v;
+    }
+  }
+}
+
+// Paper A Fig. 7 (docs/experiments.md): left / central / right of the joystick, toy and
+// cup, all 30 frames. Measured: 100% with the true heads at every θ of the sweep and with
+// 5° of head-angle noise; 93.3% with 10° (one of the three objects on the wrong side on 6 of
+// the 30 frames); level 1 100% in every variant.
+TEST(Experiments, Level2Fig7SidesWithExactAndNoisyHeads) {
+  const auto report = run_ab("level2_fig7");
+  ASSERT_FALSE(report.is_null());
+  const std::map<std::string, double> sides = {{"true_heads", 1.0},      {"heads_noise_5deg", 1.0},
+                                               {"heads_noise_10deg", 28.0 / 30.0}, {"theta_deg=2.5", 1.0},
+                                               {"theta_deg=5", 1.0},     {"theta_deg=10", 1.0},
+                                               {"theta_deg=20", 1.0}};
+  for (const auto& [v, want] : sides) {
+    EXPECT_NEAR(mean_of(report, "eval_sides.accuracy", v), want, 1e-9) << v;
+    EXPECT_NEAR(mean_of(report, "eval_visibility.accuracy", v), 1.0, 1e-9) << v;
+  }
+}
+
+// Paper B tracking on the 5 synthetic demonstrations (docs/tracking.md, "Through perspecta
+// ab"): all 930 frames, four variants of the config (the θ sweep and the surface axis are
+// in the docs' table, not re-run here: about 70 s of CPU for these four on this machine,
+// mostly the source's rendering). Deterministic: tolerances are the table's rounding.
+TEST(Experiments, TrackingOnTheDemonstrations) {
+  const auto report = run_ab("tracking_demos", "--variants weighted,unweighted,csrt,pose_on_truth");
+  ASSERT_FALSE(report.is_null());
+  const auto stat = [&](const std::string& metric, const std::string& v, const std::string& what) {
+    return report["metrics"]["evaluate." + metric]["per_variant"][v][what].get<double>();
+  };
+  EXPECT_EQ(report["metrics"]["evaluate.centre_error_px"]["per_variant"]["weighted"]["n"].get<int>(), 930);
+  // The depth-weighted template: 1.64 px mean, 4.5 px worst, never lost.
+  EXPECT_NEAR(stat("centre_error_px", "weighted", "mean"), 1.643, 0.005);
+  EXPECT_NEAR(stat("centre_error_px", "weighted", "max"), 4.455, 0.005);
+  EXPECT_EQ(stat("lost", "weighted", "mean"), 0.0);
+  // Without weights it drifts: 10.1 px mean, lost on 40.4% of the frames.
+  EXPECT_NEAR(stat("centre_error_px", "unweighted", "mean"), 10.12, 0.01);
+  EXPECT_NEAR(stat("lost", "unweighted", "mean"), 376.0 / 930.0, 1e-9);
+  // CSRT is better on the box centre (1.30 px), worse on the pose position (2.60 mm vs 0.34).
+  EXPECT_NEAR(stat("centre_error_px", "csrt", "mean"), 1.296, 0.005);
+  EXPECT_NEAR(stat("position_error_mm", "csrt", "mean"), 2.602, 0.005);
+  EXPECT_NEAR(stat("position_error_mm", "weighted", "mean"), 0.337, 0.005);
+  EXPECT_NEAR(stat("orientation_error_deg", "weighted", "mean"), 2.800, 0.005);
+  // The pose method alone on the true track (Eq. 6-8): 0.29 mm, 2.75°.
+  EXPECT_NEAR(stat("position_error_mm", "pose_on_truth", "mean"), 0.289, 0.005);
+  EXPECT_NEAR(stat("orientation_error_deg", "pose_on_truth", "mean"), 2.749, 0.005);
+}
+
+// Paper B end to end at the source's default spatial variation (docs/learning.md,
+// Acceptance 3): every learner against the true underlying trajectory (x y z). Measured:
+// rmse_aligned 10.62 mm for the paper's HMM pipeline, 9.49 mm for the DTW mean, 9.68 mm
+// GMR, 9.43 mm ProMP: the pipeline is the worst of the four and misses 1 cm.
+TEST(Experiments, PbdAtTheSourcesDefaultVariation) {
+  const auto report = run_ab("pbd_default_variation");
+  ASSERT_FALSE(report.is_null());
+  const auto& v = report["final_metrics"]["evaluate.rmse_aligned"]["values"];
+  const std::map<std::string, double> mm = {{"hmm_keypoints", 10.62}, {"dtw_mean", 9.49}, {"gmr", 9.68}, {"promp", 9.43}};
+  for (const auto& [variant, want] : mm) EXPECT_NEAR(1000 * v[variant].get<double>(), want, 0.006) << variant;
+  EXPECT_GT(1000 * v["hmm_keypoints"].get<double>(), 10.0);   // the 1 cm bound is missed
+  const auto& tn = report["final_metrics"]["evaluate.rmse_time_normalised"]["values"];
+  EXPECT_NEAR(1000 * tn["hmm_keypoints"].get<double>(), 13.06, 0.006);   // best of the four on this measure
+  EXPECT_NEAR(1000 * tn["dtw_mean"].get<double>(), 15.78, 0.006);
+}

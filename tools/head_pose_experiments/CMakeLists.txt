@@ -14,4 +14,8 @@ if(TARGET fig8_statistics AND PERSPECTA_BUILD_TESTS AND COMMAND perspecta_add_te
   perspecta_add_test(test_fig8_statistics SOURCES test_fig8_statistics.cpp test_fig8_release.cpp
                      LIBRARIES fig8_statistics)
   add_dependencies(test_fig8_statistics perspecta-head-pose-experiments)
+  if(TARGET perspecta)
+    # Fig8ReleaseAb runs configs/experiments/fig8_release_1m.yaml through `perspecta ab`.
+    add_dependencies(test_fig8_statistics perspecta perspecta_all_plugins)
+  endif()
 endif()

@@ -256,7 +256,7 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
       for (const Record& r : records[m->name]) {
         cnt[r.focal] += 1;
         det[r.focal] += r.detected;
-        if (r.detected) {
+        if (r.detected && std::isfinite(r.est_yaw)) {
           // Side by side, not on top of each other: a small horizontal offset per variant.
           const double shift = m->variant == "original" ? -1.2 : m->variant == "normalised" ? 0.0 : 1.2;
           s.x.push_back(r.true_yaw + shift);
@@ -578,6 +578,14 @@ int main(int argc, char** argv) {
         if (std::find(main_distances.begin(), main_distances.end(), d) != main_distances.end())
           md << report_scene(ptrs, recs, d, scene_text, fs::path(docs) / "images", "head_pose_ab_") << "\n";
       md << distance_summary(ptrs, by_distance, fs::path(docs) / "images", "head_pose_ab_") << "\n";
+      md << "Plots of this run (an ab run records the errors, not the estimated angles: no Fig. 5 scatter):\n\n";
+      for (const auto& [d, _] : by_distance)
+        if (std::find(main_distances.begin(), main_distances.end(), d) != main_distances.end())
+          md << "![Fig. 8 horizontal error, release, " << fmt(d) << " m](images/head_pose_ab_fig8_release_" << fmt(d)
+             << "m.png)\n![detections, release, " << fmt(d) << " m](images/head_pose_ab_fig5_detection_release_"
+             << fmt(d) << "m.png)\n";
+      md << "![detections against distance, release](images/head_pose_ab_distance_detection_release.png)\n"
+            "![yaw error against distance, release](images/head_pose_ab_distance_yaw_release.png)\n\n";
       replace_section(fs::path(docs) / "head_pose.md", md.str(), "ab-experiments");
       std::cout << md.str();
       return 0;

@@ -10,7 +10,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -58,4 +60,73 @@ TEST(Fig8Release, NormalisedViewsLowerTheHorizontalErrorButNotAtPBelowOnePercent
   EXPECT_NEAR(std::stod(c[7]), 0.018, 0.0005);    // Wilcoxon over units: not < 0.01
   EXPECT_NEAR(std::stod(c[8]), 0.0084, 0.0005);   // paired t over units: < 0.01
   EXPECT_EQ(c[9], "0.031 (0.031)");               // permutation over subjects: at its floor 2/64
+}
+
+// The same experiment as a graph (issue 15): configs/experiments/fig8_release_1m.yaml through
+// `perspecta ab`, tabulated by `perspecta-head-pose-experiments --from-ab` through core/ab
+// (docs/head_pose.md, "Release trees through perspecta ab"). The runtime seeds the source
+// from the node's name, so its noise draw differs from the command above: the figures are
+// this graph's. Deterministic (two runs, identical reports): tolerances are the table's
+// rounding. About 50 s on the loaded shared machine.
+TEST(Fig8ReleaseAb, OneMetreGraphThroughPerspectaAb) {
+  for (const char* need : {"fanelli-forest", "makehuman"})
+    if (!fs::is_directory(perspecta::data_path(need))) GTEST_SKIP() << "needs " << perspecta::data_path(need).string();
+  const fs::path dir = fs::temp_directory_path() / ("perspecta-test-fig8-ab-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "docs" / "images");
+  const std::string bin = std::string(PERSPECTA_BINARY_DIR) + "/bin/";
+  const std::string ab = bin + "perspecta ab " + std::string(PERSPECTA_SOURCE_DIR) +
+                         "/configs/experiments/fig8_release_1m.yaml --quiet --out " + (dir / "ab").string() +
+                         " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(ab.c_str()), 0) << ab;
+  const fs::path out = dir / "tables.md";
+  const std::string tab = bin + "perspecta-head-pose-experiments --from-ab " + (dir / "ab").string() +
+                          " --main-distances 1.0 --docs " + (dir / "docs").string() + " > " + out.string() + " 2>&1";
+  ASSERT_EQ(std::system(tab.c_str()), 0) << tab;
+  std::ifstream in(out);
+  std::map<std::string, std::vector<std::string>> rows;   // first cells -> cells
+  std::string line;
+  bool fig8 = false, distance = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("### Fig. 8", 0) == 0) fig8 = true;
+    if (line.rfind("### Against", 0) == 0) distance = true;
+    if (line.rfind("| release |", 0) != 0) continue;
+    const std::vector<std::string> c = cells(line);
+    const std::string key = std::string(distance ? "distance " : fig8 ? "fig8 " : "fig5 ") + c[1];
+    if (!rows.count(key)) rows[key] = c;
+  }
+  fs::remove_all(dir);
+  // Fig. 5 at 1.0 m: detected, mean yaw, mean pitch, yaw at ±33°, ±20°, 0°.
+  ASSERT_EQ(rows["fig5 original"].size(), 10u);
+  EXPECT_EQ(rows["fig5 original"][2], "60/60");
+  EXPECT_EQ(rows["fig5 original"][3], "13.4");
+  EXPECT_EQ(rows["fig5 original"][6], "20.0");
+  EXPECT_EQ(rows["fig5 original"][8], "7.1");
+  EXPECT_EQ(rows["fig5 normalised"][3], "7.1");
+  EXPECT_EQ(rows["fig5 normalised"][6], "4.3");
+  EXPECT_EQ(rows["fig5 normalised"][8], "11.7");   // worse than the original's 7.1 at 0°
+  EXPECT_EQ(rows["fig5 normalised_skeleton"][3], "6.7");
+  // Fig. 8: horizontal error over all focal points.
+  EXPECT_EQ(rows["fig8 original"][7], "14.4");
+  EXPECT_EQ(rows["fig8 normalised"][7], "7.7");
+  EXPECT_EQ(rows["fig8 normalised_skeleton"][7], "7.3");
+  // The paired test over 30 subject x focal-point units of 6 subjects.
+  const std::vector<std::string>& t = rows["fig8 original vs normalised"];
+  ASSERT_EQ(t.size(), 10u);
+  EXPECT_EQ(t[2], "60");
+  EXPECT_EQ(t[3], "30");
+  EXPECT_EQ(t[4], "6");
+  EXPECT_EQ(t[5], "6.7 [5.8, 7.6]");
+  EXPECT_EQ(t[6], "5.1 [4.2, 12.6]");
+  EXPECT_EQ(t[7], "0.02");     // Wilcoxon over units: not < 0.01
+  EXPECT_EQ(t[8], "0.011");    // paired t over units: not < 0.01 in this draw either
+  EXPECT_EQ(t[9], "0.031 (0.031)");
+  const std::vector<std::string>& s = rows["fig8 original vs normalised_skeleton"];
+  ASSERT_EQ(s.size(), 10u);
+  EXPECT_EQ(s[5], "7.1 [5.6, 8.5]");
+  EXPECT_EQ(s[8], "0.0086");
+  // The 1.0 m column of the distance table.
+  EXPECT_EQ(rows["distance original"][2], "60 / 13.4 / 14.4");
+  EXPECT_EQ(rows["distance normalised"][2], "60 / 7.1 / 7.7");
+  EXPECT_EQ(rows["distance normalised_skeleton"][2], "60 / 6.7 / 7.3");
 }

@@ -157,8 +157,13 @@ std::string ab_section(const fs::path& dir) {
   if (std::isfinite(u))
     md << "; the unweighted tracker drifts by " << num(u, 1) << " px on average (lost on "
        << num(100.0 * mean("unweighted", "lost"), 1) << "% of the frames)";
-  md << ". The θ sweep (search region 1.5, 3, 4 template sizes) gives the very same track as θ = 2: the best "
-        "match lies inside the smallest region on every frame.\n";
+  md << ". The θ sweep (search region 1.5, 3, 4 template sizes) gives the very same track as θ = 2: on every "
+        "frame the best match of the larger regions lies inside the smallest one.";
+  const double ps = mean("pose_on_truth_surface_axis", "orientation_error_deg"), pi = mean("pose_on_truth", "orientation_error_deg");
+  if (std::isfinite(ps) && std::isfinite(pi) && ps > pi)
+    md << " The pose method alone with the surface axis is again worse in orientation (" << num(ps, 2) << "° against "
+       << num(pi, 2) << "°).";
+  md << "\n";
   return md.str();
 }
 
@@ -461,6 +466,32 @@ int main(int argc, char** argv) {
     if (comparison.empty()) comparison = "Neither is better than the weighted tracker on any column of the table.";
   }
 
+  // How the two draws (this run, the ab run) compare, for the trackers both have.
+  std::string draw_note;
+  if (!ab_table.empty()) {
+    const ab::RunMetrics rm = ab::load_run_directories(
+        {{"weighted", (fs::path(ab_dir) / "variants" / "weighted").string()},
+         {"unweighted", (fs::path(ab_dir) / "variants" / "unweighted").string()}});
+    const auto ab_mean = [&](const std::string& v) {
+      std::vector<double> x;
+      for (const auto& [f, y] : rm.variant(v).metrics.at("evaluate.centre_error_px")) x.push_back(y);
+      return ab::describe(x).mean;
+    };
+    const auto tool_mean = [&](std::size_t t) {
+      std::vector<double> x;
+      for (const auto& d : records[t])
+        for (const auto& r : d) x.push_back(r.centre);
+      return mean_of(x);
+    };
+    std::ostringstream n;
+    n << "Between the two draws the weighted tracker's mean centre error moves from " << num(tool_mean(0), 2)
+      << " px (the table above) to " << num(ab_mean("weighted"), 2) << " px; the unweighted tracker's drift moves from "
+      << num(tool_mean(1), 1) << " to " << num(ab_mean("unweighted"), 1)
+      << " px: how far the template drifts depends on when the background takes it over, so the drift's size is a "
+         "property of the draw, the drift itself is not.\n";
+    draw_note = n.str();
+  }
+
   // ---- docs/tracking.md ----
   std::ofstream md(docs_dir / "tracking.md");
   if (!md) throw InvalidInput("cannot write " + (docs_dir / "tracking.md").string());
@@ -535,7 +566,7 @@ int main(int argc, char** argv) {
                                 "`pose_on_truth*` run the pose method alone on the true track (their centre and "
                                 "point columns are the weighted tracker's). Asserted by `Experiments.Tracking*` "
                                 "(tests/integration/test_experiments.cpp).\n\n" +
-                                ab_table + "\n")
+                                ab_table + "\n" + draw_note + "\n")
      << "![A late frame of demonstration 1 with every tracker's box; below, the weighted tracker's templates and "
         "depth weight masks along the demonstration (paper Fig. 4b, c)](images/tracking_example.png)\n\n";
   md << "## Pose (Eq. 6–8)\n\n"
@@ -547,6 +578,12 @@ int main(int argc, char** argv) {
      << "| surface (`axis: surface`) | " << num(mean_of(truth_pos_surface)) << " / "
      << num(median_of(truth_pos_surface)) << " | " << num(mean_of(truth_ori_surface)) << " / "
      << num(median_of(truth_ori_surface)) << " |\n\n"
+     << (mean_of(truth_ori_surface) > mean_of(truth_ori_image) || median_of(truth_ori_surface) > median_of(truth_ori_image)
+             ? "The surface axis, meant to correct the foreshortened image axis, is **not better**: its orientation "
+               "error is " + num(mean_of(truth_ori_surface), 2) + "° / " + num(median_of(truth_ori_surface), 2) +
+                   "° (mean / median) against the image axis's " + num(mean_of(truth_ori_image), 2) + "° / " +
+                   num(median_of(truth_ori_image), 2) + "°.\n\n"
+             : std::string())
      << "![Position and roll-pitch-yaw of the object in demonstration 1, estimated from the weighted tracker's "
         "track (solid) and true (dashed), as in the paper's Fig. 5](images/tracking_pose.png)\n\n";
   md << "## How it is implemented\n\n"
