@@ -4,14 +4,17 @@
 // synthetic world's noise is seeded, the forest is deterministic): spread 0; tolerances
 // only absorb rounding of the printed table. Needs ${PERSPECTA_DATA}/fanelli-forest/trees
 // and ${PERSPECTA_DATA}/makehuman; skips, naming them, without. About 1.5 min.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -129,4 +132,24 @@ TEST(Fig8ReleaseAb, OneMetreGraphThroughPerspectaAb) {
   EXPECT_EQ(rows["distance original"][2], "60 / 13.4 / 14.4");
   EXPECT_EQ(rows["distance normalised"][2], "60 / 7.1 / 7.7");
   EXPECT_EQ(rows["distance normalised_skeleton"][2], "60 / 6.7 / 7.3");
+}
+
+// A folder that is not an ab run of the Fig. 8 graph is a clear error naming it (exit code 2).
+TEST(Fig8ReleaseAb, NotAnAbRunFolderIsAClearError) {
+  const fs::path dir = fs::temp_directory_path() / ("perspecta-test-fig8-notab-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "docs");
+  const fs::path err = dir / "err.txt";
+  const std::string cmd = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta-head-pose-experiments --from-ab " +
+                          (dir / "nothing").string() + " --docs " + (dir / "docs").string() + " > /dev/null 2> " +
+                          err.string();
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("--from-ab " + (dir / "nothing").string()), std::string::npos) << text;
+  EXPECT_NE(text.find("variants/original"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(dir / "docs" / "head_pose.md"));
+  fs::remove_all(dir);
 }
