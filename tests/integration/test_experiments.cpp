@@ -84,31 +84,31 @@ TEST(Experiments, Level2Fig7SidesWithExactAndNoisyHeads) {
 }
 
 // Paper B tracking on the 5 synthetic demonstrations (docs/tracking.md, "Through perspecta
-// ab"): all 930 frames, four variants of the config (the θ sweep and the surface axis are
-// in the docs' table, not re-run here: about 70 s of CPU for these four on this machine,
-// mostly the source's rendering). Deterministic: tolerances are the table's rounding.
+// ab"): four variants of the config on the first 372 of its 930 frames (the trackers are
+// causal, so these frames are those of the full run; the docs list their figures beside
+// the full table). About 30 s of CPU, mostly the source's rendering.
 TEST(Experiments, TrackingOnTheDemonstrations) {
-  const auto report = run_ab("tracking_demos", "--variants weighted,unweighted,csrt,pose_on_truth");
+  const auto report = run_ab("tracking_demos", "--variants weighted,unweighted,csrt,pose_on_truth --frames 372");
   ASSERT_FALSE(report.is_null());
   const auto stat = [&](const std::string& metric, const std::string& v, const std::string& what) {
     return report["metrics"]["evaluate." + metric]["per_variant"][v][what].get<double>();
   };
-  EXPECT_EQ(report["metrics"]["evaluate.centre_error_px"]["per_variant"]["weighted"]["n"].get<int>(), 930);
-  // The depth-weighted template: 1.64 px mean, 4.5 px worst, never lost.
-  EXPECT_NEAR(stat("centre_error_px", "weighted", "mean"), 1.643, 0.005);
-  EXPECT_NEAR(stat("centre_error_px", "weighted", "max"), 4.455, 0.005);
+  EXPECT_EQ(report["metrics"]["evaluate.centre_error_px"]["per_variant"]["weighted"]["n"].get<int>(), 372);
+  // The depth-weighted template: 1.66 px mean, 4.46 px worst, never lost.
+  EXPECT_NEAR(stat("centre_error_px", "weighted", "mean"), 1.662, 0.0005);
+  EXPECT_NEAR(stat("centre_error_px", "weighted", "max"), 4.4555, 0.0005);
   EXPECT_EQ(stat("lost", "weighted", "mean"), 0.0);
-  // Without weights it drifts: 10.1 px mean, lost on 40.4% of the frames.
-  EXPECT_NEAR(stat("centre_error_px", "unweighted", "mean"), 10.12, 0.01);
-  EXPECT_NEAR(stat("lost", "unweighted", "mean"), 376.0 / 930.0, 1e-9);
-  // CSRT is better on the box centre (1.30 px), worse on the pose position (2.60 mm vs 0.34).
-  EXPECT_NEAR(stat("centre_error_px", "csrt", "mean"), 1.296, 0.005);
-  EXPECT_NEAR(stat("position_error_mm", "csrt", "mean"), 2.602, 0.005);
-  EXPECT_NEAR(stat("position_error_mm", "weighted", "mean"), 0.337, 0.005);
-  EXPECT_NEAR(stat("orientation_error_deg", "weighted", "mean"), 2.800, 0.005);
-  // The pose method alone on the true track (Eq. 6-8): 0.29 mm, 2.75°.
-  EXPECT_NEAR(stat("position_error_mm", "pose_on_truth", "mean"), 0.289, 0.005);
-  EXPECT_NEAR(stat("orientation_error_deg", "pose_on_truth", "mean"), 2.749, 0.005);
+  // Without weights it drifts: 11.2 px mean, lost on 129 of the 372 frames.
+  EXPECT_NEAR(stat("centre_error_px", "unweighted", "mean"), 11.189, 0.0005);
+  EXPECT_NEAR(stat("lost", "unweighted", "mean"), 129.0 / 372.0, 1e-9);
+  // CSRT is better on the box centre (1.23 px), worse on the pose position (2.65 mm vs 0.35).
+  EXPECT_NEAR(stat("centre_error_px", "csrt", "mean"), 1.231, 0.0005);
+  EXPECT_NEAR(stat("position_error_mm", "csrt", "mean"), 2.647, 0.0005);
+  EXPECT_NEAR(stat("position_error_mm", "weighted", "mean"), 0.352, 0.0005);
+  EXPECT_NEAR(stat("orientation_error_deg", "weighted", "mean"), 2.822, 0.0005);
+  // The pose method alone on the true track (Eq. 6-8): 0.30 mm, 2.71°.
+  EXPECT_NEAR(stat("position_error_mm", "pose_on_truth", "mean"), 0.298, 0.0005);
+  EXPECT_NEAR(stat("orientation_error_deg", "pose_on_truth", "mean"), 2.713, 0.0005);
 }
 
 // Paper B end to end at the source's default spatial variation (docs/learning.md,

@@ -15,6 +15,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -116,6 +117,9 @@ long ab_frames(const std::string& dir) {
 
 // The table of a `perspecta ab configs/experiments/tracking_demos.yaml --out DIR` run,
 // through core/ab: per variant the per-frame metrics of its `evaluate` node.
+// Frames of the tracking test's ab run (tests/integration/test_experiments.cpp).
+constexpr std::int64_t kTestFrames = 372;
+
 std::string ab_section(const fs::path& dir) {
   static const char* kVariants[] = {"weighted", "unweighted", "csrt", "kcf", "pose_on_truth",
                                     "pose_on_truth_surface_axis", "theta=1.5", "theta=3.0", "theta=4.0"};
@@ -124,11 +128,13 @@ std::string ab_section(const fs::path& dir) {
     if (fs::is_directory(dir / "variants" / v)) dirs.emplace_back(v, (dir / "variants" / v).string());
   if (dirs.empty()) throw InvalidInput("--ab " + dir.string() + ": no variants/<name> run folders of tracking_demos.yaml");
   const ab::RunMetrics rm = ab::load_run_directories(dirs);
-  const auto values = [&](const std::string& variant, const std::string& metric) {
+  const auto values = [&](const std::string& variant, const std::string& metric,
+                          std::int64_t frames = std::numeric_limits<std::int64_t>::max()) {
     std::vector<double> v;
     const auto& m = rm.variant(variant).metrics;
     if (const auto it = m.find("evaluate." + metric); it != m.end())
-      for (const auto& [frame, x] : it->second) v.push_back(x);
+      for (const auto& [frame, x] : it->second)
+        if (frame < frames) v.push_back(x);
     return v;
   };
   std::ostringstream md;
@@ -157,7 +163,21 @@ std::string ab_section(const fs::path& dir) {
   if (std::isfinite(u))
     md << "; the unweighted tracker drifts by " << num(u, 1) << " px on average (lost on "
        << num(100.0 * mean("unweighted", "lost"), 1) << "% of the frames)";
-  md << ". The θ sweep (search region 1.5, 3, 4 template sizes) gives the very same track as θ = 2: on every "
+  md << ".\n\nThe test (`Experiments.TrackingOnTheDemonstrations`) keeps within a minute of CPU by running the first "
+     << kTestFrames << " frames of the same recording (`--frames " << kTestFrames
+     << "`; the trackers are causal, so these frames are the same as in the full run) and asserts their figures:\n\n"
+        "| variant (first " << kTestFrames << " frames) | centre error mean / max [px] | frames lost | position error "
+        "mean [mm] | orientation error mean [deg] |\n|---|---|---|---|---|\n";
+  for (const char* v : {"weighted", "unweighted", "csrt", "pose_on_truth"}) {
+    if (!rm.has_variant(v)) continue;
+    const ab::Descriptive c = ab::describe(values(v, "centre_error_px", kTestFrames));
+    double lost = 0;
+    for (double x : values(v, "lost", kTestFrames)) lost += x;
+    md << "| `" << v << "` | " << num(c.mean, 3) << " / " << num(c.max, 3) << " | " << num(lost, 0) << " | "
+       << num(ab::describe(values(v, "position_error_mm", kTestFrames)).mean, 3) << " | "
+       << num(ab::describe(values(v, "orientation_error_deg", kTestFrames)).mean, 3) << " |\n";
+  }
+  md << "\nOver all frames: the θ sweep (search region 1.5, 3, 4 template sizes) gives the very same track as θ = 2: on every "
         "frame the best match of the larger regions lies inside the smallest one.";
   const double ps = mean("pose_on_truth_surface_axis", "orientation_error_deg"), pi = mean("pose_on_truth", "orientation_error_deg");
   if (std::isfinite(ps) && std::isfinite(pi) && ps > pi)
