@@ -1,7 +1,7 @@
 #include "perspecta/cdr/builtin_definitions.hpp"
 
-#include <algorithm>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -30,30 +30,35 @@ const char* const kPointCloud2 =
     "uint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense\n";
 const char* const kTfMessage = "geometry_msgs/TransformStamped[] transforms\n";
 
+// Type -> (fields, the types the fields name as they spell them: "pkg/Name", sorted).
 const std::map<std::string, std::pair<const char*, std::vector<std::string>>>& table() {
   static const std::map<std::string, std::pair<const char*, std::vector<std::string>>> t = {
       {"builtin_interfaces/msg/Time", {kTime, {}}},
-      {"std_msgs/msg/Header", {kHeader, {"builtin_interfaces/msg/Time"}}},
+      {"std_msgs/msg/Header", {kHeader, {"builtin_interfaces/Time"}}},
       {"geometry_msgs/msg/Vector3", {kVector3, {}}},
       {"geometry_msgs/msg/Quaternion", {kQuaternion, {}}},
-      {"geometry_msgs/msg/Transform", {kTransform, {"geometry_msgs/msg/Vector3", "geometry_msgs/msg/Quaternion"}}},
-      {"geometry_msgs/msg/TransformStamped", {kTransformStamped, {"std_msgs/msg/Header", "geometry_msgs/msg/Transform"}}},
-      {"sensor_msgs/msg/Image", {kImage, {"std_msgs/msg/Header"}}},
+      {"geometry_msgs/msg/Transform", {kTransform, {"geometry_msgs/Quaternion", "geometry_msgs/Vector3"}}},
+      {"geometry_msgs/msg/TransformStamped", {kTransformStamped, {"geometry_msgs/Transform", "std_msgs/Header"}}},
+      {"sensor_msgs/msg/Image", {kImage, {"std_msgs/Header"}}},
       {"sensor_msgs/msg/RegionOfInterest", {kRoi, {}}},
-      {"sensor_msgs/msg/CameraInfo", {kCameraInfo, {"std_msgs/msg/Header", "sensor_msgs/msg/RegionOfInterest"}}},
+      {"sensor_msgs/msg/CameraInfo", {kCameraInfo, {"sensor_msgs/RegionOfInterest", "std_msgs/Header"}}},
       {"sensor_msgs/msg/PointField", {kPointField, {}}},
-      {"sensor_msgs/msg/PointCloud2", {kPointCloud2, {"std_msgs/msg/Header", "sensor_msgs/msg/PointField"}}},
-      {"tf2_msgs/msg/TFMessage", {kTfMessage, {"geometry_msgs/msg/TransformStamped"}}},
+      {"sensor_msgs/msg/PointCloud2", {kPointCloud2, {"sensor_msgs/PointField", "std_msgs/Header"}}},
+      {"tf2_msgs/msg/TFMessage", {kTfMessage, {"geometry_msgs/TransformStamped"}}},
   };
   return t;
 }
 
-void collect_dependencies(const std::string& type, std::vector<std::string>& out) {
+// rosbag2's complete definition (rosbag2_cpp LocalMessageDefinitionSource::get_full_text, see
+// rosbag2's docs/message_definition_encoding.md): a type's text, then depth first each type it
+// names (in sorted order) that was not written yet, after "\n", a line of 80 '=' and
+// "MSG: pkg/Name".
+void append_dependencies(const std::string& type, std::set<std::string>& seen, std::string& text) {
   for (const auto& dep : table().at(type).second) {
-    if (std::find(out.begin(), out.end(), dep) == out.end()) {
-      out.push_back(dep);
-      collect_dependencies(dep, out);
-    }
+    if (!seen.insert(dep).second) continue;
+    const std::string name = MessageRegistry::normalise_type(dep);
+    text += "\n" + std::string(80, '=') + "\nMSG: " + dep + "\n" + table().at(name).first;
+    append_dependencies(name, seen, text);
   }
 }
 
@@ -64,11 +69,8 @@ std::string builtin_definition_text(const std::string& type) {
   const auto it = table().find(name);
   if (it == table().end()) throw std::out_of_range("no built-in message definition for '" + type + "'");
   std::string text = it->second.first;
-  std::vector<std::string> deps;
-  collect_dependencies(name, deps);
-  for (const auto& d : deps) {
-    text += std::string(80, '=') + "\nMSG: " + d + "\n" + table().at(d).first;
-  }
+  std::set<std::string> seen;
+  append_dependencies(name, seen, text);
   return text;
 }
 

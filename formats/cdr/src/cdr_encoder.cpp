@@ -3,18 +3,20 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "perspecta/cdr/cdr_writer.hpp"
+
 namespace perspecta::cdr {
 namespace {
 
 class Encoder {
  public:
-  explicit Encoder(const MessageRegistry& registry) : registry_(registry) { out_ = {0, 1, 0, 0}; }
+  explicit Encoder(const MessageRegistry& registry) : registry_(registry) {}
 
   void message(const std::string& type, const Value& v, const std::string& path) {
     const MessageDef& def = registry_.get(type);
     if (v.kind != Value::Kind::Struct) fail(path, "expected a message of type " + type);
     if (def.fields.empty()) {
-      out_.push_back(0);  // rosidl's structure_needs_at_least_one_member
+      out_.u8(0);  // rosidl's structure_needs_at_least_one_member
       return;
     }
     for (const auto& f : def.fields) {
@@ -24,18 +26,19 @@ class Encoder {
     }
   }
 
-  std::vector<std::uint8_t> take() { return std::move(out_); }
+  std::vector<std::uint8_t> take() { return out_.take(); }
 
  private:
   [[noreturn]] static void fail(const std::string& path, const std::string& what) {
     throw std::invalid_argument("CDR encode field '" + path + "': " + what);
   }
-  void align(std::size_t n) {
-    while ((out_.size() - 4) % n) out_.push_back(0);
-  }
   void raw(std::uint64_t v, std::size_t n) {
-    align(n);
-    for (std::size_t k = 0; k < n; ++k) out_.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
+    switch (n) {
+      case 1: out_.put(static_cast<std::uint8_t>(v)); break;
+      case 2: out_.put(static_cast<std::uint16_t>(v)); break;
+      case 4: out_.put(static_cast<std::uint32_t>(v)); break;
+      default: out_.put(v); break;
+    }
   }
 
   void primitive(Primitive p, const Value& v, const std::string& path) {
@@ -63,9 +66,7 @@ class Encoder {
       }
       case Primitive::String: {
         if (v.kind != Value::Kind::String) fail(path, "expected a string");
-        raw(v.s.size() + 1, 4);
-        out_.insert(out_.end(), v.s.begin(), v.s.end());
-        out_.push_back(0);
+        out_.string(v.s);
         break;
       }
       default: fail(path, "type not supported by the encoder");
@@ -96,14 +97,14 @@ class Encoder {
     if (f.array == FieldDef::Array::Bounded && n > f.array_size) fail(path, "more elements than the bound");
     if (f.array != FieldDef::Array::Fixed) raw(n, 4);
     if (bytes) {
-      out_.insert(out_.end(), v.bytes.begin(), v.bytes.end());
+      out_.raw(v.bytes.data(), v.bytes.size());
       return;
     }
     for (std::size_t k = 0; k < n; ++k) element(f, v.items[k], path + "[" + std::to_string(k) + "]");
   }
 
   const MessageRegistry& registry_;
-  std::vector<std::uint8_t> out_;
+  CdrWriter out_;
 };
 
 }  // namespace

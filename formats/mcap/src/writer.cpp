@@ -34,12 +34,14 @@ Writer::~Writer() {
   if (file_) std::fclose(file_);
 }
 
-void Writer::write(const Bytes& bytes) {
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+void Writer::write(const Bytes& bytes) { write(bytes.data(), bytes.size()); }
+
+void Writer::write(const std::uint8_t* data, std::size_t size) {
+  if (std::fwrite(data, 1, size, file_) != size) {
     throw std::runtime_error("mcap writer: write to " + path_ + " failed: " + std::strerror(errno));
   }
-  data_crc_ = crc32_update(data_crc_, bytes.data(), bytes.size());
-  position_ += bytes.size();
+  data_crc_ = crc32_update(data_crc_, data, size);
+  position_ += size;
 }
 
 void Writer::write_record(const Record& record, std::uint64_t* length) {
@@ -141,22 +143,35 @@ void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::
 
 void Writer::flush_chunk() {
   if (chunk_.empty()) return;
+  // The chunk's records are written straight from chunk_ (or from the compressed copy), after a
+  // record prefix encoded with no records and patched for them: no copy of megabytes.
   Chunk chunk;
   chunk.message_start_time = chunk_has_message_ ? chunk_start_time_ : 0;
   chunk.message_end_time = chunk_has_message_ ? chunk_end_time_ : 0;
   chunk.uncompressed_size = chunk_.size();
   chunk.uncompressed_crc = crc32(chunk_.data(), chunk_.size());
   chunk.compression = options_.compression;
-  chunk.records = compress(options_.compression, chunk_.data(), chunk_.size());
+  Bytes compressed;
+  if (!options_.compression.empty()) compressed = compress(options_.compression, chunk_.data(), chunk_.size());
+  const Bytes& records = options_.compression.empty() ? chunk_ : compressed;
   const std::uint64_t chunk_start = position_;
   std::uint64_t chunk_length = 0;
   ChunkIndex index;
   index.message_start_time = chunk.message_start_time;
   index.message_end_time = chunk.message_end_time;
   index.compression = chunk.compression;
-  index.compressed_size = chunk.records.size();
+  index.compressed_size = records.size();
   index.uncompressed_size = chunk.uncompressed_size;
-  write_record(chunk, &chunk_length);
+  scratch_.clear();
+  append_record(scratch_, chunk);  // chunks are never padded
+  auto patch_u64 = [this](std::size_t at, std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) scratch_[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+  };
+  patch_u64(1, scratch_.size() - kRecordPrefix + records.size());  // the record's length
+  patch_u64(scratch_.size() - 8, records.size());                  // the records' byte count
+  write(scratch_);
+  write(records.data(), records.size());
+  chunk_length = scratch_.size() + records.size();
   index.chunk_start_offset = chunk_start;
   index.chunk_length = chunk_length;
   if (options_.use_message_index) {

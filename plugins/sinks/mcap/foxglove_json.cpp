@@ -1,5 +1,7 @@
 #include "perspecta/sinks/foxglove_json.hpp"
 
+#include "perspecta/sinks/recording_frames.hpp"
+
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -48,14 +50,8 @@ std::string JsonWithData::text() const {
 }
 
 json foxglove_time(double seconds) {
-  if (!(seconds > 0)) return {{"sec", 0}, {"nsec", 0}};
-  auto sec = static_cast<std::int64_t>(std::floor(seconds));
-  auto nsec = static_cast<std::int64_t>(std::llround((seconds - sec) * 1e9));
-  if (nsec >= 1000000000) {
-    ++sec;
-    nsec -= 1000000000;
-  }
-  return {{"sec", sec}, {"nsec", nsec}};
+  const StampParts t = split_stamp(seconds);
+  return {{"sec", t.sec}, {"nsec", t.nsec}};
 }
 
 namespace {
@@ -110,15 +106,7 @@ json camera_calibration(const Intrinsics& in, double stamp) {
 
 json frame_transforms(const RgbdFrame* frame, const HeadPoses* heads, double stamp) {
   json list = json::array();
-  const Eigen::Isometry3d T_R_K = frame ? frame->T_R_K : heads ? heads->T_R_K : Eigen::Isometry3d::Identity();
-  list.push_back(transform("R", "K", T_R_K, stamp));
-  Eigen::Isometry3d T_K_optical = Eigen::Isometry3d::Identity();
-  T_K_optical.linear() = R_body_optical();
-  list.push_back(transform("K", "K_optical", T_K_optical, stamp));
-  if (frame && frame->has_world_pose) list.push_back(transform("W", "R", frame->T_W_R, stamp));
-  if (heads) {
-    for (const auto& h : heads->heads) list.push_back(transform("K", "H" + std::to_string(h.id), h.T_K_H, stamp));
-  }
+  for (const auto& t : recorded_transforms(frame, heads)) list.push_back(transform(t.parent, t.child, t.T_parent_child, stamp));
   return {{"transforms", list}};
 }
 

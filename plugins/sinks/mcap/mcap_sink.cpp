@@ -5,16 +5,22 @@
 #include "perspecta/errors.hpp"
 #include "perspecta/messages.hpp"
 #include "perspecta/sinks/foxglove_json.hpp"
+#include "perspecta/sinks/ros2_messages.hpp"
 
 namespace perspecta::sinks {
+
+McapSink::~McapSink() { stop_thread(); }
 
 void McapSink::setup(Spec& s) {
   s.describe(
       "Writes a run into one MCAP file (chunked, lz4 or zstd, with message indexes and summary) that Foxglove "
-      "opens as it is: colour and depth (foxglove.RawImage), calibration (foxglove.CameraCalibration), the "
-      "frames W, R, K, K_optical and every H_j (foxglove.FrameTransforms), the cloud (foxglove.PointCloud), "
-      "heads with gaze arrows, objects and lines of sight green / red (foxglove.SceneUpdate), each person's "
-      "rendered view, P and metrics (JSON). See docs/foxglove.md.");
+      "opens as it is. encoding json: colour and depth (foxglove.RawImage), calibration "
+      "(foxglove.CameraCalibration), the frames W, R, K, K_optical and every H_j (foxglove.FrameTransforms), the "
+      "cloud (foxglove.PointCloud). encoding ros2 (profile ros2, message encoding cdr, ros2msg schemas as rosbag2 "
+      "writes them, so sensor.rosbag2 plays the file): sensor_msgs/msg/Image (rgb8; depth 32FC1 or 16UC1), "
+      "CameraInfo, PointCloud2 and tf2_msgs/msg/TFMessage. Both: heads with gaze arrows, objects and lines of "
+      "sight green / red (foxglove.SceneUpdate), each person's rendered view (an image), P and metrics (JSON). "
+      "See docs/foxglove.md.");
   s.optional_input<RgbdFrame>("frame", "camera frame: /camera/rgb, /camera/depth, /camera/calibration, /tf");
   s.optional_input<PointCloud>("cloud", "the frame's cloud or the map: /cloud");
   s.optional_input<HeadPoses>("heads", "the people (frame K): /scene and /tf (H<id>)");
@@ -25,8 +31,18 @@ void McapSink::setup(Spec& s) {
   s.optional_input<Metrics>("metrics", "metrics: /metrics");
   s.optional_input<Metrics>("metrics2", "more metrics: /metrics2");
   s.param(path_, "path", "output file (default: run.mcap in the node's run folder)", "").output_path();
+  s.param(encoding_, "encoding",
+          "message encoding of images, calibration, cloud and TF: Foxglove JSON, or ROS 2 CDR (a ROS 2 bag)", "json")
+      .choices({"json", "ros2"});
+  s.param(depth_encoding_name_, "depth_encoding",
+          "encoding ros2: depth as 32FC1 (metres, exact) or 16UC1 (millimetres, 0 = invalid)", "32FC1")
+      .choices({"32FC1", "16UC1"});
   s.param(compression_, "compression", "chunk compression", "zstd").choices({"zstd", "lz4", "none"});
   s.param(chunk_kb_, "chunk_kb", "uncompressed chunk size (KiB)", 1024).range(1, 1 << 20);
+  s.param(threaded_, "threaded",
+          "encode, compress and write on a thread of the sink's own, so that the graph goes on meanwhile", true);
+  s.param(queue_ticks_, "queue_ticks", "threaded: ticks waiting to be written before the graph waits for the writer", 4)
+      .range(1, 1000);
 }
 
 void McapSink::open(Context& c) {
@@ -34,11 +50,14 @@ void McapSink::open(Context& c) {
   file_ = path_.empty() ? c.output_dir() / "run.mcap" : std::filesystem::path(path_);
   std::error_code ec;
   if (file_.has_parent_path()) std::filesystem::create_directories(file_.parent_path(), ec);
+  depth_encoding_ = ros2::depth_encoding(depth_encoding_name_);
   mcap::WriterOptions o;
   o.compression = compression_ == "none" ? "" : compression_;
   o.chunk_size = std::uint64_t(chunk_kb_) * 1024;
+  // Profile "ros2" (MCAP's well-known profiles): a rosbag2 reader takes the file as a bag.
+  const mcap::Header header{encoding_ == "ros2" ? "ros2" : "", "perspecta sink.mcap"};
   try {
-    writer_ = std::make_unique<mcap::Writer>(file_.string(), mcap::Header{"", "perspecta sink.mcap"}, o);
+    writer_ = std::make_unique<mcap::Writer>(file_.string(), header, o);
   } catch (const std::exception& e) {
     throw InvalidInput(c.node_name() + ": " + e.what());
   }
@@ -47,6 +66,10 @@ void McapSink::open(Context& c) {
   schema_of_topic_.clear();
   sequence_ = 0;
   ticks_ = 0;
+  stopping_ = false;
+  writer_error_ = nullptr;
+  queue_.clear();
+  if (threaded_) thread_ = std::thread([this] { writer_loop(); });
 }
 
 void McapSink::write_json(const std::string& topic, const std::string& schema, const nlohmann::json& message, double stamp) {
@@ -57,74 +80,198 @@ void McapSink::write_json(const std::string& topic, const std::string& schema, c
   write_text(topic, schema, message.text(), stamp);
 }
 
-void McapSink::write_text(const std::string& topic, const std::string& schema, const std::string& bytes, double stamp) {
+void McapSink::write_text(const std::string& topic, const std::string& schema, const std::string& text, double stamp) {
+  write_bytes(topic, schema, "jsonschema", "json", reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), stamp);
+}
+
+void McapSink::write_cdr(const std::string& topic, const std::string& type, const std::vector<std::uint8_t>& cdr,
+                         double stamp) {
+  write_bytes(topic, type, "ros2msg", "cdr", cdr.data(), cdr.size(), stamp);
+}
+
+void McapSink::write_bytes(const std::string& topic, const std::string& schema, const std::string& schema_encoding,
+                           const std::string& message_encoding, const std::uint8_t* data, std::size_t size,
+                           double stamp) {
   auto channel = channel_of_topic_.find(topic);
   if (channel == channel_of_topic_.end()) {
     auto schema_id = schema_ids_.find(schema);
     if (schema_id == schema_ids_.end()) {
       const auto id = static_cast<std::uint16_t>(schema_ids_.size() + 1);
-      const std::string text = schema.rfind("foxglove.", 0) == 0
-                                   ? foxglove_schema(schema)
-                                   : nlohmann::json{{"title", schema}, {"type", "object"}}.dump();
-      writer_->add_schema({id, schema, "jsonschema", mcap::Bytes(text.begin(), text.end())});
+      std::string text;
+      if (schema_encoding == "ros2msg") {
+        text = ros2::definition(schema);
+      } else if (schema.rfind("foxglove.", 0) == 0) {
+        text = foxglove_schema(schema);
+      } else {
+        text = nlohmann::json{{"title", schema}, {"type", "object"}}.dump();
+      }
+      writer_->add_schema({id, schema, schema_encoding, mcap::Bytes(text.begin(), text.end())});
       schema_id = schema_ids_.emplace(schema, id).first;
     }
     const auto id = static_cast<std::uint16_t>(channel_of_topic_.size() + 1);
-    writer_->add_channel({id, schema_id->second, topic, "json", {}});
+    writer_->add_channel({id, schema_id->second, topic, message_encoding, {}});
     channel = channel_of_topic_.emplace(topic, id).first;
     schema_of_topic_[topic] = schema;
   }
   const auto ns = static_cast<std::uint64_t>(std::max(0.0, stamp) * 1e9 + 0.5);
-  writer_->add_message(channel->second, sequence_++, ns, ns, reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                       bytes.size());
+  writer_->add_message(channel->second, sequence_++, ns, ns, data, size);
+}
+
+void McapSink::write_tick(const Tick& t) {
+  const double stamp = t.stamp;
+  const bool ros = encoding_ == "ros2";
+  // TF and the calibration first: a player (sensor.rosbag2) pairs the images of a tick with
+  // the transforms and intrinsics it has read before them.
+  if (t.frame || t.heads) {
+    if (ros) {
+      write_cdr("/tf", ros2::kTfMessage, ros2::tf_message(t.frame.get(), t.heads.get(), stamp), stamp);
+    } else {
+      write_json("/tf", "foxglove.FrameTransforms", frame_transforms(t.frame.get(), t.heads.get(), stamp), stamp);
+    }
+  }
+  if (const RgbdFrame* frame = t.frame.get()) {
+    if (ros) {
+      write_cdr("/camera/calibration", ros2::kCameraInfo, ros2::camera_info(frame->intrinsics, stamp, "K_optical"), stamp);
+    } else {
+      write_json("/camera/calibration", "foxglove.CameraCalibration", camera_calibration(frame->intrinsics, stamp), stamp);
+    }
+    if (!frame->rgb.empty()) {
+      if (ros) {
+        write_cdr("/camera/rgb", ros2::kImage, ros2::image(frame->rgb, stamp, "K_optical"), stamp);
+      } else {
+        write_json("/camera/rgb", "foxglove.RawImage", raw_image(frame->rgb, stamp, "K_optical"), stamp);
+      }
+    }
+    if (!frame->depth.empty()) {
+      if (ros) {
+        write_cdr("/camera/depth", ros2::kImage, ros2::depth_image(frame->depth, stamp, "K_optical", depth_encoding_), stamp);
+      } else {
+        write_json("/camera/depth", "foxglove.RawImage", raw_depth_image(frame->depth, stamp, "K_optical"), stamp);
+      }
+    }
+  }
+  if (t.cloud) {
+    if (ros) {
+      write_cdr("/cloud", ros2::kPointCloud2, ros2::point_cloud2(*t.cloud, stamp), stamp);
+    } else {
+      write_json("/cloud", "foxglove.PointCloud", point_cloud(*t.cloud, stamp), stamp);
+    }
+  }
+  if (t.heads || t.objects || t.visibility) {
+    write_json("/scene", "foxglove.SceneUpdate", scene_update(t.heads.get(), t.objects.get(), t.visibility.get(), stamp),
+               stamp);
+  }
+  if (const ImageSet* views = t.views.get()) {
+    for (std::size_t k = 0; k < views->images.size() && k < views->names.size(); ++k) {
+      const std::string topic = "/views/" + views->names[k];
+      if (ros) {
+        write_cdr(topic, ros2::kImage, ros2::image(views->images[k], stamp, "K_optical"), stamp);
+      } else {
+        write_json(topic, "foxglove.RawImage", raw_image(views->images[k], stamp, "K_optical"), stamp);
+      }
+    }
+  }
+  for (const auto& [topic, m] : t.json_messages) {
+    nlohmann::json j;
+    m->to_json(j);
+    write_json(topic, std::string(m->type_name()), j, stamp);
+  }
+}
+
+void McapSink::writer_loop() {
+  for (;;) {
+    Tick tick;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping, everything written
+      tick = std::move(queue_.front());
+    }
+    try {
+      if (!writer_error_) write_tick(tick);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      writer_error_ = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      queue_.pop_front();  // popped after writing, so that a full queue bounds the ticks held
+    }
+    changed_.notify_all();
+  }
+}
+
+void McapSink::stop_thread() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void McapSink::rethrow_writer_error(Context& c) {
+  std::exception_ptr error;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    error = writer_error_;
+  }
+  if (!error) return;
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    throw RuntimeFailure(c.node_name() + ": writing " + file_.string() + ": " + e.what());
+  }
 }
 
 void McapSink::process(Context& c) {
-  const auto frame = c.get_if<RgbdFrame>("frame");
-  const auto cloud = c.get_if<PointCloud>("cloud");
-  const auto heads = c.get_if<HeadPoses>("heads");
-  const auto objects = c.get_if<Objects>("objects");
-  const auto visibility = c.get_if<VisibilityMatrix>("visibility");
-  // Log time: the frame's stamp; without a frame (or a stamp), the tick at 30 Hz.
-  const double stamp = frame && frame->stamp > 0 ? frame->stamp : double(ticks_) / 30.0;
-  ++ticks_;
-  if (frame) {
-    if (!frame->rgb.empty()) write_json("/camera/rgb", "foxglove.RawImage", raw_image(frame->rgb, stamp, "K_optical"), stamp);
-    if (!frame->depth.empty()) {
-      write_json("/camera/depth", "foxglove.RawImage", raw_depth_image(frame->depth, stamp, "K_optical"), stamp);
-    }
-    write_json("/camera/calibration", "foxglove.CameraCalibration", camera_calibration(frame->intrinsics, stamp), stamp);
-  }
-  if (frame || heads) write_json("/tf", "foxglove.FrameTransforms", frame_transforms(frame.get(), heads.get(), stamp), stamp);
-  if (cloud) write_json("/cloud", "foxglove.PointCloud", point_cloud(*cloud, stamp), stamp);
-  if (heads || objects || visibility) {
-    write_json("/scene", "foxglove.SceneUpdate", scene_update(heads.get(), objects.get(), visibility.get(), stamp), stamp);
-  }
-  if (const auto views = c.get_if<ImageSet>("views")) {
-    for (std::size_t k = 0; k < views->images.size() && k < views->names.size(); ++k) {
-      write_json("/views/" + views->names[k], "foxglove.RawImage", raw_image(views->images[k], stamp, "K_optical"), stamp);
-    }
-  }
+  Tick t;
+  t.frame = c.get_if<RgbdFrame>("frame");
+  t.cloud = c.get_if<PointCloud>("cloud");
+  t.heads = c.get_if<HeadPoses>("heads");
+  t.objects = c.get_if<Objects>("objects");
+  t.visibility = c.get_if<VisibilityMatrix>("visibility");
+  t.views = c.get_if<ImageSet>("views");
   for (const auto& [port, topic] : {std::pair{"perception", "/perception"}, std::pair{"metrics", "/metrics"},
                                      std::pair{"metrics2", "/metrics2"}}) {
-    if (const MessagePtr m = c.get_message(port)) {
-      nlohmann::json j;
-      m->to_json(j);
-      write_json(topic, std::string(m->type_name()), j, stamp);
-    }
+    if (MessagePtr m = c.get_message(port)) t.json_messages.emplace_back(topic, std::move(m));
   }
+  // Log time: the frame's stamp; without a frame (or a stamp), the tick at 30 Hz.
+  t.stamp = t.frame && t.frame->stamp > 0 ? t.frame->stamp : double(ticks_) / 30.0;
+  ++ticks_;
+  if (!threaded_) {
+    try {
+      write_tick(t);
+    } catch (const std::exception& e) {
+      throw RuntimeFailure(c.node_name() + ": writing " + file_.string() + ": " + e.what());
+    }
+    return;
+  }
+  rethrow_writer_error(c);
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return queue_.size() < std::size_t(queue_ticks_) || writer_error_; });
+    queue_.push_back(std::move(t));
+  }
+  changed_.notify_all();
 }
 
 void McapSink::finish(Context& c) {
+  stop_thread();  // writes what is queued
+  rethrow_writer_error(c);
   try {
     if (writer_) writer_->close();
   } catch (const std::exception& e) {
     throw RuntimeFailure(c.node_name() + ": " + e.what());
   }
   c.log("sink.mcap: wrote " + file_.string() + " (" + std::to_string(sequence_) + " messages on " +
-        std::to_string(channel_of_topic_.size()) + " channels)");
+        std::to_string(channel_of_topic_.size()) + " channels, " + encoding_ + " encoding)");
 }
 
-void McapSink::close() { writer_.reset(); }
+void McapSink::close() {
+  stop_thread();
+  writer_.reset();
+}
 
 }  // namespace perspecta::sinks

@@ -1,5 +1,6 @@
 // sink.mcap on hand-made messages: channels, chunking and compression, and every Foxglove
 // message valid against @foxglove/schemas' JSON schemas.
+#include <cstring>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "perspecta/mcap/stream_reader.hpp"
 #include "perspecta/mcap/summary_reader.hpp"
 #include "perspecta/messages.hpp"
+#include "perspecta/rosbag2/bag_reader.hpp"
 #include "perspecta/sinks/foxglove_json.hpp"
 #include "perspecta/sinks/mcap_sink.hpp"
 #include "perspecta/testing/harness.hpp"
@@ -51,12 +53,14 @@ void feed_tick(perspecta::testing::Harness& h, int i) {
   h.tick();
 }
 
-fs::path record(const std::string& name, const std::string& compression, int ticks) {
+fs::path record(const std::string& name, const std::string& compression, int ticks, const std::string& encoding = "json",
+              bool threaded = true) {
   const fs::path dir = perspecta::testing::fresh_test_dir("sink-mcap", name);
   fs::create_directories(dir);
   const fs::path file = dir / "run.mcap";
   perspecta::testing::Harness h(std::make_unique<sinks::McapSink>(), "mcap");
-  h.param("path", file.string()).param("compression", compression).param("chunk_kb", 4).open();
+  h.param("path", file.string()).param("compression", compression).param("chunk_kb", 4).param("encoding", encoding)
+      .param("threaded", threaded).open();
   for (int i = 0; i < ticks; ++i) feed_tick(h, i);
   h.finish();
   return file;
@@ -113,4 +117,90 @@ TEST(FoxgloveJson, Base64AndTimeAreExact) {
   EXPECT_EQ(sinks::base64("foobar", 6), "Zm9vYmFy");
   EXPECT_EQ(sinks::foxglove_time(1.5), (nlohmann::json{{"sec", 1}, {"nsec", 500000000}}));
   EXPECT_EQ(sinks::foxglove_time(-3), (nlohmann::json{{"sec", 0}, {"nsec", 0}}));
+}
+
+TEST(McapSink, Ros2EncodingWritesABagThatTheRosbag2ReaderDecodes) {
+  for (const bool threaded : {true, false}) {
+    SCOPED_TRACE(threaded ? "threaded" : "inline");
+    const fs::path file = record(std::string("ros2-") + (threaded ? "threaded" : "inline"), "zstd", 4, "ros2", threaded);
+    mcap::StreamReader reader(file.string());
+    std::string profile;
+    while (auto r = reader.next()) {
+      if (const auto* h = std::get_if<mcap::Header>(&r->record)) profile = h->profile;
+    }
+    EXPECT_EQ(profile, "ros2");
+    const std::map<std::string, std::pair<std::string, std::string>> expected = {
+        {"/camera/rgb", {"sensor_msgs/msg/Image", "cdr"}},       {"/camera/depth", {"sensor_msgs/msg/Image", "cdr"}},
+        {"/camera/calibration", {"sensor_msgs/msg/CameraInfo", "cdr"}}, {"/tf", {"tf2_msgs/msg/TFMessage", "cdr"}},
+        {"/cloud", {"sensor_msgs/msg/PointCloud2", "cdr"}},      {"/views/person_3", {"sensor_msgs/msg/Image", "cdr"}},
+        {"/scene", {"foxglove.SceneUpdate", "json"}},            {"/metrics", {"perspecta.Metrics", "json"}}};
+    std::map<std::string, std::pair<std::string, std::string>> channels;
+    for (const auto& [id, c] : reader.channels()) {
+      const auto& schema = reader.schemas().at(c.schema_id);
+      channels[c.topic] = {schema.name, c.message_encoding};
+      EXPECT_EQ(schema.encoding, c.message_encoding == "cdr" ? "ros2msg" : "jsonschema") << c.topic;
+    }
+    EXPECT_EQ(channels, expected);
+
+    // perspecta_rosbag2 reads it as a bag: every CDR message decodes from the file's schemas.
+    rosbag2::BagReader bag(file.string());
+    std::map<std::string, int> decoded;
+    while (auto m = bag.next()) {
+      const auto& topic = bag.topics()[m->topic];
+      if (topic.serialization_format != "cdr") continue;
+      const cdr::Value v = bag.decode(*m);
+      ++decoded[topic.name];
+      if (topic.name == "/camera/depth") {
+        EXPECT_EQ(v["encoding"].text(), "32FC1");
+        float z;
+        std::memcpy(&z, v["data"].bytes.data(), 4);
+        EXPECT_EQ(z, 1.5f);
+      }
+      if (topic.name == "/camera/rgb") {
+        EXPECT_EQ(v["encoding"].text(), "rgb8");
+        EXPECT_EQ(v["data"].bytes.size(), 8u * 6 * 3);
+      }
+    }
+    EXPECT_EQ(decoded, (std::map<std::string, int>{{"/camera/rgb", 4}, {"/camera/depth", 4}, {"/camera/calibration", 4},
+                                                   {"/tf", 4}, {"/cloud", 4}, {"/views/person_3", 4}}));
+  }
+}
+
+TEST(McapSink, Ros2MessagesDecodeWithFoxgloveRos2Serialization) {
+  PERSPECTA_REQUIRE_NODE_PACKAGE("@foxglove/rosmsg");
+  PERSPECTA_REQUIRE_NODE_PACKAGE("@foxglove/rosmsg2-serialization");
+  for (const std::string compression : {"zstd", "lz4", "none"}) {
+    SCOPED_TRACE(compression);
+    const fs::path file = record("ros2-js-" + compression, compression, 3, "ros2");
+    const fs::path report = file.parent_path() / "ros2_report.json";
+    EXPECT_EQ(perspecta::testing::run_node("ros2_validate.mjs", file.string() + " " + report.string()), 0);
+    std::ifstream in(report);
+    const auto r = nlohmann::json::parse(in);
+    EXPECT_TRUE(r["failures"].empty()) << r["failures"].dump(1);
+    EXPECT_EQ(r["profile"], "ros2");
+    EXPECT_EQ(r["messages"], 24);
+    for (const char* topic : {"/camera/rgb", "/camera/depth", "/camera/calibration", "/tf", "/cloud", "/views/person_3"}) {
+      EXPECT_EQ(r["topics"][topic]["count"], 3) << topic;
+      EXPECT_EQ(r["topics"][topic]["reencoded_equal"], 3) << topic;
+    }
+    const auto& rgb = r["topics"]["/camera/rgb"]["first"];
+    EXPECT_EQ(rgb["encoding"], "rgb8");
+    EXPECT_EQ(rgb["width"], 8);
+    EXPECT_EQ(rgb["step"], 24);
+    EXPECT_EQ(rgb["data_length"], 8 * 6 * 3);
+    EXPECT_EQ(rgb["first_bytes"], nlohmann::json({100, 100, 100, 100, 100, 100}));
+    EXPECT_EQ(rgb["stamp"]["sec"], 10);
+    const auto& depth = r["topics"]["/camera/depth"]["first"];
+    EXPECT_EQ(depth["encoding"], "32FC1");
+    EXPECT_EQ(depth["first_float"], 1.5);
+    const auto& info = r["topics"]["/camera/calibration"]["first"];
+    EXPECT_EQ(info["k"], nlohmann::json({6.0, 0.0, 3.5, 0.0, 6.0, 2.5, 0.0, 0.0, 1.0}));
+    const auto& cloud = r["topics"]["/cloud"]["first"];
+    EXPECT_EQ(cloud["width"], 48);  // every pixel of the 8x6 frame has depth
+    EXPECT_EQ(cloud["point_step"], 16);
+    EXPECT_EQ(cloud["fields"].size(), 4u);
+    std::vector<std::string> children;
+    for (const auto& t : r["topics"]["/tf"]["first"]["transforms"]) children.push_back(t["child"]);
+    EXPECT_EQ(children, (std::vector<std::string>{"K", "K_optical", "R", "H3"}));
+  }
 }

@@ -55,6 +55,7 @@ class Writer {
 
  private:
   void write(const Bytes& bytes);
+  void write(const std::uint8_t* data, std::size_t size);
   void write_record(const Record& record, std::uint64_t* length = nullptr);
   void put(const Record& record);  // into the open chunk, or the data section
   void flush_chunk();

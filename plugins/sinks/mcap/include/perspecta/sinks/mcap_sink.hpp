@@ -1,24 +1,35 @@
-// sink.mcap: writes a run into one MCAP file Foxglove opens as it is (node class; the plugin
-// export is in node.cpp so that tests can drive the class directly).
+// sink.mcap: writes a run into one MCAP file Foxglove opens as it is, its channels in Foxglove's
+// JSON encoding or as ROS 2 messages in CDR (node class; the plugin export is in node.cpp so
+// that tests can drive the class directly).
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "perspecta/mcap/writer.hpp"
+#include "perspecta/messages.hpp"
 #include "perspecta/node.hpp"
 #include "perspecta/sinks/foxglove_json.hpp"
+#include "perspecta/sinks/ros2_messages.hpp"
 
 namespace perspecta::sinks {
 
 class McapSink : public Node {
  public:
   static constexpr const char* kRole = "sink";
+  ~McapSink() override;
 
   void setup(Spec& s) override;
   void open(Context& c) override;
@@ -26,16 +37,37 @@ class McapSink : public Node {
   void finish(Context& c) override;
   void close() override;
 
-  // Topic -> Foxglove schema name of every channel written so far.
+  // Topic -> schema name of every channel written so far (after finish() when threaded).
   const std::map<std::string, std::string>& channels() const { return schema_of_topic_; }
 
  private:
+  // One tick's inputs; messages are immutable, so the writer thread may read them later.
+  struct Tick {
+    double stamp = 0;
+    std::shared_ptr<const RgbdFrame> frame;
+    std::shared_ptr<const PointCloud> cloud;
+    std::shared_ptr<const HeadPoses> heads;
+    std::shared_ptr<const Objects> objects;
+    std::shared_ptr<const VisibilityMatrix> visibility;
+    std::shared_ptr<const ImageSet> views;
+    std::vector<std::pair<std::string, MessagePtr>> json_messages;  // topic, message (P, metrics)
+  };
+
+  void write_tick(const Tick& t);
   void write_json(const std::string& topic, const std::string& schema, const nlohmann::json& message, double stamp);
   void write_json(const std::string& topic, const std::string& schema, const JsonWithData& message, double stamp);
   void write_text(const std::string& topic, const std::string& schema, const std::string& text, double stamp);
+  void write_cdr(const std::string& topic, const std::string& type, const std::vector<std::uint8_t>& cdr, double stamp);
+  void write_bytes(const std::string& topic, const std::string& schema, const std::string& schema_encoding,
+                   const std::string& message_encoding, const std::uint8_t* data, std::size_t size, double stamp);
+  void writer_loop();
+  void stop_thread();
+  void rethrow_writer_error(Context& c);
 
-  std::string path_, compression_;
-  int chunk_kb_ = 1024;
+  std::string path_, compression_, encoding_, depth_encoding_name_;
+  ros2::DepthEncoding depth_encoding_ = ros2::DepthEncoding::Float32;
+  int chunk_kb_ = 1024, queue_ticks_ = 4;
+  bool threaded_ = true;
   std::filesystem::path file_;
   std::unique_ptr<mcap::Writer> writer_;
   std::map<std::string, std::uint16_t> channel_of_topic_;
@@ -43,6 +75,14 @@ class McapSink : public Node {
   std::map<std::string, std::string> schema_of_topic_;
   std::uint32_t sequence_ = 0;
   std::int64_t ticks_ = 0;
+
+  // The writer thread: ticks queue up to queue_ticks_; process() waits while the queue is full.
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Tick> queue_;
+  bool stopping_ = false;
+  std::exception_ptr writer_error_;
 };
 
 }  // namespace perspecta::sinks

@@ -1,0 +1,49 @@
+// perspecta messages as ROS 2 messages in CDR (the `cdr` message encoding of rosbag2's MCAP
+// files, profile `ros2`): sensor_msgs/msg/Image, CameraInfo, PointCloud2 and
+// tf2_msgs/msg/TFMessage, serialised by perspecta_cdr's CdrWriter. Plain functions, so that a
+// live view (sink.foxglove) can publish the same bytes as sink.mcap records.
+//
+// Frames as in recording_frames.hpp: images and calibration in "K_optical", the cloud in its
+// own frame ("K" for a camera's cloud), the TF tree R <- K <- K_optical, W <- R, K <- H<id>.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "perspecta/messages.hpp"
+
+namespace perspecta::sinks::ros2 {
+
+inline constexpr const char* kImage = "sensor_msgs/msg/Image";
+inline constexpr const char* kCameraInfo = "sensor_msgs/msg/CameraInfo";
+inline constexpr const char* kPointCloud2 = "sensor_msgs/msg/PointCloud2";
+inline constexpr const char* kTfMessage = "tf2_msgs/msg/TFMessage";
+
+// The schema text of a type above (encoding `ros2msg`), laid out as rosbag2 writes it: the
+// type's fields, then each type it names after a line of 80 '=' and "MSG: pkg/Name".
+std::string definition(const std::string& type);
+
+// Colour as rgb8 (the BGR pixels reordered), step = 3 * width.
+std::vector<std::uint8_t> image(const ColorImage& bgr, double stamp, const std::string& frame_id);
+
+enum class DepthEncoding {
+  Float32,  // 32FC1: metres, the values as they are (invalid = 0)
+  Uint16,   // 16UC1: millimetres rounded (ROS's depth convention); 0 and depths past 65.535 m -> 0 (invalid)
+};
+// Throws std::invalid_argument for a name other than "32FC1" / "16UC1".
+DepthEncoding depth_encoding(const std::string& name);
+std::vector<std::uint8_t> depth_image(const DepthImage& depth, double stamp, const std::string& frame_id,
+                                      DepthEncoding encoding);
+
+// plumb_bob with zero distortion, k and p from fx, fy, cx, cy, r the identity.
+std::vector<std::uint8_t> camera_info(const Intrinsics& in, double stamp, const std::string& frame_id);
+
+// The cloud's finite points (unorganised, is_dense): x, y, z float32 and, with colours, "rgb"
+// as PCL packs it (a float32 holding 0x00RRGGBB), point_step 16 (12 without colours).
+std::vector<std::uint8_t> point_cloud2(const PointCloud& cloud, double stamp);
+
+// recorded_transforms(frame, heads), each stamped with `stamp`.
+std::vector<std::uint8_t> tf_message(const RgbdFrame* frame, const HeadPoses* heads, double stamp);
+
+}  // namespace perspecta::sinks::ros2
