@@ -1,7 +1,8 @@
 // The cost of recording the demo with sink.mcap: runs configs/perspective_taking.yaml (without
 // its variants) through `perspecta run`, with and without a sink.mcap node, `repeats` times
-// each (alternating), and prints the median wall times and the overhead.
-//   bench_mcap_recording [repeats = 3] [compression = zstd]
+// each (alternating), and prints the median CPU and wall times and the overhead.
+//   bench_mcap_recording [repeats = 3] [compression = zstd] [encoding = ros2] [threaded = 1]
+// (sink.mcap's params compression: zstd | lz4 | none, encoding: ros2 | json, threaded: 1 | 0)
 #include <sys/resource.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -15,27 +16,24 @@
 #include <string>
 #include <vector>
 
+// The demo graph and its sink.mcap node, as the sink's tests build them.
+#include "../../tests/plugins/sinks/mcap/demo_configs.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path write_config(const fs::path& dir, bool with_sink, const std::string& compression) {
-  const fs::path configs = fs::path(PERSPECTA_SOURCE_DIR) / "configs";
-  YAML::Node cfg = YAML::LoadFile((configs / "perspective_taking.yaml").string());
-  cfg.remove("variants");
-  cfg["nodes"]["camera"]["params"]["scene"] = (configs / "scenes" / "two_people_table.yaml").string();
+struct SinkParams {
+  std::string compression = "zstd", encoding = "ros2";
+  bool threaded = true;
+};
+
+fs::path write_config(const fs::path& dir, bool with_sink, const SinkParams& p) {
+  YAML::Node cfg = perspecta::testing::demo_graph(0);  // the demo's 30 frames
   if (with_sink) {
-    YAML::Node sink;
-    sink["plugin"] = "sink.mcap";
-    for (const auto& [port, from] : std::vector<std::pair<const char*, const char*>>{
-             {"frame", "camera.frame"}, {"cloud", "camera.cloud"}, {"heads", "heads.heads"}, {"objects", "objects.objects"},
-             {"visibility", "visibility.visibility"}, {"views", "views.views"}, {"perception", "perception.perception"},
-             {"metrics", "eval_visibility.metrics"}, {"metrics2", "eval_sides.metrics"}}) {
-      sink["inputs"][port] = from;
-    }
-    sink["params"]["path"] = (dir / "demo.mcap").string();
-    sink["params"]["compression"] = compression;
-    cfg["nodes"]["mcap"] = sink;
+    perspecta::testing::add_mcap_sink(cfg, dir / "demo.mcap", p.encoding);
+    cfg["nodes"]["mcap"]["params"]["compression"] = p.compression;
+    cfg["nodes"]["mcap"]["params"]["threaded"] = p.threaded;
   }
   const fs::path out = dir / (with_sink ? "with_mcap.yaml" : "without.yaml");
   std::ofstream(out) << YAML::Dump(cfg) << "\n";
@@ -72,10 +70,13 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 3;
-  const std::string compression = argc > 2 ? argv[2] : "zstd";
+  SinkParams p;
+  if (argc > 2) p.compression = argv[2];
+  if (argc > 3) p.encoding = argv[3];
+  if (argc > 4) p.threaded = std::string(argv[4]) != "0";
   const fs::path dir = fs::temp_directory_path() / ("perspecta-bench-mcap-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const fs::path without = write_config(dir, false, compression), with = write_config(dir, true, compression);
+  const fs::path without = write_config(dir, false, p), with = write_config(dir, true, p);
   std::vector<double> a, b, cpu_a, cpu_b;
   for (int i = 0; i < repeats; ++i) {
     a.push_back(run_seconds(without, dir / "run-a", cpu_a));
@@ -83,7 +84,8 @@ int main(int argc, char** argv) {
   }
   const double ta = median(a), tb = median(b), ca = median(cpu_a), cb = median(cpu_b);
   const double mb = double(fs::file_size(dir / "demo.mcap")) / (1024.0 * 1024.0);
-  std::printf("| | demo (median of %d) | with sink.mcap %s | overhead |\n", repeats, compression.c_str());
+  std::printf("| | demo (median of %d) | with sink.mcap %s, %s%s | overhead |\n", repeats, p.encoding.c_str(),
+              p.compression.c_str(), p.threaded ? ", threaded" : "");
   std::printf("|---|---:|---:|---:|\n");
   std::printf("| CPU time, user + system (s) | %.2f | %.2f | %.1f %% |\n", ca, cb, 100.0 * (cb - ca) / ca);
   std::string ra, rb;

@@ -15,13 +15,14 @@
 
 namespace perspecta::testing {
 
+// `frames` > 0 replaces the demo's number of frames.
 inline YAML::Node demo_graph(int frames) {
   const std::filesystem::path configs = std::filesystem::path(PERSPECTA_SOURCE_DIR) / "configs";
   YAML::Node cfg = YAML::LoadFile((configs / "perspective_taking.yaml").string());
   cfg.remove("variants");
   absolutise_parent_paths(cfg["nodes"], configs);
   cfg["nodes"]["camera"]["params"]["scene"] = (configs / "scenes" / "two_people_table.yaml").string();
-  cfg["nodes"]["camera"]["params"]["frames"] = frames;
+  if (frames > 0) cfg["nodes"]["camera"]["params"]["frames"] = frames;
   return cfg;
 }
 
