@@ -97,10 +97,11 @@ TEST(McapSinkRoundTrip, DemoRecordedAsRos2AndReplayedBySensorRosbag2GivesTheSame
   for (std::size_t k = 0; k < a.size(); ++k) {
     people += a[k]["heads"].get<int>();
     // Colour, depth (32FC1) and intrinsics come back bit for bit; the poses T_R_K and T_W_R pass
-    // through a quaternion (TF), which changes them by rounding (1e-16), and the stamp is cut
-    // to nanoseconds: 1e-9 m on the object positions o_H allows for that and nothing more;
-    // ids, labels, visibility and sides must be equal.
-    EXPECT_EQ(difference(a[k], b[k], 1e-9), "") << "frame " << k << "\ndirect: " << a[k].dump() << "\nreplay: " << b[k].dump();
+    // through a quaternion (TF), which changes them by rounding (~1e-16), and the stamp is cut
+    // to nanoseconds. perception.jsonl prints o_H with 9 significant digits, so such a change
+    // can at most flip a last digit: 1e-7 m allows that and nothing more. Ids, labels,
+    // visibility and sides must be equal. (Measured: the two files are byte for byte the same.)
+    EXPECT_EQ(difference(a[k], b[k], 1e-7), "") << "frame " << k << "\ndirect: " << a[k].dump() << "\nreplay: " << b[k].dump();
   }
   EXPECT_GT(people, 0);  // the frames show the scene's people: P is not empty
 
