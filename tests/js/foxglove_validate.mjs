@@ -2,22 +2,13 @@
 // encoding) against the JSON schema of @foxglove/schemas, reading the file with @mcap/core's
 // indexed reader.   node foxglove_validate.mjs FILE.mcap REPORT.json
 // REPORT: {"messages": n, "validated": {"foxglove.RawImage": n, ...}, "topics": {...}, "failures": [...]}
-import { McapIndexedReader } from "@mcap/core";
 import * as schemas from "@foxglove/schemas/jsonschema.js";
 import Ajv from "ajv";
-import { decompress as zstdDecompress } from "fzstd";
-import lz4 from "lz4js";
 import fs from "node:fs";
+import { openIndexedReader } from "./mcap_file.mjs";
 
 const [file, reportPath] = process.argv.slice(2);
-const bytes = fs.readFileSync(file);
-const readable = { size: async () => BigInt(bytes.byteLength),
-  read: async (offset, length) => new Uint8Array(bytes.buffer, bytes.byteOffset + Number(offset), Number(length)) };
-const decompressHandlers = {
-  zstd: (data, size) => zstdDecompress(data, new Uint8Array(Number(size))),
-  lz4: (data, size) => Uint8Array.from(lz4.decompress(data, Number(size))),
-};
-const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+const reader = await openIndexedReader(file);
 const ajv = new Ajv({ strict: false, allErrors: true });
 const validators = new Map();
 const report = { messages: 0, validated: {}, topics: {}, failures: [] };

@@ -9,22 +9,13 @@
 // `first` summarises the topic's first message: images (size, encoding, step, data length,
 // first bytes, first float for 32FC1), CameraInfo (k, d, size), PointCloud2 (fields, sizes,
 // first point), TFMessage (every transform).
-import { McapIndexedReader } from "@mcap/core";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader, MessageWriter } from "@foxglove/rosmsg2-serialization";
-import { decompress as zstdDecompress } from "fzstd";
-import lz4 from "lz4js";
 import fs from "node:fs";
+import { openIndexedReader } from "./mcap_file.mjs";
 
 const [file, reportPath] = process.argv.slice(2);
-const bytes = fs.readFileSync(file);
-const readable = { size: async () => BigInt(bytes.byteLength),
-  read: async (offset, length) => new Uint8Array(bytes.buffer, bytes.byteOffset + Number(offset), Number(length)) };
-const decompressHandlers = {
-  zstd: (data, size) => zstdDecompress(data, new Uint8Array(Number(size))),
-  lz4: (data, size) => Uint8Array.from(lz4.decompress(data, Number(size))),
-};
-const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+const reader = await openIndexedReader(file);
 const report = { profile: reader.header.profile, messages: 0, topics: {}, failures: [] };
 const codecs = new Map();  // schema id -> {reader, writer}
 const fail = (entry) => { if (report.failures.length < 20) report.failures.push(entry); };
