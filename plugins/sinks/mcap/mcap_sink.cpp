@@ -84,9 +84,8 @@ void McapSink::write_text(const std::string& topic, const std::string& schema, c
   write_bytes(topic, schema, "jsonschema", "json", reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), stamp);
 }
 
-void McapSink::write_cdr(const std::string& topic, const std::string& type, const std::vector<std::uint8_t>& cdr,
-                         double stamp) {
-  write_bytes(topic, type, "ros2msg", "cdr", cdr.data(), cdr.size(), stamp);
+void McapSink::write_cdr(const std::string& topic, const std::string& type, double stamp) {
+  write_bytes(topic, type, "ros2msg", "cdr", cdr_.bytes().data(), cdr_.size(), stamp);
 }
 
 void McapSink::write_bytes(const std::string& topic, const std::string& schema, const std::string& schema_encoding,
@@ -124,27 +123,31 @@ void McapSink::write_tick(const Tick& t) {
   // the transforms and intrinsics it has read before them.
   if (t.frame || t.heads) {
     if (ros) {
-      write_cdr("/tf", ros2::kTfMessage, ros2::tf_message(t.frame.get(), t.heads.get(), stamp), stamp);
+      ros2::tf_message(cdr_, t.frame.get(), t.heads.get(), stamp);
+      write_cdr("/tf", ros2::kTfMessage, stamp);
     } else {
       write_json("/tf", "foxglove.FrameTransforms", frame_transforms(t.frame.get(), t.heads.get(), stamp), stamp);
     }
   }
   if (const RgbdFrame* frame = t.frame.get()) {
     if (ros) {
-      write_cdr("/camera/calibration", ros2::kCameraInfo, ros2::camera_info(frame->intrinsics, stamp, "K_optical"), stamp);
+      ros2::camera_info(cdr_, frame->intrinsics, stamp, "K_optical");
+      write_cdr("/camera/calibration", ros2::kCameraInfo, stamp);
     } else {
       write_json("/camera/calibration", "foxglove.CameraCalibration", camera_calibration(frame->intrinsics, stamp), stamp);
     }
     if (!frame->rgb.empty()) {
       if (ros) {
-        write_cdr("/camera/rgb", ros2::kImage, ros2::image(frame->rgb, stamp, "K_optical"), stamp);
+        ros2::image(cdr_, frame->rgb, stamp, "K_optical");
+        write_cdr("/camera/rgb", ros2::kImage, stamp);
       } else {
         write_json("/camera/rgb", "foxglove.RawImage", raw_image(frame->rgb, stamp, "K_optical"), stamp);
       }
     }
     if (!frame->depth.empty()) {
       if (ros) {
-        write_cdr("/camera/depth", ros2::kImage, ros2::depth_image(frame->depth, stamp, "K_optical", depth_encoding_), stamp);
+        ros2::depth_image(cdr_, frame->depth, stamp, "K_optical", depth_encoding_);
+        write_cdr("/camera/depth", ros2::kImage, stamp);
       } else {
         write_json("/camera/depth", "foxglove.RawImage", raw_depth_image(frame->depth, stamp, "K_optical"), stamp);
       }
@@ -152,7 +155,8 @@ void McapSink::write_tick(const Tick& t) {
   }
   if (t.cloud) {
     if (ros) {
-      write_cdr("/cloud", ros2::kPointCloud2, ros2::point_cloud2(*t.cloud, stamp), stamp);
+      ros2::point_cloud2(cdr_, *t.cloud, stamp);
+      write_cdr("/cloud", ros2::kPointCloud2, stamp);
     } else {
       write_json("/cloud", "foxglove.PointCloud", point_cloud(*t.cloud, stamp), stamp);
     }
@@ -165,7 +169,8 @@ void McapSink::write_tick(const Tick& t) {
     for (std::size_t k = 0; k < views->images.size() && k < views->names.size(); ++k) {
       const std::string topic = "/views/" + views->names[k];
       if (ros) {
-        write_cdr(topic, ros2::kImage, ros2::image(views->images[k], stamp, "K_optical"), stamp);
+        ros2::image(cdr_, views->images[k], stamp, "K_optical");
+        write_cdr(topic, ros2::kImage, stamp);
       } else {
         write_json(topic, "foxglove.RawImage", raw_image(views->images[k], stamp, "K_optical"), stamp);
       }

@@ -45,9 +45,10 @@ void point_field(CdrWriter& w, const char* name, std::uint32_t offset) {
 
 std::string definition(const std::string& type) { return cdr::builtin_definition_text(type); }
 
-std::vector<std::uint8_t> image(const ColorImage& bgr, double stamp, const std::string& frame_id) {
+void image(CdrWriter& w, const ColorImage& bgr, double stamp, const std::string& frame_id) {
   const std::size_t step = std::size_t(bgr.width) * 3;
-  CdrWriter w(bgr.data.size() + 128);
+  w.reset();
+  w.reserve(bgr.data.size() + 128);
   image_fields(w, stamp, frame_id, bgr.width, bgr.height, "rgb8", step);
   w.sequence_size(bgr.data.size());
   std::uint8_t* out = w.grow(bgr.data.size());
@@ -57,7 +58,6 @@ std::vector<std::uint8_t> image(const ColorImage& bgr, double stamp, const std::
     out[i + 1] = in[i + 1];
     out[i + 2] = in[i];
   }
-  return w.take();
 }
 
 DepthEncoding depth_encoding(const std::string& name) {
@@ -66,11 +66,12 @@ DepthEncoding depth_encoding(const std::string& name) {
   throw std::invalid_argument("depth encoding '" + name + "' (expected 32FC1 or 16UC1)");
 }
 
-std::vector<std::uint8_t> depth_image(const DepthImage& depth, double stamp, const std::string& frame_id,
-                                      DepthEncoding encoding) {
+void depth_image(CdrWriter& w, const DepthImage& depth, double stamp, const std::string& frame_id,
+                 DepthEncoding encoding) {
   const bool f32 = encoding == DepthEncoding::Float32;
   const std::size_t bytes = depth.data.size() * (f32 ? 4 : 2);
-  CdrWriter w(bytes + 128);
+  w.reset();
+  w.reserve(bytes + 128);
   image_fields(w, stamp, frame_id, depth.width, depth.height, f32 ? "32FC1" : "16UC1",
                std::size_t(depth.width) * (f32 ? 4 : 2));
   if (f32) {
@@ -84,11 +85,10 @@ std::vector<std::uint8_t> depth_image(const DepthImage& depth, double stamp, con
       std::memcpy(out + 2 * i, &v, 2);
     }
   }
-  return w.take();
 }
 
-std::vector<std::uint8_t> camera_info(const Intrinsics& in, double stamp, const std::string& frame_id) {
-  CdrWriter w(512);
+void camera_info(CdrWriter& w, const Intrinsics& in, double stamp, const std::string& frame_id) {
+  w.reset();
   header(w, stamp, frame_id);
   w.u32(static_cast<std::uint32_t>(in.height));
   w.u32(static_cast<std::uint32_t>(in.width));
@@ -102,15 +102,15 @@ std::vector<std::uint8_t> camera_info(const Intrinsics& in, double stamp, const 
   w.u32(0);  // binning_y
   for (int k = 0; k < 4; ++k) w.u32(0);  // roi: x_offset, y_offset, height, width
   w.boolean(false);                      // roi.do_rectify
-  return w.take();
 }
 
-std::vector<std::uint8_t> point_cloud2(const PointCloud& cloud, double stamp) {
+void point_cloud2(CdrWriter& w, const PointCloud& cloud, double stamp) {
   const bool colours = cloud.has_colors();
   const std::uint32_t stride = colours ? 16 : 12;
   std::size_t n = 0;
   for (const auto& p : cloud.points) n += p.allFinite();  // organised clouds keep invalid pixels as NaN
-  CdrWriter w(n * stride + 256);
+  w.reset();
+  w.reserve(n * stride + 256);
   header(w, stamp, cloud.frame);
   w.u32(1);                               // height: unorganised
   w.u32(static_cast<std::uint32_t>(n));  // width
@@ -136,12 +136,11 @@ std::vector<std::uint8_t> point_cloud2(const PointCloud& cloud, double stamp) {
     out += stride;
   }
   w.boolean(true);  // is_dense: only finite points were written
-  return w.take();
 }
 
-std::vector<std::uint8_t> tf_message(const RgbdFrame* frame, const HeadPoses* heads, double stamp) {
+void tf_message(CdrWriter& w, const RgbdFrame* frame, const HeadPoses* heads, double stamp) {
   const auto transforms = recorded_transforms(frame, heads);
-  CdrWriter w(128 * transforms.size() + 16);
+  w.reset();
   w.sequence_size(transforms.size());
   for (const auto& t : transforms) {
     header(w, stamp, t.parent);
@@ -150,7 +149,6 @@ std::vector<std::uint8_t> tf_message(const RgbdFrame* frame, const HeadPoses* he
     const Eigen::Quaterniond q(t.T_parent_child.linear());
     for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) w.f64(v);
   }
-  return w.take();
 }
 
 }  // namespace perspecta::sinks::ros2

@@ -18,6 +18,14 @@ namespace ros2 = perspecta::sinks::ros2;
 
 namespace {
 
+// Runs an encoder into a fresh CdrWriter and returns the bytes.
+template <typename Encode>
+std::vector<std::uint8_t> encoded(Encode&& encode) {
+  cdr::CdrWriter w;
+  encode(w);
+  return w.take();
+}
+
 cdr::Value decode(const std::string& type, const std::vector<std::uint8_t>& bytes) {
   cdr::MessageRegistry registry;
   registry.add_definition(type, ros2::definition(type));
@@ -76,7 +84,7 @@ TEST(Ros2Messages, ColourImageIsRgb8WithItsHeader) {
   bgr.at(0, 0, 1) = 20;  // G
   bgr.at(0, 0, 2) = 30;  // R
   bgr.at(2, 1, 2) = 99;
-  const auto v = decode(ros2::kImage, ros2::image(bgr, 12.25, "K_optical"));
+  const auto v = decode(ros2::kImage, encoded([&](cdr::CdrWriter& w) { ros2::image(w, bgr, 12.25, "K_optical"); }));
   EXPECT_EQ(v["header"]["stamp"]["sec"].integer(), 12);
   EXPECT_EQ(v["header"]["stamp"]["nanosec"].integer(), 250000000);
   EXPECT_EQ(v["header"]["frame_id"].text(), "K_optical");
@@ -98,12 +106,12 @@ TEST(Ros2Messages, DepthIs32FC1MetresOr16UC1Millimetres) {
   depth.at(1, 0) = 0.0f;     // invalid
   depth.at(0, 1) = 70.0f;    // past 16UC1's 65.535 m
   depth.at(1, 1) = 0.0004f;  // rounds to 0 mm
-  const auto f = decode(ros2::kImage, ros2::depth_image(depth, 1.0, "K_optical", ros2::DepthEncoding::Float32));
+  const auto f = decode(ros2::kImage, encoded([&](cdr::CdrWriter& w) { ros2::depth_image(w, depth, 1.0, "K_optical", ros2::DepthEncoding::Float32); }));
   EXPECT_EQ(f["encoding"].text(), "32FC1");
   EXPECT_EQ(f["step"].integer(), 8);
   ASSERT_EQ(f["data"].bytes.size(), 16u);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(float_at(f["data"].bytes, 4 * i), depth.data[i]) << i;
-  const auto u = decode(ros2::kImage, ros2::depth_image(depth, 1.0, "K_optical", ros2::DepthEncoding::Uint16));
+  const auto u = decode(ros2::kImage, encoded([&](cdr::CdrWriter& w) { ros2::depth_image(w, depth, 1.0, "K_optical", ros2::DepthEncoding::Uint16); }));
   EXPECT_EQ(u["encoding"].text(), "16UC1");
   EXPECT_EQ(u["step"].integer(), 4);
   const auto& d = u["data"].bytes;
@@ -116,7 +124,7 @@ TEST(Ros2Messages, DepthIs32FC1MetresOr16UC1Millimetres) {
 
 TEST(Ros2Messages, CameraInfoCarriesThePinholeModel) {
   const Intrinsics in{500, 510, 319.5, 239.5, 640, 480};
-  const auto v = decode(ros2::kCameraInfo, ros2::camera_info(in, 3.0, "K_optical"));
+  const auto v = decode(ros2::kCameraInfo, encoded([&](cdr::CdrWriter& w) { ros2::camera_info(w, in, 3.0, "K_optical"); }));
   EXPECT_EQ(v["width"].integer(), 640);
   EXPECT_EQ(v["height"].integer(), 480);
   EXPECT_EQ(v["distortion_model"].text(), "plumb_bob");
@@ -135,7 +143,7 @@ TEST(Ros2Messages, PointCloud2HoldsTheFinitePointsWithPackedRgb) {
   cloud.frame = "K";
   cloud.points = {{1, 2, 3}, {NAN, 0, 0}, {4, 5, 6}};
   cloud.colors = {{10, 20, 30}, {0, 0, 0}, {40, 50, 60}};  // BGR
-  const auto v = decode(ros2::kPointCloud2, ros2::point_cloud2(cloud, 2.0));
+  const auto v = decode(ros2::kPointCloud2, encoded([&](cdr::CdrWriter& w) { ros2::point_cloud2(w, cloud, 2.0); }));
   EXPECT_EQ(v["header"]["frame_id"].text(), "K");
   EXPECT_EQ(v["height"].integer(), 1);
   EXPECT_EQ(v["width"].integer(), 2);
@@ -158,7 +166,7 @@ TEST(Ros2Messages, PointCloud2HoldsTheFinitePointsWithPackedRgb) {
   std::memcpy(&rgb, d.data() + 28, 4);
   EXPECT_EQ(rgb, 0x003C3228u);  // r 60, g 50, b 40
   cloud.colors.clear();
-  const auto plain = decode(ros2::kPointCloud2, ros2::point_cloud2(cloud, 2.0));
+  const auto plain = decode(ros2::kPointCloud2, encoded([&](cdr::CdrWriter& w) { ros2::point_cloud2(w, cloud, 2.0); }));
   EXPECT_EQ(plain["point_step"].integer(), 12);
   EXPECT_EQ(plain["fields"].items.size(), 3u);
 }
@@ -173,7 +181,7 @@ TEST(Ros2Messages, TfMessageHoldsTheFrameTree) {
   h.id = 4;
   h.T_K_H = pose_from_ypr({2.0, 0.1, 0.0}, kPi, 0.1, 0);
   heads.heads = {h};
-  const auto v = decode(ros2::kTfMessage, ros2::tf_message(&f, &heads, 5.5));
+  const auto v = decode(ros2::kTfMessage, encoded([&](cdr::CdrWriter& w) { ros2::tf_message(w, &f, &heads, 5.5); }));
   const auto& t = v["transforms"].items;
   ASSERT_EQ(t.size(), 4u);
   const std::pair<const char*, const char*> edges[4] = {{"R", "K"}, {"K", "K_optical"}, {"W", "R"}, {"K", "H4"}};
@@ -188,4 +196,12 @@ TEST(Ros2Messages, TfMessageHoldsTheFrameTree) {
   const Eigen::Quaterniond back(q["w"].number(), q["x"].number(), q["y"].number(), q["z"].number());
   EXPECT_LT((back.toRotationMatrix() - h.T_K_H.linear()).norm(), 1e-12);
   EXPECT_EQ(t[2]["transform"]["translation"]["y"].number(), 2.0);
+}
+
+TEST(Ros2Messages, AReusedWriterGivesTheSameBytesAsAFreshOne) {
+  ColorImage big(4, 4, 7), small(2, 1, 9);
+  cdr::CdrWriter reused;
+  ros2::image(reused, big, 1.0, "K_optical");
+  ros2::image(reused, small, 2.0, "K_optical");  // shorter than what the buffer held
+  EXPECT_EQ(reused.bytes(), encoded([&](cdr::CdrWriter& w) { ros2::image(w, small, 2.0, "K_optical"); }));
 }

@@ -22,8 +22,12 @@ class CdrWriter {
   // `reserve`: bytes expected, so that large payloads (images, clouds) are not reallocated.
   explicit CdrWriter(std::size_t reserve = 0) {
     out_.reserve(reserve + 4);
-    out_ = {0x00, 0x01, 0x00, 0x00};
+    reset();
   }
+  // Starts a new message, keeping the buffer's capacity (a writer reused for every frame does
+  // not allocate, nor fault in fresh pages, for each one).
+  void reset() { out_.assign({0x00, 0x01, 0x00, 0x00}); }
+  void reserve(std::size_t bytes) { out_.reserve(bytes + 4); }
 
   void align(std::size_t n) {
     const std::size_t rem = (out_.size() - 4) % n;

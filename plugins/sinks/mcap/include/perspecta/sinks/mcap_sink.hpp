@@ -57,7 +57,8 @@ class McapSink : public Node {
   void write_json(const std::string& topic, const std::string& schema, const nlohmann::json& message, double stamp);
   void write_json(const std::string& topic, const std::string& schema, const JsonWithData& message, double stamp);
   void write_text(const std::string& topic, const std::string& schema, const std::string& text, double stamp);
-  void write_cdr(const std::string& topic, const std::string& type, const std::vector<std::uint8_t>& cdr, double stamp);
+  // The message the ros2:: encoder last wrote into cdr_.
+  void write_cdr(const std::string& topic, const std::string& type, double stamp);
   void write_bytes(const std::string& topic, const std::string& schema, const std::string& schema_encoding,
                    const std::string& message_encoding, const std::uint8_t* data, std::size_t size, double stamp);
   void writer_loop();
@@ -75,6 +76,7 @@ class McapSink : public Node {
   std::map<std::string, std::string> schema_of_topic_;
   std::uint32_t sequence_ = 0;
   std::int64_t ticks_ = 0;
+  cdr::CdrWriter cdr_;  // reused for every ROS 2 message (by the writer thread when threaded)
 
   // The writer thread: ticks queue up to queue_ticks_; process() waits while the queue is full.
   std::thread thread_;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "perspecta/cdr/cdr_writer.hpp"
 #include "perspecta/messages.hpp"
 
 namespace perspecta::sinks::ros2 {
@@ -24,8 +25,11 @@ inline constexpr const char* kTfMessage = "tf2_msgs/msg/TFMessage";
 // type's fields, then each type it names after a line of 80 '=' and "MSG: pkg/Name".
 std::string definition(const std::string& type);
 
+// Each encoder starts `out` anew (out.reset(): its capacity is kept) and writes one message;
+// out.bytes() is then the serialised message, header included.
+
 // Colour as rgb8 (the BGR pixels reordered), step = 3 * width.
-std::vector<std::uint8_t> image(const ColorImage& bgr, double stamp, const std::string& frame_id);
+void image(cdr::CdrWriter& out, const ColorImage& bgr, double stamp, const std::string& frame_id);
 
 enum class DepthEncoding {
   Float32,  // 32FC1: metres, the values as they are (invalid = 0)
@@ -33,17 +37,17 @@ enum class DepthEncoding {
 };
 // Throws std::invalid_argument for a name other than "32FC1" / "16UC1".
 DepthEncoding depth_encoding(const std::string& name);
-std::vector<std::uint8_t> depth_image(const DepthImage& depth, double stamp, const std::string& frame_id,
-                                      DepthEncoding encoding);
+void depth_image(cdr::CdrWriter& out, const DepthImage& depth, double stamp, const std::string& frame_id,
+                 DepthEncoding encoding);
 
 // plumb_bob with zero distortion, k and p from fx, fy, cx, cy, r the identity.
-std::vector<std::uint8_t> camera_info(const Intrinsics& in, double stamp, const std::string& frame_id);
+void camera_info(cdr::CdrWriter& out, const Intrinsics& in, double stamp, const std::string& frame_id);
 
 // The cloud's finite points (unorganised, is_dense): x, y, z float32 and, with colours, "rgb"
 // as PCL packs it (a float32 holding 0x00RRGGBB), point_step 16 (12 without colours).
-std::vector<std::uint8_t> point_cloud2(const PointCloud& cloud, double stamp);
+void point_cloud2(cdr::CdrWriter& out, const PointCloud& cloud, double stamp);
 
 // recorded_transforms(frame, heads), each stamped with `stamp`.
-std::vector<std::uint8_t> tf_message(const RgbdFrame* frame, const HeadPoses* heads, double stamp);
+void tf_message(cdr::CdrWriter& out, const RgbdFrame* frame, const HeadPoses* heads, double stamp);
 
 }  // namespace perspecta::sinks::ros2
