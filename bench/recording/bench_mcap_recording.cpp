@@ -1,8 +1,9 @@
 // The cost of recording the demo with sink.mcap: runs configs/perspective_taking.yaml (without
 // its variants) through `perspecta run`, with and without a sink.mcap node, `repeats` times
 // each (alternating), and prints the median CPU and wall times and the overhead.
-//   bench_mcap_recording [repeats = 3] [compression = zstd] [encoding = ros2] [threaded = 1]
-// (sink.mcap's params compression: zstd | lz4 | none, encoding: ros2 | json, threaded: 1 | 0)
+//   bench_mcap_recording [repeats = 3] [compression = zstd] [encoding = ros2] [threaded = 1] [cloud_stride = 1]
+// (sink.mcap's params compression: zstd | lz4 | none, encoding: ros2 | json, threaded: 1 | 0,
+// cloud_stride: every n-th point of /cloud)
 #include <sys/resource.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -26,6 +27,7 @@ namespace {
 struct SinkParams {
   std::string compression = "zstd", encoding = "ros2";
   bool threaded = true;
+  int cloud_stride = 1;
 };
 
 fs::path write_config(const fs::path& dir, bool with_sink, const SinkParams& p) {
@@ -34,6 +36,7 @@ fs::path write_config(const fs::path& dir, bool with_sink, const SinkParams& p) 
     perspecta::testing::add_mcap_sink(cfg, dir / "demo.mcap", p.encoding);
     cfg["nodes"]["mcap"]["params"]["compression"] = p.compression;
     cfg["nodes"]["mcap"]["params"]["threaded"] = p.threaded;
+    cfg["nodes"]["mcap"]["params"]["cloud_stride"] = p.cloud_stride;
   }
   const fs::path out = dir / (with_sink ? "with_mcap.yaml" : "without.yaml");
   std::ofstream(out) << YAML::Dump(cfg) << "\n";
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
   if (argc > 2) p.compression = argv[2];
   if (argc > 3) p.encoding = argv[3];
   if (argc > 4) p.threaded = std::string(argv[4]) != "0";
+  if (argc > 5) p.cloud_stride = std::atoi(argv[5]);
   const fs::path dir = fs::temp_directory_path() / ("perspecta-bench-mcap-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path without = write_config(dir, false, p), with = write_config(dir, true, p);
@@ -84,8 +88,9 @@ int main(int argc, char** argv) {
   }
   const double ta = median(a), tb = median(b), ca = median(cpu_a), cb = median(cpu_b);
   const double mb = double(fs::file_size(dir / "demo.mcap")) / (1024.0 * 1024.0);
-  std::printf("| | demo (median of %d) | with sink.mcap %s, %s%s | overhead |\n", repeats, p.encoding.c_str(),
-              p.compression.c_str(), p.threaded ? ", threaded" : "");
+  std::printf("| | demo (median of %d) | with sink.mcap %s, %s%s%s | overhead |\n", repeats, p.encoding.c_str(),
+              p.compression.c_str(), p.threaded ? ", threaded" : "",
+              p.cloud_stride > 1 ? (", cloud_stride " + std::to_string(p.cloud_stride)).c_str() : "");
   std::printf("|---|---:|---:|---:|\n");
   std::printf("| CPU time, user + system (s) | %.2f | %.2f | %.1f %% |\n", ca, cb, 100.0 * (cb - ca) / ca);
   std::string ra, rb;

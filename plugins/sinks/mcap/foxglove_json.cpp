@@ -2,6 +2,7 @@
 
 #include "perspecta/sinks/recording_frames.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -110,13 +111,14 @@ json frame_transforms(const RgbdFrame* frame, const HeadPoses* heads, double sta
   return {{"transforms", list}};
 }
 
-JsonWithData point_cloud(const PointCloud& cloud, double stamp) {
+JsonWithData point_cloud(const PointCloud& cloud, double stamp, int stride_points) {
   const bool colours = cloud.has_colors();
   const int stride = colours ? 16 : 12;
   JsonWithData m;
   std::vector<std::uint8_t>& data = m.owned;
-  data.reserve(cloud.size() * stride);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
+  const std::size_t step = std::size_t(std::max(stride_points, 1));
+  data.reserve(cloud.size() / step * stride + stride);
+  for (std::size_t i = 0; i < cloud.size(); i += step) {
     const Eigen::Vector3f& p = cloud.points[i];
     if (!p.allFinite()) continue;  // organized clouds keep invalid pixels as NaN
     const auto* b = reinterpret_cast<const std::uint8_t*>(p.data());

@@ -37,6 +37,8 @@ void McapSink::setup(Spec& s) {
   s.param(depth_encoding_name_, "depth_encoding",
           "encoding ros2: depth as 32FC1 (metres, exact) or 16UC1 (millimetres, 0 = invalid)", "32FC1")
       .choices({"32FC1", "16UC1"});
+  s.param(cloud_stride_, "cloud_stride", "record every n-th point of the cloud (1 = all): /cloud is most of the bytes", 1)
+      .range(1, 1024);
   s.param(compression_, "compression", "chunk compression", "zstd").choices({"zstd", "lz4", "none"});
   s.param(chunk_kb_, "chunk_kb", "uncompressed chunk size (KiB)", 1024).range(1, 1 << 20);
   s.param(threaded_, "threaded",
@@ -155,10 +157,10 @@ void McapSink::write_tick(const Tick& t) {
   }
   if (t.cloud) {
     if (ros) {
-      ros2::point_cloud2(cdr_, *t.cloud, stamp);
+      ros2::point_cloud2(cdr_, *t.cloud, stamp, cloud_stride_);
       write_cdr("/cloud", ros2::kPointCloud2, stamp);
     } else {
-      write_json("/cloud", "foxglove.PointCloud", point_cloud(*t.cloud, stamp), stamp);
+      write_json("/cloud", "foxglove.PointCloud", point_cloud(*t.cloud, stamp, cloud_stride_), stamp);
     }
   }
   if (t.heads || t.objects || t.visibility) {

@@ -1,5 +1,6 @@
 #include "perspecta/sinks/ros2_messages.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -104,11 +105,12 @@ void camera_info(CdrWriter& w, const Intrinsics& in, double stamp, const std::st
   w.boolean(false);                      // roi.do_rectify
 }
 
-void point_cloud2(CdrWriter& w, const PointCloud& cloud, double stamp) {
+void point_cloud2(CdrWriter& w, const PointCloud& cloud, double stamp, int stride_points) {
   const bool colours = cloud.has_colors();
   const std::uint32_t stride = colours ? 16 : 12;
+  const std::size_t step = std::size_t(std::max(stride_points, 1));
   std::size_t n = 0;
-  for (const auto& p : cloud.points) n += p.allFinite();  // organised clouds keep invalid pixels as NaN
+  for (std::size_t i = 0; i < cloud.size(); i += step) n += cloud.points[i].allFinite();  // organised clouds: NaN
   w.reset();
   w.reserve(n * stride + 256);
   header(w, stamp, cloud.frame);
@@ -124,7 +126,7 @@ void point_cloud2(CdrWriter& w, const PointCloud& cloud, double stamp) {
   w.u32(static_cast<std::uint32_t>(n * stride));  // row_step
   w.sequence_size(n * stride);
   std::uint8_t* out = w.grow(n * stride);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
+  for (std::size_t i = 0; i < cloud.size(); i += step) {
     const Eigen::Vector3f& p = cloud.points[i];
     if (!p.allFinite()) continue;
     std::memcpy(out, p.data(), 12);

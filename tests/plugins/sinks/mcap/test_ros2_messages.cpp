@@ -205,3 +205,13 @@ TEST(Ros2Messages, AReusedWriterGivesTheSameBytesAsAFreshOne) {
   ros2::image(reused, small, 2.0, "K_optical");  // shorter than what the buffer held
   EXPECT_EQ(reused.bytes(), encoded([&](cdr::CdrWriter& w) { ros2::image(w, small, 2.0, "K_optical"); }));
 }
+
+TEST(Ros2Messages, CloudStrideKeepsEveryNthPoint) {
+  PointCloud cloud;
+  for (int i = 0; i < 10; ++i) cloud.points.push_back({float(i), 0, 1});
+  cloud.points[4].x() = NAN;  // skipped by the stride and by finiteness alike
+  const auto v = decode(ros2::kPointCloud2, encoded([&](cdr::CdrWriter& w) { ros2::point_cloud2(w, cloud, 1.0, 3); }));
+  ASSERT_EQ(v["width"].integer(), 4);  // points 0, 3, 6, 9
+  EXPECT_EQ(float_at(v["data"].bytes, 12), 3.0f);
+  EXPECT_EQ(float_at(v["data"].bytes, 36), 9.0f);
+}

@@ -37,7 +37,8 @@ JsonWithData raw_depth_image(const DepthImage& depth, double stamp, const std::s
 nlohmann::json camera_calibration(const Intrinsics& in, double stamp);
 // R <- K, K <- K_optical, W <- R (when the frame has a world pose) and K <- H<id> per head.
 nlohmann::json frame_transforms(const RgbdFrame* frame, const HeadPoses* heads, double stamp);
-JsonWithData point_cloud(const PointCloud& cloud, double stamp);
+// Every `stride`-th point of the cloud (1 = all) that is finite.
+JsonWithData point_cloud(const PointCloud& cloud, double stamp, int stride = 1);
 // Heads (sphere + gaze arrow, frame K), objects (spheres + labels, frame R) and the lines of
 // sight (green visible, red occluded, frame K), each entity replaced every tick.
 nlohmann::json scene_update(const HeadPoses* heads, const Objects* objects, const VisibilityMatrix* visibility,

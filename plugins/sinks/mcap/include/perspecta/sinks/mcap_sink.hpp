@@ -67,7 +67,7 @@ class McapSink : public Node {
 
   std::string path_, compression_, encoding_, depth_encoding_name_;
   ros2::DepthEncoding depth_encoding_ = ros2::DepthEncoding::Float32;
-  int chunk_kb_ = 1024, queue_ticks_ = 4;
+  int chunk_kb_ = 1024, queue_ticks_ = 4, cloud_stride_ = 1;
   bool threaded_ = true;
   std::filesystem::path file_;
   std::unique_ptr<mcap::Writer> writer_;

@@ -44,8 +44,9 @@ void depth_image(cdr::CdrWriter& out, const DepthImage& depth, double stamp, con
 void camera_info(cdr::CdrWriter& out, const Intrinsics& in, double stamp, const std::string& frame_id);
 
 // The cloud's finite points (unorganised, is_dense): x, y, z float32 and, with colours, "rgb"
-// as PCL packs it (a float32 holding 0x00RRGGBB), point_step 16 (12 without colours).
-void point_cloud2(cdr::CdrWriter& out, const PointCloud& cloud, double stamp);
+// as PCL packs it (a float32 holding 0x00RRGGBB), point_step 16 (12 without colours); of
+// every `stride`-th point (1 = all).
+void point_cloud2(cdr::CdrWriter& out, const PointCloud& cloud, double stamp, int stride = 1);
 
 // recorded_transforms(frame, heads), each stamped with `stamp`.
 void tf_message(cdr::CdrWriter& out, const RgbdFrame* frame, const HeadPoses* heads, double stamp);
