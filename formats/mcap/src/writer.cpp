@@ -122,7 +122,7 @@ void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::
     }
   }
   const std::size_t start = out.size();
-  out.resize(start + kRecordPrefix + 22 + size);
+  out.resize(start + kRecordPrefix + 22);  // the fields; the data are appended (one pass over them)
   std::uint8_t* p = out.data() + start;
   auto le = [&p](std::uint64_t v, int bytes) {
     for (int i = 0; i < bytes; ++i) *p++ = static_cast<std::uint8_t>(v >> (8 * i));
@@ -133,7 +133,7 @@ void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::
   le(sequence, 4);
   le(log_time, 8);
   le(publish_time, 8);
-  if (size) std::memcpy(p, data, size);
+  out.insert(out.end(), data, data + size);
   if (!options_.use_chunks) {
     write(scratch_);
   } else if (chunk_.size() > options_.chunk_size) {

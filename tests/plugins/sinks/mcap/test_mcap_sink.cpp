@@ -204,3 +204,23 @@ TEST(McapSink, Ros2MessagesDecodeWithFoxgloveRos2Serialization) {
     EXPECT_EQ(children, (std::vector<std::string>{"K", "K_optical", "R", "H3"}));
   }
 }
+
+TEST(McapSink, AWriteFailureOnTheWriterThreadIsReportedNamingTheFile) {
+  // /dev/full opens, and every write to it fails (ENOSPC): the writer thread's error reaches the
+  // graph at the next tick or at finish, naming the node and the file.
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  for (const bool threaded : {true, false}) {
+    SCOPED_TRACE(threaded ? "threaded" : "inline");
+    perspecta::testing::Harness h(std::make_unique<sinks::McapSink>(), "mcap");
+    h.param("path", "/dev/full").param("encoding", "ros2").param("chunk_kb", 4).param("threaded", threaded).open();
+    std::string error;
+    try {
+      for (int i = 0; i < 20; ++i) feed_tick(h, i);
+      h.finish();
+    } catch (const RuntimeFailure& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find("mcap"), std::string::npos) << error;
+    EXPECT_NE(error.find("/dev/full"), std::string::npos) << error;
+  }
+}

@@ -61,9 +61,8 @@ class CdrWriter {
   }
   // Bytes appended as they are (no alignment): fixed uint8 arrays, the body of a byte sequence.
   void raw(const void* data, std::size_t size) {
-    const std::size_t at = out_.size();
-    out_.resize(at + size);
-    if (size) std::memcpy(out_.data() + at, data, size);
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    out_.insert(out_.end(), p, p + size);  // one pass (resize would zero the bytes first)
   }
   // Room for `size` bytes written by the caller (e.g. converted pixels); returns their start.
   std::uint8_t* grow(std::size_t size) {
