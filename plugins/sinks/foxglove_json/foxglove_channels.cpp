@@ -43,7 +43,7 @@ std::string dump(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohma
 
 }  // namespace
 
-std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double stamp) {
+std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double stamp, int cloud_stride) {
   std::vector<FoxgloveMessage> out;
   if (const auto& frame = t.frame) {
     if (!frame->rgb.empty()) {
@@ -61,7 +61,8 @@ std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double sta
                    [frame = t.frame, heads = t.heads, stamp] { return dump(frame_transforms(frame.get(), heads.get(), stamp)); }});
   }
   if (const auto& cloud = t.cloud) {
-    out.push_back({"/cloud", "foxglove.PointCloud", [cloud, stamp] { return point_cloud(*cloud, stamp).text(); }});
+    out.push_back({"/cloud", "foxglove.PointCloud",
+                   [cloud, stamp, cloud_stride] { return point_cloud(*cloud, stamp, cloud_stride).text(); }});
   }
   if (t.heads || t.objects || t.visibility) {
     out.push_back({"/scene", "foxglove.SceneUpdate", [heads = t.heads, objects = t.objects, visibility = t.visibility, stamp] {

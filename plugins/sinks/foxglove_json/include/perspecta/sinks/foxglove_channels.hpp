@@ -42,8 +42,9 @@ struct FoxgloveMessage {
 };
 
 // The messages of a tick, in a fixed order: /camera/rgb, /camera/depth, /camera/calibration,
-// /tf, /cloud, /scene, /views/<name>, /perception, /metrics, /metrics2 (those with input).
-std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double stamp);
+// /tf, /cloud (every `cloud_stride`-th point), /scene, /views/<name>, /perception, /metrics,
+// /metrics2 (those with input).
+std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double stamp, int cloud_stride = 1);
 
 // The JSON schema text of a channel's schema: foxglove_schema() for "foxglove.*", else an
 // object schema titled with the perspecta type name.
