@@ -3,4 +3,8 @@ if(PERSPECTA_BUILD_CORE AND NOT PERSPECTA_PLUGINS)
   perspecta_add_test(test_integration SOURCES test_configs.cpp)
   target_compile_definitions(test_integration PRIVATE TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins")
   add_dependencies(test_integration perspecta perspecta_all_plugins)
+  # The markerless demo graph on frames without floor, table, person, or points (issue 11).
+  perspecta_add_test(test_bad_input SOURCES test_bad_input.cpp LIBRARIES nlohmann_json::nlohmann_json yaml-cpp)
+  target_compile_definitions(test_bad_input PRIVATE TEST_PLUGIN_DIR="")
+  add_dependencies(test_bad_input perspecta perspecta_all_plugins)
 endif()

@@ -3,6 +3,7 @@
 //
 //   perspecta-train-objects --out models/objects.json          # the committed model
 //   perspecta-train-objects --evaluate models/objects.json     # figures on the test tables only
+//   perspecta-train-objects --diagnose models/objects.json     # why objects are missed (generated scenes)
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "perspecta/errors.hpp"
 #include "perspecta/objects/tabletop.hpp"
 #include "perspecta/synthetic/scene_generator.hpp"
+#include "diagnose.hpp"
 #include "training_tables.hpp"
 
 using namespace perspecta;
@@ -59,7 +61,9 @@ std::string table_scene(int t, int own, std::uint64_t seed, int frames) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Learns objects.tabletop's classifier from rendered random tables (models/objects.json)"};
-  std::string out, evaluate;
+  std::string out, evaluate, diagnose;
+  DiagnoseOptions diag;
+  DetectorOptions detector;   // objects.tabletop's defaults
   int train_tables = 60, test_tables = 20, generated_train = 60, generated_test = 20, frames = 2, k = 3;
   std::uint64_t train_seed = 1001, test_seed = 100001;
   double match_m = 0.08, max_distance = 3.0;
@@ -76,14 +80,37 @@ int main(int argc, char** argv) {
   app.add_option("--k", k, "neighbours that vote")->check(CLI::Range(1, 50));
   app.add_option("--max-distance", max_distance, "farther than this (standardised) from every example: unknown");
   app.add_option("--match-m", match_m, "a cluster learns the label of the true object within this distance (m)");
+  app.add_option("--diagnose", diagnose, "classify this model's misses on generated scenes (people_around_table)");
+  app.add_option("--diagnose-seed", diag.first_seed, "--diagnose: seed of the first generated scene");
+  app.add_option("--diagnose-scenes", diag.scenes, "--diagnose: generated scenes")->check(CLI::Range(1, 100000));
+  app.add_option("--diagnose-frames", diag.frames, "--diagnose: frames per scene")->check(CLI::Range(1, 1000));
+  app.add_option("--cluster-tolerance", detector.segment.cluster_tolerance_m,
+                 "objects.tabletop's cluster_tolerance_m (training, measuring and --diagnose)");
+  app.add_option("--cluster-point-gap", detector.segment.cluster_point_gap,
+                 "objects.tabletop's cluster_point_gap (true / false)");
   CLI11_PARSE(app, argc, argv);
-  if (out.empty() == evaluate.empty()) {
-    std::fprintf(stderr, "perspecta-train-objects: give either --out (train) or --evaluate (measure a model)\n");
+  if (int(!out.empty()) + int(!evaluate.empty()) + int(!diagnose.empty()) != 1) {
+    std::fprintf(stderr,
+                 "perspecta-train-objects: give one of --out (train), --evaluate (measure a model) or --diagnose "
+                 "(classify a model's misses)\n");
     return 2;
   }
   try {
+    if (!diagnose.empty()) {
+      diag.match_m = 0.08;
+      const MissDiagnosis m =
+          diagnose_misses(std::make_shared<const ObjectClassifier>(ObjectClassifier::load(diagnose)), detector, diag);
+      std::printf("generated scenes %llu-%llu x %d frames: %d true objects, %d found (%.1f%%), %d labelled right; "
+                  "%d object-frames never seen by the camera so far; %d id changes; %d reported from memory (%d of them "
+                  "paired with a true object)\n\n| why missed | count |\n|---|---|\n",
+                  (unsigned long long)diag.first_seed, (unsigned long long)(diag.first_seed + diag.scenes - 1),
+                  diag.frames, m.true_objects, m.found, 100.0 * m.found / std::max(1, m.true_objects), m.right_labels,
+                  m.never_observed, m.id_changes, m.remembered, m.found_remembered);
+      for (const auto& [why, n] : m.misses) std::printf("| %s | %d |\n", why.c_str(), n);
+      return 0;
+    }
     const auto t0 = std::chrono::steady_clock::now();
-    TabletopOptions opt;
+    const TabletopOptions& opt = detector.segment;
     ObjectClassifier model;
     if (!out.empty()) {
       model.k = k;

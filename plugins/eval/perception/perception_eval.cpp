@@ -32,6 +32,7 @@ PerceptionScore& PerceptionScore::operator+=(const PerceptionScore& o) {
   true_objects += o.true_objects, found_objects += o.found_objects, spurious_objects += o.spurious_objects;
   right_labels += o.right_labels, person_parts += o.person_parts;
   frames_with_person_part += o.frames_with_person_part;
+  frames_without_heads += o.frames_without_heads, frames_without_objects += o.frames_without_objects;
   entries += o.entries, s_right += o.s_right, l_right += o.l_right, p_right += o.p_right;
   central_true += o.central_true, central_right += o.central_right;
   return *this;
@@ -59,6 +60,8 @@ PerceptionScore score_perception(const PerceptionMatrix& P, const HeadPoses& hea
                          std::to_string(P.heads) + " heads x " + std::to_string(P.objects) + " objects");
   PerceptionScore s;
   s.frames = 1;
+  s.frames_without_heads = P.heads == 0;
+  s.frames_without_objects = P.objects == 0;
   const auto& th = truth.heads.heads;
   const auto& to = truth.objects.objects;
   // The estimates P was built from, by id.
@@ -180,6 +183,10 @@ Metrics to_metrics(const PerceptionScore& s, std::int64_t index) {
   m.set("spurious_objects", double(s.spurious_objects));
   m.set("person_parts", double(s.person_parts));
   m.set("person_part_frames", double(s.frames_with_person_part));
+  m.set("person_part_frame_rate", s.person_part_frame_rate());
+  // Why P is empty: no head, no object (per frame 0/1; final: frames).
+  m.set("no_heads", double(s.frames_without_heads));
+  m.set("no_objects", double(s.frames_without_objects));
   // Counts, so that figures over several runs can be summed.
   m.set("frames", double(s.frames));
   m.set("true_heads", double(s.true_heads));
@@ -201,16 +208,16 @@ Metrics to_metrics(const PerceptionScore& s, std::int64_t index) {
 }
 
 std::string summary(const PerceptionScore& s) {
-  char b[768];
+  char b[1024];
   std::snprintf(b, sizeof b,
                 "perception over %lld frames: heads %lld/%lld found (%lld spurious), mean angle error %.1f deg, yaw "
                 "%.1f deg; objects %lld/%lld found, precision %.3f, labels %lld/%lld right, person parts %lld (in "
-                "%lld frames); entries %lld: S %.3f, L %.3f, P %.3f",
+                "%lld frames); frames without heads %lld, without objects %lld; entries %lld: S %.3f, L %.3f, P %.3f",
                 (long long)s.frames, (long long)s.found_heads, (long long)s.true_heads, (long long)s.spurious_heads,
                 s.mean_angle_error_deg(), s.mean_yaw_error_deg(), (long long)s.found_objects,
                 (long long)s.true_objects, s.object_precision(), (long long)s.right_labels,
                 (long long)s.found_objects, (long long)s.person_parts, (long long)s.frames_with_person_part,
-                (long long)s.entries, s.s_accuracy(), s.l_accuracy(), s.p_accuracy());
+                (long long)s.frames_without_heads, (long long)s.frames_without_objects, (long long)s.entries, s.s_accuracy(), s.l_accuracy(), s.p_accuracy());
   return b;
 }
 
@@ -219,7 +226,8 @@ void PerceptionEvaluator::setup(Spec& s) {
       "Scores the perception matrix P and the heads and objects it was built from against a synthetic scene's truth: "
       "heads paired by nose tip, objects by centre; S and L judged against the exact visibility and side of the true "
       "object from the true head; missed and spurious entries count as wrong. Per frame: head detection and angle "
-      "error, object recall / precision / label accuracy, person parts reported as objects, S, L and P accuracy.");
+      "error, object recall / precision / label accuracy, person parts reported as objects (and the share of frames "
+      "with one), S, L and P accuracy, and no_heads / no_objects when P is empty for want of a head or an object.");
   s.input<PerceptionMatrix>("perception", "P to score");
   s.input<HeadPoses>("heads", "the heads P was built from");
   s.input<Objects>("objects", "the objects P was built from");

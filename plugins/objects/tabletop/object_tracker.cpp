@@ -50,6 +50,7 @@ std::vector<TrackedObject> ObjectTracker::update(const std::vector<Detection>& d
     }
     Track& t = tracks_[std::size_t(track_of[e])];
     t.position = det[e].position_R;
+    t.radius = det[e].radius;
     t.votes[det[e].label] += det[e].confidence > 0 ? det[e].confidence : 1e-6;
     t.last_seen = frame_;
     double total = 0;
@@ -59,6 +60,18 @@ std::vector<TrackedObject> ObjectTracker::update(const std::vector<Detection>& d
     out[e].label_share = t.votes[out[e].label] / total;
   }
   ++frame_;
+  return out;
+}
+
+std::vector<RememberedObject> ObjectTracker::remembered(
+    const std::function<bool(const Eigen::Vector3d&, double)>& hidden) const {
+  std::vector<RememberedObject> out;
+  const std::int64_t now = frame_ - 1;   // the frame of the last update()
+  for (const Track& t : tracks_) {
+    const std::int64_t unseen = now - t.last_seen;
+    if (unseen < 1 || unseen > o_.remember_frames || !hidden(t.position, t.radius)) continue;
+    out.push_back({t.id, t.voted(), t.position, t.radius, int(unseen)});
+  }
   return out;
 }
 

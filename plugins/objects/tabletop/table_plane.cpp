@@ -44,6 +44,21 @@ bool TablePlane::inside(const Eigen::Vector2d& xy) const {
   return true;
 }
 
+double hull_width(const std::vector<Eigen::Vector2d>& hull) {
+  if (hull.size() < 3) return 0;
+  double width = 1e300;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Eigen::Vector2d& a = hull[k];
+    const Eigen::Vector2d& b = hull[(k + 1) % hull.size()];
+    const double len = (b - a).norm();
+    if (len <= 0) continue;
+    double far = 0;
+    for (const auto& q : hull) far = std::max(far, std::abs(cross(a, b, q)) / len);
+    width = std::min(width, far);
+  }
+  return width;
+}
+
 std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> p) {
   std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
@@ -147,6 +162,9 @@ TablePlane find_table_plane(const std::vector<Eigen::Vector3f>& pts, const Table
   }
   t.hull = convex_hull(std::move(corners));
   if (t.hull.size() < 3) return t;
+  // A table has an extent in both directions: a horizontal slice of a wall (a strip of the
+  // band's height, as dense as a table when the camera faces a wall) is not one.
+  if (hull_width(t.hull) < o.min_width_m) return t;
   t.found = true;
   t.coeff = plane;
   t.points = std::size_t(best_points);

@@ -16,12 +16,21 @@ std::filesystem::path default_objects_model() {
 
 TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
                                 const std::vector<std::array<std::uint8_t, 3>>& colors, const Eigen::Isometry3d& T_R_K,
-                                const TabletopOptions& o, const std::vector<Eigen::Vector3d>& heads_R) {
+                                const TabletopOptions& o, const std::vector<Eigen::Vector3d>& heads_R,
+                                TabletopTrace* trace) {
   TabletopResult res;
+  if (trace) {
+    trace->fate.assign(points_K.size(), PointFate::invalid);
+    trace->cluster.assign(points_K.size(), -1);
+  }
+  // Marks the points of `all` (indices) with a fate.
+  std::vector<std::size_t> source;
+  auto mark = [&](std::size_t i_all, PointFate f) {
+    if (trace) trace->fate[source[i_all]] = f;
+  };
   const bool coloured = colors.size() == points_K.size();
   // Points in R in front of the robot; `source` maps them back to points_K (colours).
   std::vector<Eigen::Vector3f> all;
-  std::vector<std::size_t> source;
   all.reserve(points_K.size());
   source.reserve(points_K.size());
   const Eigen::Isometry3f T = T_R_K.cast<float>();
@@ -29,7 +38,11 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
   for (std::size_t i = 0; i < points_K.size(); ++i) {
     if (!points_K[i].allFinite()) continue;
     const Eigen::Vector3f p = T * points_K[i];
-    if (p.x() <= 0 || p.x() * p.x() + p.y() * p.y() > r2) continue;
+    if (p.x() <= 0 || p.x() * p.x() + p.y() * p.y() > r2) {
+      if (trace) trace->fate[i] = PointFate::out_of_range;
+      continue;
+    }
+    if (trace) trace->fate[i] = PointFate::no_table;
     all.push_back(p);
     source.push_back(i);
     res.band_points += p.z() >= o.table_z_min_m && p.z() <= o.table_z_max_m;
@@ -42,6 +55,7 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
   tp.plane_distance_m = o.plane_distance_m;
   tp.max_tilt_deg = o.max_tilt_deg;
   tp.min_points = o.min_table_points;
+  tp.min_width_m = o.min_table_width_m;
   const TablePlane table = find_table_plane(all, tp);
   if (!table.found) return res;
   res.table_found = true;
@@ -55,25 +69,44 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
   std::vector<int> on_index;   // into `all`
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Eigen::Vector2d xy = all[i].head<2>().cast<double>();
-    if (xy.x() < lo.x() || xy.y() < lo.y() || xy.x() > hi.x() || xy.y() > hi.y()) continue;
+    if (xy.x() < lo.x() || xy.y() < lo.y() || xy.x() > hi.x() || xy.y() > hi.y()) {
+      if (trace) {
+        const double h = all[i].z() - table.height_at(xy);
+        mark(i, h < o.min_height_m || h > o.max_height_m ? PointFate::off_table_height : PointFate::outside_outline);
+      }
+      continue;
+    }
     const double h = all[i].z() - table.height_at(xy);
-    if (h < o.min_height_m || h > o.max_height_m || !table.inside(xy)) continue;
+    if (h < o.min_height_m || h > o.max_height_m) {
+      mark(i, PointFate::off_table_height);
+      continue;
+    }
+    if (!table.inside(xy)) {
+      mark(i, PointFate::outside_outline);
+      continue;
+    }
     on_table.push_back(all[i]);
     on_index.push_back(int(i));
   }
   if (on_table.empty()) return res;
 
   // Objects: connected clusters of those points (indices below are into `all`).
-  std::vector<std::vector<int>> clusters = voxel_clusters(on_table, o.cluster_tolerance_m / 2, o.min_cluster_points);
+  if (trace)
+    for (int i : on_index) mark(std::size_t(i), PointFate::small_cluster);   // until a cluster takes it
+  std::vector<std::vector<int>> clusters = voxel_clusters(on_table, o.cluster_tolerance_m / 2, o.min_cluster_points, o.cluster_point_gap);
   const double top_z = res.table_z_R + o.max_height_m;
   std::vector<Eigen::Vector3f> pts;
   std::vector<std::vector<int>> kept;
   for (auto& cl : clusters) {
-    if (int(cl.size()) > o.max_cluster_points) continue;
+    if (int(cl.size()) > o.max_cluster_points) {
+      for (int i : cl) mark(std::size_t(on_index[std::size_t(i)]), PointFate::large_cluster);
+      continue;
+    }
     pts.clear();
     for (int i : cl) pts.push_back(on_table[std::size_t(i)]);
     if (is_person_part(pts, heads_R, top_z, o.person)) {
       ++res.person_parts;
+      for (int i : cl) mark(std::size_t(on_index[std::size_t(i)]), PointFate::person_part);
       continue;
     }
     for (int& i : cl) i = on_index[std::size_t(i)];
@@ -122,10 +155,40 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
                                height * height);
     res.clusters.push_back(c);
   }
-  std::sort(res.clusters.begin(), res.clusters.end(), [](const TabletopCluster& a, const TabletopCluster& b) {
-    return a.centre_R.x() < b.centre_R.x() || (a.centre_R.x() == b.centre_R.x() && a.centre_R.y() < b.centre_R.y());
+  std::vector<std::size_t> order(res.clusters.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const Eigen::Vector3d &p = res.clusters[a].centre_R, &q = res.clusters[b].centre_R;
+    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
   });
+  std::vector<TabletopCluster> sorted;
+  sorted.reserve(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    sorted.push_back(res.clusters[order[k]]);
+    if (trace)
+      for (int i : clusters[order[k]]) {
+        mark(std::size_t(i), PointFate::cluster);
+        trace->cluster[source[std::size_t(i)]] = int(k);
+      }
+  }
+  res.clusters = std::move(sorted);
   return res;
+}
+
+bool hidden_from_camera(const std::vector<Eigen::Vector3f>& points_K, const Eigen::Vector3d& centre_K, double radius,
+                        double corridor_m, int min_points) {
+  const double range = centre_K.norm();
+  if (range <= 1e-9) return false;
+  const Eigen::Vector3f d = (centre_K / range).cast<float>();
+  const float far = float(range - radius - corridor_m), near = 0.05f, c2 = float(corridor_m * corridor_m);
+  if (far <= near) return false;
+  int n = 0;
+  for (const auto& p : points_K) {
+    const float t = p.dot(d);   // NaN points fail every comparison
+    if (!(t > near && t < far)) continue;
+    if (p.squaredNorm() - t * t <= c2 && ++n >= min_points) return true;
+  }
+  return false;
 }
 
 void TabletopNode::setup(Spec& s) {
@@ -134,20 +197,29 @@ void TabletopNode::setup(Spec& s) {
       "least squares), the connected clusters above it inside its outline less the parts of people (near a head, or "
       "rising out of the table region), each labelled by a k-nearest-neighbour classifier of shape and colour (the "
       "committed models/objects.json by default; learn_to: learn from a synthetic scene's truth) and tracked so that "
-      "objects keep their id. Metrics: table_found, band_points, table_points, clusters, person_parts, objects.");
+      "objects keep their id; an object seen before and now hidden from the camera is reported at its last place for "
+      "remember_frames frames with confidence 0 (object permanence). Metrics: empty_cloud, no_table, band_points, "
+      "table_points, table_z_m, clusters, person_parts, objects, remembered.");
   s.input<PointCloud>("cloud", "the scene (camera body frame K, with T_R_K)");
   s.optional_input<HeadPoses>("heads", "the people's heads: clusters at them are not objects");
   s.optional_input<SceneTruth>("truth", "ground truth to learn labels from (learn_to)");
-  s.output<Objects>("objects", "the objects found: centres in R, labels, bounding radii, ids stable across frames");
+  s.output<Objects>("objects",
+                    "the objects found: centres in R, labels, bounding radii, ids stable across frames; confidence 0: "
+                    "not observed in this frame, remembered at its last place");
   s.output<Metrics>("metrics", "per frame: what was found, and why nothing was (no_table: 1)");
   s.param(model_file_, "model", "classifier model (JSON); empty: the committed models/objects.json", "").input_file();
   s.param(classify_, "classify", "label clusters with the model (false: every cluster is 'object')", true);
-  s.param(track_, "track", "keep object ids across frames (false: ids are the order of the frame's clusters)", true);
-  s.param(tracking_.gate_m, "track_gate_m", "tracking: largest motion of an object between frames (m)", 0.1)
+  s.param(opt_.track, "track", "keep object ids across frames (false: ids are the order of the frame's clusters)", true);
+  s.param(opt_.tracking.gate_m, "track_gate_m", "tracking: largest motion of an object between frames (m)", 0.1)
       .range(0.001, 5.0);
-  s.param(tracking_.reentry_m, "track_reentry_m",
+  s.param(opt_.tracking.reentry_m, "track_reentry_m",
           "tracking: a lost object of the same label re-entering within this distance keeps its id (m)", 1.5)
       .range(0.0, 100.0);
+  s.param(opt_.tracking.remember_frames, "remember_frames",
+          "tracking: an object seen before and now hidden from the camera stays at its last place this many frames "
+          "(0: never)",
+          30)
+      .range(0, 100000);
   s.param(learn_to_, "learn_to", "learn a classifier from `truth` and write it here at the end (JSON)", "")
       .output_path();
   s.param(match_m_, "match_m", "learning: a cluster takes the label of the true object within this distance (m)", 0.08)
@@ -155,45 +227,107 @@ void TabletopNode::setup(Spec& s) {
   s.param(k_, "k", "learning: neighbours that vote", 3).range(1, 50);
   s.param(max_distance_, "max_distance", "learning: farther than this (standardised) from every example: unknown", 3.0)
       .range(0.1, 100.0);
-  s.param(keep_unknown_, "keep_unknown", "emit clusters no class fits, labelled 'unknown'", false);
-  s.param(ignore_labels_, "ignore_labels",
+  s.param(opt_.keep_unknown, "keep_unknown", "emit clusters no class fits, labelled 'unknown'", false);
+  s.param(opt_.ignore_labels, "ignore_labels",
           "classes that stand on the table but are not objects (the model learns occluders: boards, boxes)",
           std::vector<std::string>{"occluder"});
-  s.param(opt_.table_z_min_m, "table_z_min_m", "lowest table height searched, in R (m)", -0.6).range(-10, 10);
-  s.param(opt_.table_z_max_m, "table_z_max_m", "highest table height searched, in R (m)", 0.4).range(-10, 10);
-  s.param(opt_.max_range_m, "max_range_m", "points farther than this from R (horizontally) are ignored (m)", 3.0)
+  s.param(opt_.segment.table_z_min_m, "table_z_min_m", "lowest table height searched, in R (m)", -0.6).range(-10, 10);
+  s.param(opt_.segment.table_z_max_m, "table_z_max_m", "highest table height searched, in R (m)", 0.4).range(-10, 10);
+  s.param(opt_.segment.max_range_m, "max_range_m", "points farther than this from R (horizontally) are ignored (m)", 3.0)
       .range(0.1, 100);
-  s.param(opt_.plane_distance_m, "plane_distance_m", "inlier distance of the table plane (m)", 0.015).range(0.001, 0.5);
-  s.param(opt_.min_height_m, "min_height_m", "object points at least this far above the table (m)", 0.012)
+  s.param(opt_.segment.min_table_width_m, "min_table_width_m",
+          "narrowest extent of the table's outline (m): a horizontal slice of a wall is not a table", 0.2)
+      .range(0.0, 100.0);
+  s.param(opt_.segment.plane_distance_m, "plane_distance_m", "inlier distance of the table plane (m)", 0.015).range(0.001, 0.5);
+  s.param(opt_.segment.min_height_m, "min_height_m", "object points at least this far above the table (m)", 0.012)
       .range(0.0, 1.0);
-  s.param(opt_.max_height_m, "max_height_m", "object points at most this far above the table (m)", 0.45)
+  s.param(opt_.segment.max_height_m, "max_height_m", "object points at most this far above the table (m)", 0.45)
       .range(0.01, 5.0);
-  s.param(opt_.cluster_tolerance_m, "cluster_tolerance_m", "clustering distance (m): voxels of half this size join",
+  s.param(opt_.segment.cluster_tolerance_m, "cluster_tolerance_m", "clustering distance (m): voxels of half this size join",
           0.02)
       .range(0.001, 1.0);
-  s.param(opt_.min_cluster_points, "min_cluster_points", "smallest cluster kept", 40).range(1, 10000000);
-  s.param(opt_.person.radius_m, "person_radius_m",
+  s.param(opt_.segment.cluster_point_gap, "cluster_point_gap",
+          "clustering: neighbouring voxels join only when two of their points are within the voxel size (half of "
+          "cluster_tolerance_m), so objects standing that far apart are not merged",
+          false);
+  s.param(opt_.segment.min_cluster_points, "min_cluster_points", "smallest cluster kept", 40).range(1, 10000000);
+  s.param(opt_.segment.person.radius_m, "person_radius_m",
           "clusters with a point this close (horizontally) to a head centre are the person (m)", 0.3)
       .range(0.0, 2.0);
 }
 
 void TabletopNode::open(Context& c) {
-  if (opt_.table_z_max_m <= opt_.table_z_min_m)
+  if (opt_.segment.table_z_max_m <= opt_.segment.table_z_min_m)
     throw InvalidInput(c.node_name() + ": table_z_max_m must be above table_z_min_m");
-  classifier_.reset();
+  std::shared_ptr<const ObjectClassifier> classifier;
   if (classify_ && learn_to_.empty()) {
     const std::filesystem::path model = model_file_.empty() ? default_objects_model() : std::filesystem::path(model_file_);
     if (!std::filesystem::exists(model))
       throw InvalidInput(c.node_name() + ": model: " + model.string() +
                          " does not exist (the committed default is models/objects.json; classify: false labels "
                          "every cluster 'object')");
-    classifier_ = std::make_unique<ObjectClassifier>(ObjectClassifier::load(model));
+    classifier = std::make_shared<const ObjectClassifier>(ObjectClassifier::load(model));
   }
+  detector_ = std::make_unique<TabletopDetector>(opt_, std::move(classifier));
   learning_ = ObjectClassifier{};
   learning_.k = k_;
   learning_.max_distance = max_distance_;
-  tracker_ = ObjectTracker(tracking_);
   last_problem_.clear();
+}
+
+TabletopDetector::TabletopDetector(DetectorOptions options, std::shared_ptr<const ObjectClassifier> classifier)
+    : o_(std::move(options)), classifier_(std::move(classifier)), tracker_(o_.tracking) {}
+
+DetectedFrame TabletopDetector::detect(const PointCloud& cloud, const std::vector<Eigen::Vector3d>& heads_R,
+                                       TabletopTrace* trace) {
+  DetectedFrame f;
+  f.result = segment_tabletop(cloud.points, cloud.colors, cloud.T_R_K, o_.segment, heads_R, trace);
+  f.objects.index = cloud.index;
+  std::vector<Detection> det;
+  for (std::size_t k = 0; k < f.result.clusters.size(); ++k) {
+    const TabletopCluster& cl = f.result.clusters[k];
+    Object o;
+    o.position_R = cl.centre_R;
+    o.radius = cl.radius;
+    if (classifier_) {
+      const auto res = classifier_->classify(cl.features);
+      f.cluster_label.push_back(res.label);
+      if (res.label == "unknown" && !o_.keep_unknown) continue;
+      if (std::find(o_.ignore_labels.begin(), o_.ignore_labels.end(), res.label) != o_.ignore_labels.end()) continue;
+      o.label = res.label;
+      o.confidence = res.confidence;
+    } else {
+      o.label = "object";
+      f.cluster_label.push_back(o.label);
+    }
+    o.id = int(f.objects.objects.size());
+    det.push_back({o.position_R, o.label, o.confidence, o.radius});
+    f.objects.objects.push_back(std::move(o));
+    f.cluster.push_back(int(k));
+  }
+  if (!o_.track) return f;
+  const std::vector<TrackedObject> ids = tracker_.update(det);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    f.objects.objects[k].id = ids[k].id;
+    f.objects.objects[k].label = ids[k].label;
+  }
+  // Object permanence, only on a frame with a table: a frame without one reports nothing.
+  if (!f.result.table_found) return f;
+  const Eigen::Isometry3d T_K_R = cloud.T_R_K.inverse();
+  for (const RememberedObject& m : tracker_.remembered([&](const Eigen::Vector3d& p_R, double radius) {
+         return hidden_from_camera(cloud.points, T_K_R * p_R, radius);
+       })) {
+    Object o;
+    o.id = m.id;
+    o.label = m.label;
+    o.position_R = m.position_R;
+    o.radius = m.radius;
+    o.confidence = 0;   // not observed in this frame
+    f.objects.objects.push_back(std::move(o));
+    f.cluster.push_back(-1);
+    ++f.remembered;
+  }
+  return f;
 }
 
 void TabletopNode::process(Context& c) {
@@ -203,7 +337,8 @@ void TabletopNode::process(Context& c) {
   std::vector<Eigen::Vector3d> heads_R;
   if (auto heads = c.get_if<HeadPoses>("heads"))
     for (const HeadPose& h : heads->heads) heads_R.push_back(cloud->T_R_K * h.centre_K);
-  const TabletopResult r = segment_tabletop(cloud->points, cloud->colors, cloud->T_R_K, opt_, heads_R);
+  DetectedFrame f = detector_->detect(*cloud, heads_R);
+  const TabletopResult& r = f.result;
   if (!learn_to_.empty()) {
     auto truth = c.get_if<SceneTruth>("truth");
     if (!truth) throw InvalidInput(c.node_name() + ": learn_to needs the `truth` input connected");
@@ -217,40 +352,14 @@ void TabletopNode::process(Context& c) {
       if (best) learning_.add(best->label, cl.features);
     }
   }
-  Objects out;
-  out.index = cloud->index;
-  std::vector<Detection> det;
-  for (const auto& cl : r.clusters) {
-    Object o;
-    o.position_R = cl.centre_R;
-    o.radius = cl.radius;
-    if (classifier_) {
-      const auto res = classifier_->classify(cl.features);
-      if (res.label == "unknown" && !keep_unknown_) continue;
-      if (std::find(ignore_labels_.begin(), ignore_labels_.end(), res.label) != ignore_labels_.end()) continue;
-      o.label = res.label;
-      o.confidence = res.confidence;
-    } else {
-      o.label = "object";
-    }
-    o.id = int(out.objects.size());
-    det.push_back({o.position_R, o.label, o.confidence});
-    out.objects.push_back(std::move(o));
-  }
-  if (track_) {
-    const std::vector<TrackedObject> ids = tracker_.update(det);
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      out.objects[k].id = ids[k].id;
-      out.objects[k].label = ids[k].label;
-    }
-  }
   // Why nothing was found, once per change of reason (the metrics say it every frame).
   std::string problem;
   if (cloud->points.empty()) problem = "the cloud is empty";
   else if (!r.table_found)
     problem = "no table: " + std::to_string(r.band_points) + " points in the height band [" +
-              std::to_string(opt_.table_z_min_m) + ", " + std::to_string(opt_.table_z_max_m) +
-              "] m of R, no horizontal plane with " + std::to_string(opt_.min_table_points) + " of them";
+              std::to_string(opt_.segment.table_z_min_m) + ", " + std::to_string(opt_.segment.table_z_max_m) +
+              "] m of R, no horizontal plane with " + std::to_string(opt_.segment.min_table_points) +
+              " of them and an outline at least " + std::to_string(opt_.segment.min_table_width_m) + " m wide";
   if (problem != last_problem_ && !problem.empty())
     c.log("frame " + std::to_string(cloud->index) + ": " + problem + "; no objects");
   last_problem_ = problem;
@@ -263,9 +372,10 @@ void TabletopNode::process(Context& c) {
   m.set("table_z_m", r.table_found ? r.table_z_R : std::nan(""));
   m.set("clusters", double(r.clusters.size() + r.person_parts));
   m.set("person_parts", double(r.person_parts));
-  m.set("objects", double(out.objects.size()));
+  m.set("objects", double(f.objects.objects.size()));
+  m.set("remembered", double(f.remembered));
   c.emit("metrics", std::move(m));
-  c.emit("objects", std::move(out));
+  c.emit("objects", std::move(f.objects));
 }
 
 void TabletopNode::finish(Context& c) {

@@ -19,7 +19,7 @@ int find(std::vector<int>& parent, int a) {
 }  // namespace
 
 std::vector<std::vector<int>> voxel_clusters(const std::vector<Eigen::Vector3f>& points, double leaf_m,
-                                             int min_points) {
+                                             int min_points, bool point_gap) {
   const double inv = 1.0 / leaf_m;
   // Occupied voxels, sorted by key (a flat index instead of a hash map).
   std::vector<std::pair<std::int64_t, int>> keyed;
@@ -38,6 +38,17 @@ std::vector<std::vector<int>> voxel_clusters(const std::vector<Eigen::Vector3f>&
     if (cells.empty() || cells.back() != keyed[k].first) cells.push_back(keyed[k].first);
     cell_of[k] = int(cells.size()) - 1;
   }
+  std::vector<std::size_t> first(cells.size() + 1, keyed.size());   // cell c: keyed[first[c] .. first[c + 1])
+  for (std::size_t k = keyed.size(); k-- > 0;) first[std::size_t(cell_of[k])] = k;
+  const float gap2 = float(leaf_m * leaf_m);
+  // Two neighbouring cells have a pair of points within leaf_m.
+  auto touch = [&](std::size_t a, std::size_t b) {
+    for (std::size_t i = first[a]; i < first[a + 1]; ++i)
+      for (std::size_t j = first[b]; j < first[b + 1]; ++j)
+        if ((points[std::size_t(keyed[i].second)] - points[std::size_t(keyed[j].second)]).squaredNorm() <= gap2)
+          return true;
+    return false;
+  };
   std::vector<int> parent(cells.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -53,7 +64,8 @@ std::vector<std::vector<int>> voxel_clusters(const std::vector<Eigen::Vector3f>&
           auto it = std::lower_bound(cells.begin(), cells.end(), n);
           if (it == cells.end() || *it != n) continue;
           const int a = find(parent, int(c)), b = find(parent, int(it - cells.begin()));
-          if (a != b) parent[std::size_t(std::max(a, b))] = std::min(a, b);
+          if (a == b || (point_gap && !touch(c, std::size_t(it - cells.begin())))) continue;
+          parent[std::size_t(std::max(a, b))] = std::min(a, b);
         }
   }
   // Gather points per root, ordered by each cluster's first point index.

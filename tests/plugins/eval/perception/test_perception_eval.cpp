@@ -1,5 +1,7 @@
 // eval.perception: every stage's error counts, missed and spurious entries are wrong.
 #include <cmath>
+#include <map>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -109,6 +111,14 @@ TEST(PerceptionEval, NobodyAndNothingFoundIsAllWrongNotUndefined) {
   EXPECT_DOUBLE_EQ(s.p_accuracy(), 0.0);
   EXPECT_DOUBLE_EQ(s.object_recall(), 0.0);
   EXPECT_TRUE(std::isnan(s.label_accuracy()));
+  // Why P is empty, for the metrics.
+  EXPECT_EQ(s.frames_without_heads, 1);
+  EXPECT_EQ(s.frames_without_objects, 1);
+  const Metrics m = to_metrics(s, 0);
+  std::map<std::string, double> v(m.values.begin(), m.values.end());
+  EXPECT_EQ(v["no_heads"], 1.0);
+  EXPECT_EQ(v["no_objects"], 1.0);
+  EXPECT_EQ(v["person_part_frame_rate"], 0.0);
 }
 
 TEST(PerceptionEval, NodeEmitsPerFrameAndFinalFigures) {

@@ -33,6 +33,8 @@ struct PerceptionScore {
   std::int64_t true_objects = 0, found_objects = 0, spurious_objects = 0, right_labels = 0;
   std::int64_t person_parts = 0;               // spurious objects at a person
   std::int64_t frames_with_person_part = 0;
+  // Frames whose P had no head / no object (an empty row or column: why P is empty).
+  std::int64_t frames_without_heads = 0, frames_without_objects = 0;
   // Entries: every true (head, object) pair plus every estimated pair without a true one.
   std::int64_t entries = 0, s_right = 0, l_right = 0, p_right = 0;
   // True entries whose true side is central (what a person looks at), and those judged central.

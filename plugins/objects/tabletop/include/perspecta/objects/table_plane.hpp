@@ -18,6 +18,7 @@ struct TablePlaneOptions {
   double max_tilt_deg = 10.0;             // the fitted plane's normal within this of R's vertical
   int min_points = 2000;                  // fewest inliers in the table's connected part
   double cell_m = 0.02;                   // grid of the outline (connected part, hull)
+  double min_width_m = 0.2;               // narrowest extent of the outline (a wall's slice is a thin strip)
 };
 
 struct TablePlane {
@@ -33,6 +34,10 @@ struct TablePlane {
 
 // Finds the table among points in R (non-finite points must be removed before).
 TablePlane find_table_plane(const std::vector<Eigen::Vector3f>& points_R, const TablePlaneOptions& options);
+
+// The narrowest width of a convex polygon (the least, over its edges, of the farthest
+// vertex's distance from the edge's line).
+double hull_width(const std::vector<Eigen::Vector2d>& hull);
 
 // Convex hull (Andrew's monotone chain), counter-clockwise, without collinear points.
 std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -34,9 +35,11 @@ struct TabletopOptions {
   double plane_distance_m = 0.015;   // RANSAC inlier distance of the table plane
   double max_tilt_deg = 10.0;        // the table's normal within this of R's vertical
   int min_table_points = 2000;
+  double min_table_width_m = 0.2;    // narrowest extent of the table's outline
   double min_height_m = 0.012;       // object points at least this far above the plane (noise)
   double max_height_m = 0.45;        // and at most this
   double cluster_tolerance_m = 0.02; // clustering voxel is half of this (VoxelClusters)
+  bool cluster_point_gap = false;    // voxels join only through points within the voxel size (split close objects)
   int min_cluster_points = 40;
   int max_cluster_points = 200000;
   PersonFilterOptions person;
@@ -58,11 +61,72 @@ struct TabletopResult {
   std::vector<TabletopCluster> clusters;   // ordered by x, then y (R)
 };
 
+// What became of each point of the cloud (diagnostics: why an object was not found,
+// perspecta-train-objects --diagnose).
+enum class PointFate : std::uint8_t {
+  invalid,           // not finite
+  out_of_range,      // behind the camera's x = 0 plane of R or beyond max_range_m
+  no_table,          // no table was found in the frame
+  off_table_height,  // below min_height_m above the plane (the table itself, the floor) or above max_height_m
+  outside_outline,   // above the table's plane but outside its outline
+  small_cluster,     // in a cluster of fewer than min_cluster_points
+  large_cluster,     // in a cluster of more than max_cluster_points
+  person_part,       // in a cluster dropped as a part of a person
+  cluster,           // in TabletopResult::clusters[cluster[i]]
+};
+
+struct TabletopTrace {
+  std::vector<PointFate> fate;   // per point of the cloud
+  std::vector<int> cluster;      // per point: index into TabletopResult::clusters, or -1
+};
+
 // Segments the table and its objects in a cloud (frame K) with the camera mounting T_R_K;
-// clusters at the people whose head centres (in R) are given are dropped.
+// clusters at the people whose head centres (in R) are given are dropped. With `trace`,
+// each point's fate is recorded.
 TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
                                 const std::vector<std::array<std::uint8_t, 3>>& colors, const Eigen::Isometry3d& T_R_K,
-                                const TabletopOptions& options, const std::vector<Eigen::Vector3d>& heads_R = {});
+                                const TabletopOptions& options, const std::vector<Eigen::Vector3d>& heads_R = {},
+                                TabletopTrace* trace = nullptr);
+
+// True when the cloud (frame K, camera at the origin) has at least `min_points` points within
+// `corridor_m` of the line of sight to the sphere (centre_K, radius) and nearer than its front
+// by more than `corridor_m`: something stands between the camera and the object.
+bool hidden_from_camera(const std::vector<Eigen::Vector3f>& points_K, const Eigen::Vector3d& centre_K, double radius,
+                        double corridor_m = 0.02, int min_points = 10);
+
+// What objects.tabletop does per frame, without the graph: segment_tabletop, the
+// classifier (labels "unknown" and ignore_labels dropped unless kept), the tracker (ids,
+// voted labels) and object permanence (remembered tracks hidden from the camera, only on a
+// frame with a table).
+struct DetectorOptions {
+  TabletopOptions segment;
+  bool keep_unknown = false, track = true;
+  std::vector<std::string> ignore_labels{"occluder"};
+  TrackerOptions tracking;
+};
+
+struct DetectedFrame {
+  TabletopResult result;
+  Objects objects;                   // observed first (in cluster order), then the remembered ones
+  std::vector<int> cluster;          // per object: index into result.clusters, -1 when remembered
+  std::vector<std::string> cluster_label;   // per cluster: the classifier's label ("object" without one)
+  std::size_t remembered = 0;
+};
+
+class TabletopDetector {
+ public:
+  // `classifier` null: every cluster is labelled "object".
+  TabletopDetector(DetectorOptions options, std::shared_ptr<const ObjectClassifier> classifier);
+  DetectedFrame detect(const PointCloud& cloud, const std::vector<Eigen::Vector3d>& heads_R,
+                       TabletopTrace* trace = nullptr);
+  void reset() { tracker_.reset(); }
+  const DetectorOptions& options() const { return o_; }
+
+ private:
+  DetectorOptions o_;
+  std::shared_ptr<const ObjectClassifier> classifier_;
+  ObjectTracker tracker_;
+};
 
 // The committed default model (models/objects.json, or $PERSPECTA_MODELS/objects.json).
 std::filesystem::path default_objects_model();
@@ -75,16 +139,13 @@ class TabletopNode : public Node {
   void finish(Context& c) override;
 
  private:
-  TabletopOptions opt_;
+  DetectorOptions opt_;
   std::string model_file_, learn_to_;
   double match_m_ = 0.08, max_distance_ = 3.0;
   int k_ = 3;
-  bool keep_unknown_ = false, classify_ = true, track_ = true;
-  std::vector<std::string> ignore_labels_;
-  TrackerOptions tracking_;
-  std::unique_ptr<ObjectClassifier> classifier_;   // null: no model (labels "object")
+  bool classify_ = true;
+  std::unique_ptr<TabletopDetector> detector_;
   ObjectClassifier learning_;
-  ObjectTracker tracker_;
   std::string last_problem_;   // logged once per change
 };
 
