@@ -77,17 +77,48 @@ void BM_CloudMapAddExport(benchmark::State& state) {
 BENCHMARK(BM_CloudMapAddExport)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // objects.tabletop: table plane, outline, prism, clusters, person filter, features.
+// Arg: cluster_point_gap (0: the voxel rule, 1: voxels join through points within a voxel).
 void BM_Tabletop(benchmark::State& state) {
   const Input& in = input();
+  objects::TabletopOptions o;
+  o.cluster_point_gap = state.range(0) != 0;
   std::size_t clusters = 0;
   for (auto _ : state) {
-    const auto r = objects::segment_tabletop(in.cloud.points, in.cloud.colors, in.cloud.T_R_K, {}, in.heads_R);
+    const auto r = objects::segment_tabletop(in.cloud.points, in.cloud.colors, in.cloud.T_R_K, o, in.heads_R);
     clusters = r.clusters.size();
     benchmark::DoNotOptimize(clusters);
   }
   state.counters["clusters"] = double(clusters);
 }
-BENCHMARK(BM_Tabletop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Tabletop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// objects.tabletop's whole frame with its defaults: segmentation, the committed classifier
+// (models/objects.json), the tracker and object permanence.
+void BM_TabletopDetector(benchmark::State& state) {
+  const Input& in = input();
+  objects::TabletopDetector d(objects::DetectorOptions{}, std::make_shared<const objects::ObjectClassifier>(
+                                                               objects::ObjectClassifier::load(objects::default_objects_model())));
+  std::size_t n = 0;
+  for (auto _ : state) {
+    n = d.detect(in.cloud, in.heads_R).objects.objects.size();
+    benchmark::DoNotOptimize(n);
+  }
+  state.counters["objects"] = double(n);
+}
+BENCHMARK(BM_TabletopDetector)->Unit(benchmark::kMillisecond);
+
+// Object permanence's test of one remembered object: is its last place hidden from the camera?
+void BM_HiddenFromCamera(benchmark::State& state) {
+  const Input& in = input();
+  const Eigen::Vector3d object_K = in.cloud.T_R_K.inverse() * Eigen::Vector3d(1.15, -0.42, -0.04);   // the ball
+  bool hidden = false;
+  for (auto _ : state) {
+    hidden = objects::hidden_from_camera(in.cloud.points, object_K, 0.06);
+    benchmark::DoNotOptimize(hidden);
+  }
+  state.counters["hidden"] = hidden;
+}
+BENCHMARK(BM_HiddenFromCamera)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
                  "objects.tabletop's cluster_tolerance_m (training, measuring and --diagnose)");
   app.add_option("--cluster-point-gap", detector.segment.cluster_point_gap,
                  "objects.tabletop's cluster_point_gap (true / false)");
+  app.add_option("--outline-margin", detector.segment.outline_margin_m, "objects.tabletop's outline_margin_m");
   CLI11_PARSE(app, argc, argv);
   if (int(!out.empty()) + int(!evaluate.empty()) + int(!diagnose.empty()) != 1) {
     std::fprintf(stderr,

@@ -37,10 +37,13 @@ bool fit_plane(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3d& p
 }
 }  // namespace
 
-bool TablePlane::inside(const Eigen::Vector2d& xy) const {
+bool TablePlane::inside(const Eigen::Vector2d& xy, double margin) const {
   if (hull.size() < 3) return false;
-  for (std::size_t k = 0; k < hull.size(); ++k)
-    if (cross(hull[k], hull[(k + 1) % hull.size()], xy) < 0) return false;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Eigen::Vector2d& a = hull[k];
+    const Eigen::Vector2d& b = hull[(k + 1) % hull.size()];
+    if (cross(a, b, xy) < -margin * (b - a).norm()) return false;   // farther than margin outside this edge
+  }
   return true;
 }
 

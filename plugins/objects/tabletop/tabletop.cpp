@@ -65,6 +65,7 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
   // What stands on it: points min..max height above the plane inside the outline (a prism).
   Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
   for (const auto& q : table.hull) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  lo.array() -= o.outline_margin_m, hi.array() += o.outline_margin_m;
   std::vector<Eigen::Vector3f> on_table;
   std::vector<int> on_index;   // into `all`
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -81,7 +82,7 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
       mark(i, PointFate::off_table_height);
       continue;
     }
-    if (!table.inside(xy)) {
+    if (!table.inside(xy, o.outline_margin_m)) {
       mark(i, PointFate::outside_outline);
       continue;
     }
@@ -238,6 +239,11 @@ void TabletopNode::setup(Spec& s) {
   s.param(opt_.segment.min_table_width_m, "min_table_width_m",
           "narrowest extent of the table's outline (m): a horizontal slice of a wall is not a table", 0.2)
       .range(0.0, 100.0);
+  s.param(opt_.segment.outline_margin_m, "outline_margin_m",
+          "object points up to this far outside the table's outline count as on it (m): the outline is the seen "
+          "table, and objects at its far edge hide the table behind them",
+          0.0)
+      .range(0.0, 1.0);
   s.param(opt_.segment.plane_distance_m, "plane_distance_m", "inlier distance of the table plane (m)", 0.015).range(0.001, 0.5);
   s.param(opt_.segment.min_height_m, "min_height_m", "object points at least this far above the table (m)", 0.012)
       .range(0.0, 1.0);
@@ -249,7 +255,7 @@ void TabletopNode::setup(Spec& s) {
   s.param(opt_.segment.cluster_point_gap, "cluster_point_gap",
           "clustering: neighbouring voxels join only when two of their points are within the voxel size (half of "
           "cluster_tolerance_m), so objects standing that far apart are not merged",
-          false);
+          true);
   s.param(opt_.segment.min_cluster_points, "min_cluster_points", "smallest cluster kept", 40).range(1, 10000000);
   s.param(opt_.segment.person.radius_m, "person_radius_m",
           "clusters with a point this close (horizontally) to a head centre are the person (m)", 0.3)

@@ -64,6 +64,16 @@ TEST(TablePlane, AHorizontalSliceOfAWallIsNoTable) {
   EXPECT_NEAR(hull_width({{0, 0}, {2, 0}, {2, 0.05}, {0, 0.05}}), 0.05, 1e-12);
 }
 
+TEST(TablePlane, InsideWithAMarginReachesPastTheOutline) {
+  TablePlane t;
+  t.hull = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_TRUE(t.inside({0.5, 0.5}));
+  EXPECT_FALSE(t.inside({1.04, 0.5}));
+  EXPECT_TRUE(t.inside({1.04, 0.5}, 0.05));
+  EXPECT_FALSE(t.inside({1.06, 0.5}, 0.05));
+  EXPECT_FALSE(t.inside({0.5, -0.06}, 0.05));
+}
+
 TEST(ConvexHull, CounterClockwiseWithoutInnerOrCollinearPoints) {
   const auto h = convex_hull({{0, 0}, {1, 0}, {0.5, 0}, {1, 1}, {0, 1}, {0.5, 0.5}});
   ASSERT_EQ(h.size(), 4u);

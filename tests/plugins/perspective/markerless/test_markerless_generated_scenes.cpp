@@ -35,15 +35,18 @@ std::map<std::string, double> run_scene(const fs::path& scene, const fs::path& o
 }
 
 // Levels: measured by this test (it prints the figures; the run is deterministic, the
-// margin only absorbs rounding), with the forest of cfbfa9f:
+// margin only absorbs rounding), with the forest of cfbfa9f and the models/objects.json of
+// session 3 (clusters with point gaps, object permanence):
 //   ctest --test-dir build -R GeneratedScenes --output-on-failure
-// Measured: heads 172/172; objects 652/702 (0.929; target 0.95 missed), labels 1.000
-// (target 0.95 met), person parts in 0 of 100 frames (target <= 1% met), entries 1255:
-// S 0.785, L 0.587, P 0.535 (target 0.85 missed).
-constexpr double kObjectRecall = 0.925;
+// Measured: heads 172/172; objects 671/702 (0.956; target 0.95 met; session 2: 652, 0.929),
+// labels 1.000 (target 0.95 met), person parts in 0 of 100 frames (target <= 1% met),
+// entries 1266: S 0.796, L 0.596, P 0.539 (target 0.85 missed: the head's yaw).
+// Of the 702 true objects, 4 (object-frames) have no pixel in the camera's image in any
+// frame so far; they stay counted as missed (perspecta-train-objects --diagnose, models/README.md).
+constexpr double kObjectRecall = 0.955;
 constexpr double kLabelAccuracy = 0.995;
 constexpr double kPersonPartFrames = 0.01;
-constexpr double kPAccuracy = 0.53;
+constexpr double kPAccuracy = 0.535;
 }  // namespace
 
 TEST(GeneratedScenes, MarkerlessOnFiftyUnseenScenes) {
@@ -63,10 +66,11 @@ TEST(GeneratedScenes, MarkerlessOnFiftyUnseenScenes) {
   const double person = sum["person_part_frames"] / sum["frames"];
   const double P = sum["P_right"] / sum["entries"];
   const double S = sum["S_right"] / sum["entries"], L = sum["L_right"] / sum["entries"];
-  std::printf("%d scenes x %d frames: heads %.0f/%.0f found; objects %.0f/%.0f found (%.3f), labels %.3f, person part "
-              "in %.0f of %.0f frames (%.3f); entries %.0f: S %.3f, L %.3f, P %.3f\n",
+  std::printf("%d scenes x %d frames: heads %.0f/%.0f found; objects %.0f/%.0f found (%.3f), %.0f spurious, labels "
+              "%.3f, person part in %.0f of %.0f frames (%.3f); entries %.0f: S %.3f, L %.3f, P %.3f\n",
               kScenes, kFrames, sum["found_heads"], sum["true_heads"], sum["found_objects"], sum["true_objects"],
-              recall, labels, sum["person_part_frames"], sum["frames"], person, sum["entries"], S, L, P);
+              recall, sum["spurious_objects"], labels, sum["person_part_frames"], sum["frames"], person, sum["entries"],
+              S, L, P);
   EXPECT_GE(recall, kObjectRecall);
   EXPECT_GE(labels, kLabelAccuracy);
   EXPECT_LE(person, kPersonPartFrames);

@@ -29,7 +29,8 @@ struct TablePlane {
 
   double height_at(const Eigen::Vector2d& xy) const { return coeff.x() * xy.x() + coeff.y() * xy.y() + coeff.z(); }
   double table_z() const { return coeff.z(); }
-  bool inside(const Eigen::Vector2d& xy) const;   // within the hull
+  // Within the hull, or outside it by at most `margin` (m) across each edge.
+  bool inside(const Eigen::Vector2d& xy, double margin = 0) const;
 };
 
 // Finds the table among points in R (non-finite points must be removed before).

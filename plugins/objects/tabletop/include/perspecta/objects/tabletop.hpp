@@ -36,10 +36,11 @@ struct TabletopOptions {
   double max_tilt_deg = 10.0;        // the table's normal within this of R's vertical
   int min_table_points = 2000;
   double min_table_width_m = 0.2;    // narrowest extent of the table's outline
+  double outline_margin_m = 0.0;     // object points up to this far outside the outline count as on the table
   double min_height_m = 0.012;       // object points at least this far above the plane (noise)
   double max_height_m = 0.45;        // and at most this
   double cluster_tolerance_m = 0.02; // clustering voxel is half of this (VoxelClusters)
-  bool cluster_point_gap = false;    // voxels join only through points within the voxel size (split close objects)
+  bool cluster_point_gap = true;     // voxels join only through points within the voxel size (split close objects)
   int min_cluster_points = 40;
   int max_cluster_points = 200000;
   PersonFilterOptions person;
