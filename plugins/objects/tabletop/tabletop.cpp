@@ -91,6 +91,14 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
   }
   if (on_table.empty()) return res;
 
+  // The people: heads low over the table are objects taken for heads (PersonFilterOptions).
+  std::vector<Eigen::Vector3d> people;
+  for (const Eigen::Vector3d& h : heads_R) {
+    const bool on_table = table.inside(h.head<2>()) && h.z() - table.height_at(h.head<2>()) < o.person.min_head_height_m;
+    if (on_table) ++res.heads_on_table;
+    else people.push_back(h);
+  }
+
   // Objects: connected clusters of those points (indices below are into `all`).
   if (trace)
     for (int i : on_index) mark(std::size_t(i), PointFate::small_cluster);   // until a cluster takes it
@@ -105,7 +113,7 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
     }
     pts.clear();
     for (int i : cl) pts.push_back(on_table[std::size_t(i)]);
-    if (is_person_part(pts, heads_R, top_z, o.person)) {
+    if (is_person_part(pts, people, top_z, o.person)) {
       ++res.person_parts;
       for (int i : cl) mark(std::size_t(on_index[std::size_t(i)]), PointFate::person_part);
       continue;
@@ -200,7 +208,7 @@ void TabletopNode::setup(Spec& s) {
       "committed models/objects.json by default; learn_to: learn from a synthetic scene's truth) and tracked so that "
       "objects keep their id; an object seen before and now hidden from the camera is reported at its last place for "
       "remember_frames frames with confidence 0 (object permanence). Metrics: empty_cloud, no_table, band_points, "
-      "table_points, table_z_m, clusters, person_parts, objects, remembered.");
+      "table_points, table_z_m, clusters, person_parts, heads_on_table, objects, remembered.");
   s.input<PointCloud>("cloud", "the scene (camera body frame K, with T_R_K)");
   s.optional_input<HeadPoses>("heads", "the people's heads: clusters at them are not objects");
   s.optional_input<SceneTruth>("truth", "ground truth to learn labels from (learn_to)");
@@ -257,6 +265,11 @@ void TabletopNode::setup(Spec& s) {
           "cluster_tolerance_m), so objects standing that far apart are not merged",
           true);
   s.param(opt_.segment.min_cluster_points, "min_cluster_points", "smallest cluster kept", 40).range(1, 10000000);
+  s.param(opt_.segment.person.min_head_height_m, "person_min_head_height_m",
+          "a head whose centre is over the table and less than this above it is an object taken for a head: it "
+          "excludes nothing (m)",
+          0.15)
+      .range(0.0, 2.0);
   s.param(opt_.segment.person.radius_m, "person_radius_m",
           "clusters with a point this close (horizontally) to a head centre are the person (m)", 0.3)
       .range(0.0, 2.0);
@@ -378,6 +391,7 @@ void TabletopNode::process(Context& c) {
   m.set("table_z_m", r.table_found ? r.table_z_R : std::nan(""));
   m.set("clusters", double(r.clusters.size() + r.person_parts));
   m.set("person_parts", double(r.person_parts));
+  m.set("heads_on_table", double(r.heads_on_table));
   m.set("objects", double(f.objects.objects.size()));
   m.set("remembered", double(f.remembered));
   c.emit("metrics", std::move(m));

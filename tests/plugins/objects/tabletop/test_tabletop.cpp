@@ -161,3 +161,18 @@ TEST(TabletopNode, ClustersAtAHeadAreDropped) {
   ASSERT_EQ(out->objects.size(), 1u);
   EXPECT_NEAR(out->objects[0].position_R.x(), 1.0, 0.02);
 }
+
+// A "head" low over the table (an object the head-pose estimator took for a head, as the toy
+// of the Fig. 7 scene) is no person: the object under it stays.
+TEST(Tabletop, AHeadLowOverTheTableIsAnObjectNotAPerson) {
+  const PointCloud c = table_scene();
+  const std::vector<Eigen::Vector3d> toy_head{{1.2, -0.2, -0.05}};   // at the cylinder's centre
+  const TabletopResult r = segment_tabletop(c.points, c.colors, c.T_R_K, TabletopOptions{}, toy_head);
+  EXPECT_EQ(r.clusters.size(), 2u);
+  EXPECT_EQ(r.heads_on_table, 1u);
+  EXPECT_EQ(r.person_parts, 0u);
+  // A real head 0.4 m above the table there takes the cylinder with it.
+  const TabletopResult p = segment_tabletop(c.points, c.colors, c.T_R_K, TabletopOptions{}, {{1.2, -0.35, 0.3}});
+  EXPECT_EQ(p.clusters.size(), 1u);
+  EXPECT_EQ(p.heads_on_table, 0u);
+}

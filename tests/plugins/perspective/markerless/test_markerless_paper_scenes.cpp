@@ -75,12 +75,14 @@ void print(const std::string& scene, const SceneRun& r) {
 // Measured (5 frames each) with
 //   build/bin/perspecta run configs/perspective_taking.yaml --set camera.scene=scenes/<scene>.yaml --frames 5
 // fig6a/b/c: heads 5/5, objects 15/15 labelled right, S, L, P 15/15. fig7: a second,
-// spurious head is found at the toy (a 6 cm sphere on the table), which then is dropped as
-// a person part: objects 10/15, 25 entries (5 spurious), P 10/25 = 0.40. The target
-// (P >= 90% on the paper scenes) is missed on fig7.
+// spurious head is found at the toy (a 6 cm sphere on the table); since session 3 the
+// person filter ignores a head low over the table (person_min_head_height_m), so the toy
+// stays an object: objects 15/15 (session 2: 10/15), 30 entries (15 of the spurious head),
+// P 15/30 = 0.50 (session 2: 0.40). The target (P >= 90% on the paper scenes) is
+// missed on fig7 (the spurious head, head_pose's).
 constexpr double kFig6P = 1.0;
-constexpr double kFig7P = 0.40;
-constexpr double kFig7ObjectRecall = 10.0 / 15;
+constexpr double kFig7P = 0.50;
+constexpr double kFig7ObjectRecall = 1.0;
 
 TEST(MarkerlessPaperScenes, Figure6ScenesGiveTheRightPerceptionMatrix) {
   for (const char* scene : {"fig6a_all_visible", "fig6b_one_hidden", "fig6c_two_hidden"}) {
@@ -99,11 +101,11 @@ TEST(MarkerlessPaperScenes, SectionVICHoldsWithTheEstimatedHead) {
   EXPECT_EQ(frames_with_sides(r, {{"pen", "left"}, {"joystick", "central"}, {"clock", "right"}}), 5);
 }
 
-TEST(MarkerlessPaperScenes, Figure7LosesTheToyToASpuriousHead) {
+TEST(MarkerlessPaperScenes, Figure7KeepsTheToyDespiteASpuriousHeadAtIt) {
   const SceneRun r = run_scene("fig7_left_centre_right", 5);
   print("fig7_left_centre_right", r);
   EXPECT_GE(r.final.at("P_accuracy"), kFig7P - 1e-9);
   EXPECT_GE(r.final.at("object_recall"), kFig7ObjectRecall - 1e-9);
-  // What is found is placed and labelled right: joystick left, cup right.
-  EXPECT_EQ(frames_with_sides(r, {{"joystick", "left"}, {"cup", "right"}}), 5);
+  // What is found is placed and labelled right: joystick left, toy central, cup right.
+  EXPECT_EQ(frames_with_sides(r, {{"joystick", "left"}, {"toy", "central"}, {"cup", "right"}}), 5);
 }

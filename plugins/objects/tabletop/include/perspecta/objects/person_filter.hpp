@@ -8,7 +8,9 @@
 //    rising out of the table region, taller than any object expected on it (a body, an arm
 //    held up).
 // Objects closer than `radius_m` to a person's head centre are lost with them (stated in
-// docs/perspective_taking.md).
+// docs/perspective_taking.md). A "head" whose centre is over the table's outline and less
+// than `min_head_height_m` above it is an object on the table that the head-pose estimator
+// took for a head (a person's head centre is well above the table top): it excludes nothing.
 #pragma once
 
 #include <vector>
@@ -20,6 +22,7 @@ namespace perspecta::objects {
 struct PersonFilterOptions {
   double radius_m = 0.3;     // horizontal reach of a person around the head centre
   double top_margin_m = 0.02;
+  double min_head_height_m = 0.15;   // head centres over the table lower than this above it are not people
 };
 
 // True when the points (in R) of a cluster belong to a person; `top_z_R` is the top of the

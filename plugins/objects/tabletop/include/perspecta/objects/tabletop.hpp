@@ -59,6 +59,7 @@ struct TabletopResult {
   std::size_t table_points = 0;
   std::size_t band_points = 0;             // points in the table height band
   std::size_t person_parts = 0;            // clusters dropped as parts of people
+  std::size_t heads_on_table = 0;          // heads ignored by the person filter: low over the table (objects)
   std::vector<TabletopCluster> clusters;   // ordered by x, then y (R)
 };
 
