@@ -96,8 +96,9 @@ BENCHMARK(BM_Tabletop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 // (models/objects.json), the tracker and object permanence.
 void BM_TabletopDetector(benchmark::State& state) {
   const Input& in = input();
-  objects::TabletopDetector d(objects::DetectorOptions{}, std::make_shared<const objects::ObjectClassifier>(
-                                                               objects::ObjectClassifier::load(objects::default_objects_model())));
+  auto model =
+      std::make_shared<const objects::ObjectClassifier>(objects::ObjectClassifier::load(objects::default_objects_model()));
+  objects::TabletopDetector d(objects::DetectorOptions{}, std::move(model));
   std::size_t n = 0;
   for (auto _ : state) {
     n = d.detect(in.cloud, in.heads_R).objects.objects.size();

@@ -93,7 +93,8 @@ MissDiagnosis diagnose_misses(const std::shared_ptr<const ObjectClassifier>& mod
       for (std::size_t i = 0; i < cloud.points.size(); ++i) {
         if (!cloud.points[i].allFinite()) continue;
         const int l = lab[i];
-        if (l >= kLabelObject && l < kLabelPerson && std::size_t(l - kLabelObject) < to.size()) ++pixels[std::size_t(l - kLabelObject)];
+        if (l >= kLabelObject && l < kLabelPerson && std::size_t(l - kLabelObject) < to.size())
+          ++pixels[std::size_t(l - kLabelObject)];
         if (trace.cluster[i] >= 0) ++composition[std::size_t(trace.cluster[i])][l];
       }
 

@@ -217,7 +217,8 @@ std::string summary(const PerceptionScore& s) {
                 s.mean_angle_error_deg(), s.mean_yaw_error_deg(), (long long)s.found_objects,
                 (long long)s.true_objects, s.object_precision(), (long long)s.right_labels,
                 (long long)s.found_objects, (long long)s.person_parts, (long long)s.frames_with_person_part,
-                (long long)s.frames_without_heads, (long long)s.frames_without_objects, (long long)s.entries, s.s_accuracy(), s.l_accuracy(), s.p_accuracy());
+                (long long)s.frames_without_heads, (long long)s.frames_without_objects, (long long)s.entries,
+                s.s_accuracy(), s.l_accuracy(), s.p_accuracy());
   return b;
 }
 

@@ -94,7 +94,8 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
   // The people: heads low over the table are objects taken for heads (PersonFilterOptions).
   std::vector<Eigen::Vector3d> people;
   for (const Eigen::Vector3d& h : heads_R) {
-    const bool on_table = table.inside(h.head<2>()) && h.z() - table.height_at(h.head<2>()) < o.person.min_head_height_m;
+    const bool on_table =
+        table.inside(h.head<2>()) && h.z() - table.height_at(h.head<2>()) < o.person.min_head_height_m;
     if (on_table) ++res.heads_on_table;
     else people.push_back(h);
   }
@@ -102,7 +103,8 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
   // Objects: connected clusters of those points (indices below are into `all`).
   if (trace)
     for (int i : on_index) mark(std::size_t(i), PointFate::small_cluster);   // until a cluster takes it
-  std::vector<std::vector<int>> clusters = voxel_clusters(on_table, o.cluster_tolerance_m / 2, o.min_cluster_points, o.cluster_point_gap);
+  std::vector<std::vector<int>> clusters =
+      voxel_clusters(on_table, o.cluster_tolerance_m / 2, o.min_cluster_points, o.cluster_point_gap);
   const double top_z = res.table_z_R + o.max_height_m;
   std::vector<Eigen::Vector3f> pts;
   std::vector<std::vector<int>> kept;
@@ -252,7 +254,8 @@ void TabletopNode::setup(Spec& s) {
           "table, and objects at its far edge hide the table behind them",
           0.0)
       .range(0.0, 1.0);
-  s.param(opt_.segment.plane_distance_m, "plane_distance_m", "inlier distance of the table plane (m)", 0.015).range(0.001, 0.5);
+  s.param(opt_.segment.plane_distance_m, "plane_distance_m", "inlier distance of the table plane (m)", 0.015)
+      .range(0.001, 0.5);
   s.param(opt_.segment.min_height_m, "min_height_m", "object points at least this far above the table (m)", 0.012)
       .range(0.0, 1.0);
   s.param(opt_.segment.max_height_m, "max_height_m", "object points at most this far above the table (m)", 0.45)
