@@ -176,3 +176,61 @@ TEST(Tabletop, AHeadLowOverTheTableIsAnObjectNotAPerson) {
   EXPECT_EQ(p.clusters.size(), 1u);
   EXPECT_EQ(p.heads_on_table, 0u);
 }
+
+// Object permanence through the node: the cylinder hidden behind something the camera sees
+// is reported at its last place with its id and confidence 0; once its place is in plain
+// view and empty, it is not.
+TEST(TabletopNode, AHiddenObjectIsRememberedAnEmptyPlaceIsNot) {
+  perspecta::testing::Harness h(std::make_unique<TabletopNode>());
+  h.param("classify", ParamValue(false)).param("remember_frames", 5).open();
+  auto metric = [&](const char* name) {
+    for (const auto& [k, v] : h.output<Metrics>("metrics")->values)
+      if (k == name) return v;
+    ADD_FAILURE() << name;
+    return -1.0;
+  };
+  const PointCloud full = table_scene();
+  h.push("cloud", std::make_shared<PointCloud>(full));
+  h.tick();
+  const auto first = h.output<Objects>("objects");
+  ASSERT_EQ(first->objects.size(), 2u);
+  const int cylinder_id = first->objects[1].id;   // ordered by x: the box (x 1.0), the cylinder (x 1.2)
+  // The cylinder's points removed (in R: within 6 cm of its axis, above the table).
+  const Eigen::Isometry3d T_R_K = full.T_R_K;
+  PointCloud without = full;
+  without.points.clear();
+  without.colors.clear();
+  for (std::size_t i = 0; i < full.points.size(); ++i) {
+    const Eigen::Vector3d p = T_R_K * full.points[i].cast<double>();
+    if ((p.head<2>() - Eigen::Vector2d(1.2, -0.2)).norm() < 0.06 && p.z() > -0.095) continue;
+    without.points.push_back(full.points[i]);
+    without.colors.push_back(full.colors[i]);
+  }
+  // Hidden: a 6 x 6 cm patch halfway along the camera's line of sight to it (in K).
+  PointCloud hidden = without;
+  const Eigen::Vector3d c_K = T_R_K.inverse() * Eigen::Vector3d(1.2, -0.2, -0.05);
+  const Eigen::Vector3d mid = 0.5 * c_K, u = c_K.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d v = c_K.cross(u).normalized();
+  for (double a = -0.03; a <= 0.03; a += 0.004)
+    for (double b = -0.03; b <= 0.03; b += 0.004) {
+      hidden.points.push_back((mid + a * u + b * v).cast<float>());
+      hidden.colors.push_back({90, 90, 90});
+    }
+  h.push("cloud", std::make_shared<PointCloud>(hidden));
+  h.tick();
+  const auto remembered = h.output<Objects>("objects");
+  EXPECT_EQ(metric("remembered"), 1.0);
+  bool found = false;
+  for (const Object& o : remembered->objects)
+    if (o.id == cylinder_id) {
+      found = true;
+      EXPECT_EQ(o.confidence, 0.0);   // not observed in this frame
+      EXPECT_LT((o.position_R - first->objects[1].position_R).norm(), 1e-9);
+    }
+  EXPECT_TRUE(found);
+  // In plain view and empty: the cylinder has left.
+  h.push("cloud", std::make_shared<PointCloud>(without));
+  h.tick();
+  EXPECT_EQ(metric("remembered"), 0.0);
+  for (const Object& o : h.output<Objects>("objects")->objects) EXPECT_NE(o.id, cylinder_id);
+}
