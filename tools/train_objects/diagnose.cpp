@@ -163,6 +163,26 @@ MissDiagnosis diagnose_misses(const std::shared_ptr<const ObjectClassifier>& mod
         }
         ++out.misses[reason];
       }
+      // Spurious: emitted objects paired with no true object, by what their points are.
+      for (std::size_t e = 0; e < pair.size(); ++e) {
+        if (pair[e] >= 0) continue;
+        const int c = det.cluster[e];
+        std::string what;
+        if (c < 0) {
+          what = "remembered (not observed in this frame)";
+        } else {
+          int best_label = -1, n = -1;
+          for (const auto& [l, count] : composition[std::size_t(c)])
+            if (count > n) n = count, best_label = l;
+          if (best_label >= kLabelPerson) what = "part of a person";
+          else if (best_label >= kLabelObject)
+            what = "part of a true object, centre more than match_m off (split or partly seen)";
+          else if (best_label >= kLabelBarrier) what = "part of an occluder, labelled '" + emitted[e].label + "'";
+          else if (best_label == synthetic::kLabelTable) what = "the table (edge or noise)";
+          else what = "the room";
+        }
+        ++out.spurious[what];
+      }
     }
   }
   return out;

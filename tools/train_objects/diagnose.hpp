@@ -22,6 +22,7 @@ struct MissDiagnosis {
   int never_observed = 0;            // objects without a camera pixel in every frame of their scene so far
   int id_changes = 0;                // a found object whose tracked id differs from its previous frame's
   std::map<std::string, int> misses; // reason -> count (sums to true_objects - found)
+  std::map<std::string, int> spurious; // emitted objects paired with no true object: what they are -> count
 };
 
 struct DiagnoseOptions {

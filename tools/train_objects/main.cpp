@@ -108,6 +108,8 @@ int main(int argc, char** argv) {
                   diag.frames, m.true_objects, m.found, 100.0 * m.found / std::max(1, m.true_objects), m.right_labels,
                   m.never_observed, m.id_changes, m.remembered, m.found_remembered);
       for (const auto& [why, n] : m.misses) std::printf("| %s | %d |\n", why.c_str(), n);
+      std::printf("\n| spurious object | count |\n|---|---|\n");
+      for (const auto& [what, n] : m.spurious) std::printf("| %s | %d |\n", what.c_str(), n);
       return 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
