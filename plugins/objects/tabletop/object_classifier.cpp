@@ -13,14 +13,15 @@
 namespace perspecta::objects {
 
 const std::array<const char*, ClusterFeatures::kSize>& ClusterFeatures::names() {
-  static const std::array<const char*, kSize> n{"height_m", "long_side_m", "short_side_m", "red_green", "yellow_blue", "value"};
+  static const std::array<const char*, kSize> n{"height_m",  "long_side_m", "short_side_m", "red_green",
+                                                "yellow_blue", "value",     "value_spread"};
   return n;
 }
 
 std::array<double, ClusterFeatures::kSize> ClusterFeatures::vector() const {
   const double b = mean_bgr[0] / 255, g = mean_bgr[1] / 255, r = mean_bgr[2] / 255;
   return {height_m, std::max(width_m, depth_m), std::min(width_m, depth_m), r - g, 0.5 * (r + g) - b,
-          std::max({r, g, b})};
+          std::max({r, g, b}), value_spread};
 }
 
 void ObjectClassifier::add(const std::string& label, const ClusterFeatures& f) {
@@ -90,7 +91,7 @@ void ObjectClassifier::save(const std::filesystem::path& file) const {
   if (!fitted_) throw RuntimeFailure("tabletop classifier: save() before fit()");
   nlohmann::json j;
   j["format"] = "perspecta.tabletop_classifier";
-  j["version"] = 1;
+  j["version"] = 2;
   j["features"] = std::vector<std::string>(ClusterFeatures::names().begin(), ClusterFeatures::names().end());
   j["k"] = k;
   j["max_distance"] = max_distance;
@@ -118,7 +119,9 @@ ObjectClassifier ObjectClassifier::load(const std::filesystem::path& file) {
     return InvalidInput("tabletop classifier: " + file.string() + ": " + what);
   };
   if (j.value("format", "") != "perspecta.tabletop_classifier") throw bad("not a perspecta.tabletop_classifier model");
-  if (j.value("version", 0) != 1) throw bad("unsupported version (expected 1)");
+  if (const int v = j.value("version", 0); v != 2)
+    throw bad("unsupported version " + std::to_string(v) +
+              " (expected 2, 7 features; version 1 had 6: re-train it with perspecta-train-objects, models/README.md)");
   ObjectClassifier c;
   try {
     c.k = j.at("k").get<int>();

@@ -132,6 +132,7 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     double top = -1e9;
     Eigen::Vector3d bgr = Eigen::Vector3d::Zero();
+    double value = 0, value2 = 0;   // brightness max(b, g, r) / 255: sum and sum of squares
     for (int i : cl) {
       const Eigen::Vector3d p = all[std::size_t(i)].cast<double>();
       mean += p;
@@ -139,10 +140,14 @@ TabletopResult segment_tabletop(const std::vector<Eigen::Vector3f>& points_K,
       if (coloured) {
         const auto& col = colors[source[std::size_t(i)]];
         bgr += Eigen::Vector3d(col[0], col[1], col[2]);
+        const double v = std::max({col[0], col[1], col[2]}) / 255.0;
+        value += v, value2 += v * v;
       }
     }
     mean /= double(c.points);
     bgr /= double(c.points);
+    value /= double(c.points), value2 /= double(c.points);
+    c.features.value_spread = std::sqrt(std::max(0.0, value2 - value * value));
     // A box in the horizontal frame of the line of sight: u from the camera to the
     // cluster, v across it. The camera looks down, so tops and fronts are seen: the box
     // centre of the seen points estimates the object's centre.

@@ -70,7 +70,7 @@ TEST(ObjectClassifier, BadModelFilesAreReportedByName) {
   } catch (const perspecta::InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("perspecta_tabletop_bad.json"), std::string::npos);
   }
-  std::ofstream(bad, std::ios::trunc) << R"({"format": "perspecta.tabletop_classifier", "version": 1, "k": 3,
+  std::ofstream(bad, std::ios::trunc) << R"({"format": "perspecta.tabletop_classifier", "version": 2, "k": 3,
     "max_distance": 3, "mean": [0, 0], "scale": [1, 1], "examples": []})";
   EXPECT_THROW(ObjectClassifier::load(bad), perspecta::InvalidInput);
   std::ofstream(bad, std::ios::trunc) << R"({"format": "something.else", "version": 1})";

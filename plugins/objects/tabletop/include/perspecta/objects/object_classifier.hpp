@@ -16,11 +16,13 @@ struct ClusterFeatures {
   double width_m = 0;      // horizontal extent across the line of sight
   double depth_m = 0;      // horizontal extent along the line of sight (as far as seen)
   std::array<double, 3> mean_bgr{0, 0, 0};   // 0..255
+  double value_spread = 0;   // standard deviation of the points' brightness max(b, g, r) / 255
 
-  static constexpr int kSize = 6;
+  static constexpr int kSize = 7;
   static const std::array<const char*, kSize>& names();
-  // height, the larger and the smaller horizontal extent (rotation invariant), and two
-  // opponent colour channels and the brightness (in [0, 1]).
+  // height, the larger and the smaller horizontal extent (rotation invariant), two
+  // opponent colour channels and the brightness (in [0, 1]), and the brightness's spread
+  // (a striped or checkered object against a uniform board).
   std::array<double, kSize> vector() const;
 };
 
@@ -43,7 +45,8 @@ class ObjectClassifier {
   std::size_t size() const { return labels_.size(); }
   std::vector<std::string> classes() const;
 
-  // JSON model file (format "perspecta.tabletop_classifier", version 1).
+  // JSON model file (format "perspecta.tabletop_classifier", version 2: 7 features; version 1
+  // had 6, without value_spread).
   void save(const std::filesystem::path& file) const;
   // Throws InvalidInput naming the file and what is wrong.
   static ObjectClassifier load(const std::filesystem::path& file);
