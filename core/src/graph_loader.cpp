@@ -9,6 +9,7 @@
 
 #include "perspecta/core/graph.hpp"
 #include "perspecta/core/variant_merge.hpp"
+#include "perspecta/data_text.hpp"
 #include "perspecta/core/yaml_lint.hpp"
 #include "perspecta/data.hpp"
 #include "yaml_support.hpp"
@@ -361,7 +362,7 @@ GraphConfig parse_graph(const std::string& text, const fs::path& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigErrors({Diagnostic{file_label(file), e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
+    throw ConfigErrors({Diagnostic{file_label(file), e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + escape_invalid_utf8(e.msg)}});
   }
   return parse_document(root, file, "");
 }

@@ -8,6 +8,8 @@
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 
+#include "perspecta/data_text.hpp"
+
 namespace perspecta::core {
 
 namespace {
@@ -194,7 +196,7 @@ std::vector<Diagnostic> lint_yaml(const std::string& text, const std::string& fi
     while (parser.HandleNextDocument(h)) {
     }
   } catch (const YAML::Exception& e) {
-    h.out.push_back(Diagnostic{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+    h.out.push_back(Diagnostic{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + escape_invalid_utf8(e.msg)});
   }
   return h.out;
 }

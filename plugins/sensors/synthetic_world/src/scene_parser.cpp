@@ -547,7 +547,7 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
     throw InvalidInput(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                       ": YAML syntax error: " + e.msg);
+                       ": YAML syntax error: " + escape_invalid_utf8(e.msg));
   }
   Scene s;
   s.file = file;
