@@ -56,4 +56,31 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
     for (std::size_t u = 0; u < W; ++u) fill(v * W + u, W);
 }
 
+RangeImage::Local RangeImage::local(int u, int v, int r, float band) const {
+  Local l;
+  const float d0 = depth(u, v);
+  if (d0 == kNone) return l;
+  // The edge: a pixel without a measurement or a farther surface among the 8 neighbours
+  // (the pixel is on the rim of a nearer surface, where a solid's thickness tapers).
+  l.edge = u < 1 || v < 1 || u + 1 >= width_ || v + 1 >= height_;
+  const int u0 = std::max(0, u - r), u1 = std::min(width_ - 1, u + r);
+  const int v0 = std::max(0, v - r), v1 = std::min(height_ - 1, v + r);
+  float sum = 0.0f;
+  int n = 0;
+  for (int vv = v0; vv <= v1; ++vv) {
+    const float* row = &depth_[std::size_t(vv) * std::size_t(width_)];
+    const bool near_v = std::abs(vv - v) <= 1;
+    for (int uu = u0; uu <= u1; ++uu) {
+      const float d = row[uu];
+      if (std::abs(d - d0) <= band) sum += d, ++n;   // kNone (infinite) is never within the band
+      else if (near_v && std::abs(uu - u) <= 1 && d > d0) l.edge = true;
+    }
+  }
+  if (r == 0 && !l.edge)
+    for (int vv = v - 1; vv <= v + 1; ++vv)
+      for (int uu = u - 1; uu <= u + 1; ++uu) l.edge = l.edge || depth(uu, vv) > d0 + band;
+  l.depth = sum / float(n);   // n >= 1: the pixel itself
+  return l;
+}
+
 }  // namespace perspecta::occlusion

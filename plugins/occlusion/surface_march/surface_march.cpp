@@ -73,39 +73,71 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   float prev_depth = RangeImage::kNone;
   double prev_s = 0.0;      // 1/D - 1/x of the previous measured sample
   int unobserved = 0;
+  bool provisional = false;   // a blocking event inside the target's zone, not yet confirmed
+  Eigen::Vector3d provisional_end = to;
+  const int radius = std::max(0, p.smooth_radius_px);
   for (int k = 0; k <= n; ++k) {
     const double inv = inv0 + k * dinv;
     const int iu = std::clamp(int(u0 + k * du), 0, w - 1), iv = std::clamp(int(v0 + k * dv), 0, h - 1);
-    const float depth = img.depth(iu, iv);
+    const float raw = img.depth(iu, iv);
     const bool in_zone = double(k) / n > sigma_zone;
-    if (depth == RangeImage::kNone) {
+    if (raw == RangeImage::kNone) {
       unobserved += !in_zone;
       broken = true;
-      prev_depth = depth;
+      prev_depth = raw;
       continue;
     }
-    const double D = depth;
+    // The local surface (smoothed depth, edge) only where it is used: smoothing on, or a
+    // sample behind the pixel's depth within the thickness prior.
+    const auto local = [&] {
+      const double band = p.jump_const_m + p.jump_quad_per_m * double(raw) * double(raw);
+      return img.local(iu, iv, radius, float(band));
+    };
+    const double D = radius > 0 ? double(local().depth) : double(raw);
     if (prev_depth != RangeImage::kNone) {
       const double jump = std::abs(D - double(prev_depth)), far = std::max(D, double(prev_depth));
       if (jump > p.jump_const_m + p.jump_quad_per_m * far * far) broken = true;
     }
-    prev_depth = depth;
+    prev_depth = float(D);
     const double s = 1.0 / inv - D;   // > 0: behind the surface
     const double tau = p.tau_const_m + p.tau_quad_per_m * D * D;
     const Side side = s < -tau ? kFront : s > tau ? kBehind : kOn;
-    if (side == kBehind && !in_zone) ++unobserved;
+    // A blocking event inside the target's zone may be its own surface: it stands unless
+    // the line is seen in front of the measured surface again before the centre (free
+    // space between that surface and the target: the surface was not the target's).
+    if (side == kFront && provisional) {
+      r.visible = false;
+      r.end = provisional_end;
+      r.samples = k + 1;
+      return r;
+    }
+    if (side == kBehind && s <= tau + p.thickness_m && !local().edge) {
+      // Inside the solid the continuous surface bounds (the thickness prior).
+      const Eigen::Vector3d at = point(double(k) / n);
+      if (!in_zone) {
+        r.visible = false;
+        r.end = at;
+        r.samples = k + 1;
+        return r;
+      }
+      if (!provisional) provisional = true, provisional_end = at;
+    } else if (side == kBehind && !in_zone) {
+      ++unobserved;
+    }
     if (side != kOn) {
       if (last != kNone && side != last && !broken) {
         // Crossed a continuous surface: blocked where the line meets it between the two
         // samples (1/D - 1/x is linear in the image for a flat patch: interpolated there).
         const double sp = 1.0 / D - inv;
         const double a = k == 0 ? 0.0 : std::clamp(prev_s / (prev_s - sp), 0.0, 1.0);
-        r.end = point(std::max(0.0, (k - 1 + a) / n));
-        r.samples = k + 1;
-        // Within the target's zone: its own surface, reached.
-        r.visible = (r.end - to).squaredNorm() <= zone2;
-        if (r.visible) r.end = to;
-        return r;
+        const Eigen::Vector3d at = point(std::max(0.0, (k - 1 + a) / n));
+        if ((at - to).squaredNorm() > zone2) {
+          r.visible = false;
+          r.end = at;
+          r.samples = k + 1;
+          return r;
+        }
+        if (!provisional) provisional = true, provisional_end = at;
       }
       last = side;
       broken = false;

@@ -53,15 +53,15 @@ void SurfaceMarchTracer::configure(Spec& s) {
       "Lines through unobserved space (camera shadows, holes, outside the view) are assumed free and flagged "
       "unknown.");
   declare_trace_params(s, params_);
-  s.param(pixel_mrad_, "pixel_mrad", "angular size of a range-image pixel (milliradians; Kinect pixels: 1.9)", 2.5)
+  s.param(pixel_mrad_, "pixel_mrad", "angular size of a range-image pixel (milliradians; Kinect pixels: 1.9)", 3.0)
       .range(0.1, 50.0);
   s.param(half_fov_h_deg_, "half_fov_h_deg", "half horizontal field of view of the range image (degrees)", 40.0)
       .range(1.0, 85.0);
   s.param(half_fov_v_deg_, "half_fov_v_deg", "half vertical field of view of the range image (degrees)", 32.0)
       .range(1.0, 85.0);
-  s.param(march_.tau_const_m, "tau_const_m", "noise band τ(D) = tau_const_m + tau_quad_per_m D² (metres)", 0.008)
+  s.param(march_.tau_const_m, "tau_const_m", "noise band τ(D) = tau_const_m + tau_quad_per_m D² (metres)", 0.004)
       .range(0.0, 1.0);
-  s.param(march_.tau_quad_per_m, "tau_quad_per_m", "quadratic growth of the noise band (per metre)", 0.007)
+  s.param(march_.tau_quad_per_m, "tau_quad_per_m", "quadratic growth of the noise band (per metre)", 0.001)
       .range(0.0, 1.0);
   s.param(march_.jump_const_m, "jump_const_m",
           "neighbouring depths differing by more than J(D) = jump_const_m + jump_quad_per_m D² are an edge", 0.03)
@@ -71,6 +71,13 @@ void SurfaceMarchTracer::configure(Spec& s) {
   s.param(march_.unknown_min_m, "unknown_min_m",
           "a line with more unobserved length than this is flagged unknown (metres)", 0.05)
       .range(0.0, 100.0);
+  s.param(march_.smooth_radius_px, "smooth_radius_px",
+          "a sample's depth is the mean over the (2r+1)² pixels about it within J(D) of its own (0: the pixel)", 0)
+      .range(0, 8);
+  s.param(march_.thickness_m, "thickness_m",
+          "solid-thickness prior: this far behind a continuous measured surface is solid (0: unobserved, as beyond)",
+          0.04)
+      .range(0.0, 1.0);
   s.param(body_radius_m_, "body_radius_m",
           "the person's own head and torso: a vertical cylinder of this radius about the head centre is not judged",
           0.25)

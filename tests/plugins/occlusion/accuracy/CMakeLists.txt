@@ -17,3 +17,6 @@ endif()
 perspecta_add_test(test_occlusion_accuracy SOURCES test_accuracy_table.cpp
   LIBRARIES ${_tracers} synthetic_world_algo visibility_eval_algo)
 target_compile_definitions(test_occlusion_accuracy PRIVATE ${_defs})
+# Issue 12, step 1: the failures of the accuracy table's generated scenes, classified.
+perspecta_add_test(test_occlusion_failures SOURCES test_failure_analysis.cpp test_development_seeds.cpp
+  LIBRARIES voxel_traversal_algo surface_march_algo synthetic_world_algo visibility_eval_algo)

@@ -102,9 +102,9 @@ std::string percent(double v) {
 // and demo): both missed; these are the measured levels, not the targets.
 const std::map<std::string, std::map<std::string, double>> kMeasured = {
     {"generated",
-     {{"voxel_traversal", 0.8550}, {"octomap", 0.8550}, {"field_of_view", 0.8550}, {"surface_march", 0.8348}}},
+     {{"voxel_traversal", 0.8550}, {"octomap", 0.8550}, {"field_of_view", 0.8550}, {"surface_march", 0.9425}}},
     {"paper_demo",
-     {{"voxel_traversal", 0.9993}, {"octomap", 0.9993}, {"field_of_view", 0.9993}, {"surface_march", 0.9826}}},
+     {{"voxel_traversal", 0.9993}, {"octomap", 0.9993}, {"field_of_view", 0.9993}, {"surface_march", 0.9979}}},
 };
 constexpr double kTolerance = 0.0015;
 

@@ -15,7 +15,7 @@ namespace perspecta::occlusion {
 struct RangeImageParams {
   // Angular size of a pixel at the image centre. Coarser than the sensor (Kinect: 1.9 mrad)
   // so every pixel of an observed surface holds a point.
-  double pixel_rad = 0.0025;
+  double pixel_rad = 0.003;
   double half_fov_h_rad = 0.70;   // about 40 degrees: the sensor's 31 degrees and a margin
   double half_fov_v_rad = 0.56;   // about 32 degrees (sensor: 24.6)
   double near_m = 0.05;           // points closer along x are ignored
@@ -41,6 +41,16 @@ class RangeImage {
 
   // Depth (x in K) of the nearest point in pixel (u, v); kNone when none. No bounds check.
   float depth(int u, int v) const { return depth_[std::size_t(v) * std::size_t(width_) + std::size_t(u)]; }
+
+  // The surface about pixel (u, v) (measured): the mean of the depths within `band` of the
+  // pixel's own over the (2r+1)² window (the depth noise averaged down), and whether one of
+  // its 8 neighbours lacks a measurement or lies farther than the band (the pixel is on
+  // the rim of a nearer surface).
+  struct Local {
+    float depth = kNone;
+    bool edge = true;
+  };
+  Local local(int u, int v, int r, float band) const;
 
  private:
   RangeImageParams p_;

@@ -20,14 +20,21 @@ struct SurfaceMarchParams {
   // The line is "on" the surface (neither in front nor behind) within τ(D) = tau_const +
   // tau_quad D² of the measured depth D: the depth noise band (the Kinect model's axial
   // sigma and disparity quantisation at about 2.5 sigma).
-  double tau_const_m = 0.008;
-  double tau_quad_per_m = 0.007;
+  double tau_const_m = 0.004;
+  double tau_quad_per_m = 0.001;
   // The surface is continuous between neighbouring samples when their depths differ by at
   // most J(D) = jump_const + jump_quad D² (slanted surfaces and noise stay below it).
   double jump_const_m = 0.03;
   double jump_quad_per_m = 0.015;
   // A line with more unobserved length than this is flagged unknown.
   double unknown_min_m = 0.05;
+  // The measured depth of a sample is the mean over the (2r+1)² pixels about it that lie
+  // within J(D) of its own (the noise averaged down; r = 0: the pixel alone).
+  int smooth_radius_px = 0;
+  // Solid-thickness prior: space up to thickness_m behind a measured surface that is
+  // continuous over that window (no edge, no hole) is the solid the surface bounds: a line
+  // passing there is blocked. 0: off (space behind the surface is unobserved, as beyond).
+  double thickness_m = 0.04;
 };
 
 struct MarchResult {

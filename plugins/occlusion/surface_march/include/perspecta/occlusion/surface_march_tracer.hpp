@@ -40,7 +40,7 @@ class SurfaceMarchTracer : public OcclusionTracer {
  private:
   TraceParams params_;
   SurfaceMarchParams march_;
-  double pixel_mrad_ = 2.5, half_fov_h_deg_ = 40, half_fov_v_deg_ = 32;
+  double pixel_mrad_ = 3.0, half_fov_h_deg_ = 40, half_fov_v_deg_ = 32;
   double body_radius_m_ = 0.25, head_back_angle_deg_ = 120;
   std::unique_ptr<RangeImage> image_;
   Eigen::Vector3d up_K_ = Eigen::Vector3d::UnitZ();
