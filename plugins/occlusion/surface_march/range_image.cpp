@@ -21,6 +21,9 @@ RangeImage::RangeImage(const RangeImageParams& p) : p_(p) {
   cx_ = width_ / 2.0;
   cy_ = height_ / 2.0;
   depth_.assign(std::size_t(width_) * std::size_t(height_), kNone);
+  tiles_w_ = (width_ + kTile - 1) / kTile;
+  tiles_h_ = (height_ + kTile - 1) / kTile;
+  tiles_.assign(std::size_t(tiles_w_) * std::size_t(tiles_h_), Tile{0.0f, 0.0f});
 }
 
 void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const Eigen::Isometry3d& T_K_cloud) {
@@ -33,9 +36,10 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
   const float w = float(width_), h = float(height_);
   for (std::size_t i = 0; i < count; ++i) {
     const Eigen::Vector3f p = identity ? points[i] : Eigen::Vector3f(R * points[i] + t);
-    if (!(p.x() > near) || !std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
+    if (!(p.x() > near && p.x() <= std::numeric_limits<float>::max())) continue;   // NaN fails too
     const float inv = 1.0f / p.x();
     // Pixel (u, v) covers [u, u + 1) x [v, v + 1): u = cx - f y / x (y left), v = cy - f z / x.
+    // A non-finite y or z gives a non-finite u or v, which fails the bounds.
     const float u = cx - f * p.y() * inv, v = cy - f * p.z() * inv;
     if (!(u >= 0.0f && u < w && v >= 0.0f && v < h)) continue;
     float& d = depth_[std::size_t(v) * std::size_t(width_) + std::size_t(u)];
@@ -54,6 +58,18 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
     for (std::size_t u = 1; u + 1 < W; ++u) fill(v * W + u, 1);
   for (std::size_t v = 1; v + 1 < std::size_t(height_); ++v)
     for (std::size_t u = 0; u < W; ++u) fill(v * W + u, W);
+  // The tiles' nearest and farthest depth; a pixel without a measurement makes the
+  // nearest 0 (kNone is infinite: the farthest is then infinite too).
+  std::fill(tiles_.begin(), tiles_.end(), Tile{kNone, 0.0f});
+  for (int v = 0; v < height_; ++v) {
+    const float* row = &depth_[std::size_t(v) * W];
+    Tile* tiles = &tiles_[std::size_t(v >> kTileShift) * std::size_t(tiles_w_)];
+    for (int u = 0; u < width_; ++u) {
+      Tile& t = tiles[u >> kTileShift];
+      t.nearest = row[u] == kNone ? 0.0f : std::min(t.nearest, row[u]);
+      t.farthest = std::max(t.farthest, row[u]);
+    }
+  }
 }
 
 RangeImage::Local RangeImage::local(int u, int v, int r, float band) const {

@@ -76,11 +76,56 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   bool provisional = false;   // a blocking event inside the target's zone, not yet confirmed
   Eigen::Vector3d provisional_end = to;
   const int radius = std::max(0, p.smooth_radius_px);
+  const auto pixel_u = [&](int k) { return std::clamp(int(u0 + k * du), 0, w - 1); };
+  const auto pixel_v = [&](int k) { return std::clamp(int(v0 + k * dv), 0, h - 1); };
+  constexpr int S = RangeImage::kTileShift, T = RangeImage::kTile;
+  // The noise band's front limit g(D) = D - τ(D); concave, so over a tile's depths
+  // [nearest, farthest] it is least at one of the two.
+  const auto front_limit = [&](double D) { return D - p.tau_const_m - p.tau_quad_per_m * D * D; };
+  const double inv_du = du != 0 ? 1.0 / du : 0.0, inv_dv = dv != 0 ? 1.0 / dv : 0.0;
+  int tried_u = -1, tried_v = -1;   // the tile of the last skipping attempt
+  const double k_zone = sigma_zone * n;   // samples past it lie in the target's zone
   for (int k = 0; k <= n; ++k) {
-    const double inv = inv0 + k * dinv;
-    const int iu = std::clamp(int(u0 + k * du), 0, w - 1), iv = std::clamp(int(v0 + k * dv), 0, h - 1);
+    double inv = inv0 + k * dinv;
+    int iu = pixel_u(k), iv = pixel_v(k);
+    // Empty-space skipping: while the line is confidently in front (or nothing was seen
+    // yet) and nothing is provisional, a run of samples in one fully measured tile that
+    // all lie in front of the tile's every depth changes nothing but the state at its
+    // last sample: jump there (the result is the sample-by-sample one). Smoothing reads
+    // pixels outside the tile: no skipping then.
+    const int tu = iu >> S, tv = iv >> S;
+    if (radius == 0 && !provisional && last != kBehind && (tu != tried_u || tv != tried_v)) {
+      tried_u = tu, tried_v = tv;   // one attempt per tile
+      const RangeImage::Tile& tile = img.tile(iu, iv);
+      if (tile.nearest > 0) {
+        // The last sample in the tile (or one before it): from the tile's faces, checked.
+        double kf = n;
+        if (du > 0) kf = std::min(kf, ((tu + 1) * T - u0) * inv_du);
+        else if (du < 0) kf = std::min(kf, (tu * T - u0) * inv_du);
+        if (dv > 0) kf = std::min(kf, ((tv + 1) * T - v0) * inv_dv);
+        else if (dv < 0) kf = std::min(kf, (tv * T - v0) * inv_dv);
+        int ke = std::clamp(int(kf), k, n);
+        const auto inside = [&](int kk) { return (pixel_u(kk) >> S) == tu && (pixel_v(kk) >> S) == tv; };
+        while (ke > k && !inside(ke)) --ke;   // rounding at the tile's face: at most a step or two
+        if (ke > k) {
+          const double inv_e = inv0 + ke * dinv;
+          const double x_far = 1.0 / std::min(inv, inv_e);   // x is monotonic along the line
+          if (x_far < std::min(front_limit(tile.nearest), front_limit(tile.farthest))) {
+            k = ke;
+            inv = inv_e;
+            iu = pixel_u(k), iv = pixel_v(k);
+            const float raw = img.depth(iu, iv);
+            last = kFront;
+            broken = false;
+            prev_depth = raw;
+            prev_s = 1.0 / double(raw) - inv;
+            continue;
+          }
+        }
+      }
+    }
     const float raw = img.depth(iu, iv);
-    const bool in_zone = double(k) / n > sigma_zone;
+    const bool in_zone = k > k_zone;
     if (raw == RangeImage::kNone) {
       unobserved += !in_zone;
       broken = true;
@@ -102,6 +147,20 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     const double s = 1.0 / inv - D;   // > 0: behind the surface
     const double tau = p.tau_const_m + p.tau_quad_per_m * D * D;
     const Side side = s < -tau ? kFront : s > tau ? kBehind : kOn;
+    // A line running nearly along the camera's ray changes depth by more than the noise
+    // band within one pixel (half a sample: x² |Δ(1/x)| / 2): it passes through the
+    // measured point inside the pixel when that depth lies in its range there.
+    const double x = 1.0 / inv, half_step = 0.5 * x * x * std::abs(dinv);
+    if (half_step > tau && std::abs(s) <= tau + half_step) {
+      const Eigen::Vector3d at = point(double(k) / n);
+      if (!in_zone) {
+        r.visible = false;
+        r.end = at;
+        r.samples = k + 1;
+        return r;
+      }
+      if (!provisional) provisional = true, provisional_end = at;
+    }
     // A blocking event inside the target's zone may be its own surface: it stands unless
     // the line is seen in front of the measured surface again before the centre (free
     // space between that surface and the target: the surface was not the target's).
@@ -123,6 +182,14 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       if (!provisional) provisional = true, provisional_end = at;
     } else if (side == kBehind && !in_zone) {
       ++unobserved;
+    }
+    if (side == kOn && last == kBehind && !in_zone) {
+      // Out of the camera's shadow onto a measured surface point: the line meets that
+      // surface there (at a silhouette too, where no continuous crossing is seen).
+      r.visible = false;
+      r.end = point(double(k) / n);
+      r.samples = k + 1;
+      return r;
     }
     if (side != kOn) {
       if (last != kNone && side != last && !broken) {

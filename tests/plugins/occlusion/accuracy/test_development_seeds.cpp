@@ -25,6 +25,12 @@ constexpr std::uint64_t kFirstDevelopmentSeed = 1;
 constexpr int kDevelopmentScenes = 20;
 constexpr std::uint64_t kNoiseSeed = 3;
 
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
 struct Variant {
   std::string name;
   std::map<std::string, ParamValue> params;
@@ -34,14 +40,16 @@ struct Variant {
 
 TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
   const std::filesystem::path dir = perspecta::testing::fresh_test_dir("occlusion", "development");
-  std::vector<Variant> variants = {{"defaults", {}}};
+  // The defaults (3 mrad pixels, thickness prior 4 cm, noise band 4 mm + 1 mm/m² D², no
+  // smoothing) and one change at a time.
   const auto d = [](double v) { return ParamValue(v); };
-  const auto i = [](int v) { return ParamValue(std::int64_t(v)); };
-  variants.push_back({"no thickness prior", {{"thickness_m", d(0.0)}}});
-  for (double px : {2.5, 3.0})
-    for (double t : {0.03, 0.04, 0.05, 0.06})
-      variants.push_back({"pixel " + std::to_string(px) + " mrad, thickness " + std::to_string(t),
-                          {{"pixel_mrad", d(px)}, {"thickness_m", d(t)}}});
+  std::vector<Variant> variants = {{"defaults", {}}, {"no thickness prior", {{"thickness_m", d(0.0)}}}};
+  for (double t : {0.02, 0.03, 0.05, 0.06, 0.08})
+    variants.push_back({"thickness_m " + num(t), {{"thickness_m", d(t)}}});
+  for (double px : {2.5, 4.0}) variants.push_back({"pixel_mrad " + num(px), {{"pixel_mrad", d(px)}}});
+  variants.push_back({"smooth_radius_px 1", {{"smooth_radius_px", ParamValue(std::int64_t(1))}}});
+  for (double tc : {0.002, 0.008}) variants.push_back({"tau_const_m " + num(tc), {{"tau_const_m", d(tc)}}});
+  for (double tq : {0.002, 0.004}) variants.push_back({"tau_quad_per_m " + num(tq), {{"tau_quad_per_m", d(tq)}}});
   std::vector<eval::VisibilityCounts> counts(variants.size());
   for (int s = 0; s < kDevelopmentScenes; ++s) {
     const std::uint64_t seed = kFirstDevelopmentSeed + std::uint64_t(s);
@@ -70,10 +78,18 @@ TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
       }
     }
   }
+  // Measured on this code (deterministic), asserted exactly: {false visible, false occluded}.
+  const std::vector<std::pair<int, int>> kMeasured = {{21, 5}, {46, 5}, {29, 5}, {23, 5}, {19, 8},
+                                                      {17, 10}, {8, 17}, {26, 6}, {24, 3}, {23, 0},
+                                                      {20, 8}, {23, 1}, {22, 3}, {24, 1}};
+  ASSERT_EQ(kMeasured.size(), variants.size());
   std::cout << "| variant | pairs | false visible | false occluded | accuracy |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < variants.size(); ++k) {
     const auto& c = counts[k];
     std::printf("| %s | %lld | %lld | %lld | %.1f%% |\n", variants[k].name.c_str(), (long long)c.total(),
                 (long long)c.fp, (long long)c.fn, 100.0 * c.accuracy());
+    EXPECT_EQ(c.total(), 699) << variants[k].name;
+    EXPECT_EQ(c.fp, kMeasured[k].first) << variants[k].name;
+    EXPECT_EQ(c.fn, kMeasured[k].second) << variants[k].name;
   }
 }

@@ -254,4 +254,48 @@ TEST(OcclusionFailures, ClassifyGeneratedSceneFailures) {
       for (const auto& e : c.examples.at(name)) std::cout << "    " << e << "\n";
     }
   }
+  // Measured on this code (deterministic: fixed scenes, seeds and noise), asserted exactly.
+  // The sums per tracer are the accuracy table's false visible / false occluded.
+  const std::vector<int> kShadowVisible = {0, 27, 27, 36, 24, 24, 51, 33, 39, 36, 450, 1209};
+  const std::vector<int> kShadowBlocked = {0, 1260, 33, 27, 30, 21, 21, 6, 6, 6, 30, 66};
+  EXPECT_EQ(shadow_visible, kShadowVisible);
+  EXPECT_EQ(shadow_blocked, kShadowBlocked);
+  const std::map<std::string, std::map<std::string, int>> kMeasured = {
+      {"surface_march",
+       {{"FO another object: exact surface 1-3 cm from the line", 7},
+        {"FO another object: exact surface within 1 cm of the line (grazing)", 8},
+        {"FO barrier: exact surface 1-3 cm from the line", 27},
+        {"FO barrier: exact surface farther than 3 cm", 1},
+        {"FO barrier: exact surface within 1 cm of the line (grazing)", 16},
+        {"FO the target itself: exact surface within 1 cm of the line (grazing)", 7},
+        {"FV barrier: blocked inside the target's own zone", 19},
+        {"FV barrier: blocking part not observed (shadow/no depth/outside)", 20},
+        {"FV barrier: blocking part wholly in camera shadow", 14},
+        {"FV barrier: blocking surface observed on the line", 34},
+        {"FV object: blocked inside the target's own zone", 7},
+        {"FV object: blocking part not observed (shadow/no depth/outside)", 8},
+        {"FV object: blocking part wholly in camera shadow", 12},
+        {"FV object: blocking surface observed on the line", 14}}},
+      {"voxel_traversal",
+       {{"FO another object: exact surface 1-3 cm from the line", 76},
+        {"FO another object: exact surface farther than 3 cm", 4},
+        {"FO another object: exact surface within 1 cm of the line (grazing)", 29},
+        {"FO barrier: exact surface 1-3 cm from the line", 133},
+        {"FO barrier: exact surface farther than 3 cm", 3},
+        {"FO barrier: exact surface within 1 cm of the line (grazing)", 99},
+        {"FO table: exact surface 1-3 cm from the line", 6},
+        {"FO table: exact surface farther than 3 cm", 1},
+        {"FO the target itself: exact surface 1-3 cm from the line", 7},
+        {"FO the target itself: exact surface within 1 cm of the line (grazing)", 17},
+        {"FO viewer's own body/head", 15},
+        {"FV barrier: blocked inside the target's own zone", 26},
+        {"FV barrier: blocking part not observed (shadow/no depth/outside)", 21},
+        {"FV barrier: blocking part wholly in camera shadow", 23},
+        {"FV barrier: blocking surface observed on the line", 16},
+        {"FV object: blocked inside the target's own zone", 3},
+        {"FV object: blocking part not observed (shadow/no depth/outside)", 5},
+        {"FV object: blocking part wholly in camera shadow", 12},
+        {"FV object: blocking surface observed on the line", 6}}},
+  };
+  for (const auto& [tracer, expected] : kMeasured) EXPECT_EQ(classes[tracer].count, expected) << tracer;
 }

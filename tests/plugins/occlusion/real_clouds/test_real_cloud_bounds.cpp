@@ -48,17 +48,17 @@ std::vector<Tracer> tracers() {
 // Measured on this code (fixed seeds), per cloud and tracer: the agreement with the point
 // oracle (asserted to one point: 1% of 1,000 pairs is 10 pairs, a change of behaviour) and
 // the violations of the must-be-occluded bound (asserted exactly). The grid tracers violate
-// no bound; occlusion.surface_march violates the must-be-occluded bound on 30% of the lines
-// through a measured point (lines that pass a surface at a silhouette or start in
-// unobserved space): issue 12's acceptance is not met by it, and this records by how much.
+// no bound; occlusion.surface_march still violates the must-be-occluded bound on 2-4% of
+// the lines through a measured point (31, 30 and 85 before its thickness prior and in-pixel
+// crossing test): issue 12's acceptance is not met by it, and this records by how much.
 struct Measured {
   double agreement;
   int occluded_violations;
 };
 const std::map<std::string, std::map<std::string, Measured>> kMeasured = {
-    {"five_people", {{"voxel_traversal", {0.891, 0}}, {"octomap", {0.891, 0}}, {"surface_march", {0.699, 31}}}},
-    {"table_scene_mug", {{"voxel_traversal", {0.881, 0}}, {"octomap", {0.881, 0}}, {"surface_march", {0.608, 30}}}},
-    {"icl_nuim", {{"voxel_traversal", {0.882, 0}}, {"octomap", {0.882, 0}}, {"surface_march", {0.507, 85}}}},
+    {"five_people", {{"voxel_traversal", {0.891, 0}}, {"octomap", {0.891, 0}}, {"surface_march", {0.677, 2}}}},
+    {"table_scene_mug", {{"voxel_traversal", {0.881, 0}}, {"octomap", {0.881, 0}}, {"surface_march", {0.665, 4}}}},
+    {"icl_nuim", {{"voxel_traversal", {0.882, 0}}, {"octomap", {0.882, 0}}, {"surface_march", {0.737, 10}}}},
 };
 
 void check(const std::string& label, const std::vector<PointCloud>& clouds) {

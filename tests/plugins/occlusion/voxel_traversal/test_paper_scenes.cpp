@@ -13,6 +13,9 @@
 #ifdef PERSPECTA_HAVE_FOV_TRACER
 #include "perspecta/occlusion/field_of_view_tracer.hpp"
 #endif
+#ifdef PERSPECTA_HAVE_SURFACE_MARCH
+#include "perspecta/occlusion/surface_march_tracer.hpp"
+#endif
 
 using namespace perspecta;
 
@@ -47,9 +50,11 @@ std::vector<std::pair<std::string, Factory>> tracers() {
 #ifdef PERSPECTA_HAVE_FOV_TRACER
   t.emplace_back("field_of_view", [] { return std::make_unique<occlusion::FieldOfViewTracer>(); });
 #endif
-  // occlusion.surface_march is not listed: it misses fig6c (the clock 11 cm in front of its
-  // board, whose crossing falls inside the clock's own zone); its figures on these scenes
-  // are in the accuracy table (tests/plugins/occlusion/accuracy).
+#ifdef PERSPECTA_HAVE_SURFACE_MARCH
+  // Fig. 6c (the clock 11 cm in front of its board, inside the clock's own zone) holds since
+  // crossings inside the zone stay provisional until free space is seen before the centre.
+  t.emplace_back("surface_march", [] { return std::make_unique<occlusion::SurfaceMarchTracer>(); });
+#endif
   return t;
 }
 

@@ -52,12 +52,25 @@ class RangeImage {
   };
   Local local(int u, int v, int r, float band) const;
 
+  // Tiles of kTile x kTile pixels: the nearest and farthest depth in the tile of pixel
+  // (u, v); the nearest is 0 when a pixel of the tile has no measurement (the march skips a
+  // tile only when the line is in front of all of it).
+  static constexpr int kTileShift = 4, kTile = 1 << kTileShift;
+  struct Tile {
+    float nearest, farthest;
+  };
+  const Tile& tile(int u, int v) const {
+    return tiles_[std::size_t(v >> kTileShift) * std::size_t(tiles_w_) + std::size_t(u >> kTileShift)];
+  }
+
  private:
   RangeImageParams p_;
   int width_ = 0, height_ = 0;
   double f_ = 0, cx_ = 0, cy_ = 0;
   std::vector<float> depth_;
   std::size_t filled_ = 0;
+  int tiles_w_ = 0, tiles_h_ = 0;
+  std::vector<Tile> tiles_;
 };
 
 }  // namespace perspecta::occlusion
