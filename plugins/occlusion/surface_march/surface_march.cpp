@@ -76,6 +76,20 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   bool provisional = false;   // a blocking event inside the target's zone, not yet confirmed
   Eigen::Vector3d provisional_end = to;
   const int radius = std::max(0, p.smooth_radius_px);
+  // The line stops at `at` (sample k).
+  const auto blocked = [&](const Eigen::Vector3d& at, int k) {
+    r.visible = false;
+    r.end = at;
+    r.samples = k + 1;
+    return r;
+  };
+  // A blocking event at `at`: final outside the target's zone; inside it, provisional
+  // (the first one is kept). True when final.
+  const auto event = [&](const Eigen::Vector3d& at, bool in_zone) {
+    if (!in_zone) return true;
+    if (!provisional) provisional = true, provisional_end = at;
+    return false;
+  };
   const auto pixel_u = [&](int k) { return std::clamp(int(u0 + k * du), 0, w - 1); };
   const auto pixel_v = [&](int k) { return std::clamp(int(v0 + k * dv), 0, h - 1); };
   constexpr int S = RangeImage::kTileShift, T = RangeImage::kTile;
@@ -94,7 +108,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     // last sample: jump there (the result is the sample-by-sample one). Smoothing reads
     // pixels outside the tile: no skipping then.
     const int tu = iu >> S, tv = iv >> S;
-    if (radius == 0 && !provisional && last != kBehind && (tu != tried_u || tv != tried_v)) {
+    if (p.skip_empty && radius == 0 && !provisional && last != kBehind && (tu != tried_u || tv != tried_v)) {
       tried_u = tu, tried_v = tv;   // one attempt per tile
       const RangeImage::Tile& tile = img.tile(iu, iv);
       if (tile.nearest > 0) {
@@ -109,8 +123,11 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
         while (ke > k && !inside(ke)) --ke;   // rounding at the tile's face: at most a step or two
         if (ke > k) {
           const double inv_e = inv0 + ke * dinv;
-          const double x_far = 1.0 / std::min(inv, inv_e);   // x is monotonic along the line
-          if (x_far < std::min(front_limit(tile.nearest), front_limit(tile.farthest))) {
+          // x is monotonic along the line; the in-pixel test widens the band by x² |Δ(1/x)| / 2,
+          // which grows with x: the farthest sample bounds both.
+          const double x_far = 1.0 / std::min(inv, inv_e);
+          const double reach = x_far + 0.5 * x_far * x_far * std::abs(dinv);
+          if (reach < std::min(front_limit(tile.nearest), front_limit(tile.farthest))) {
             k = ke;
             inv = inv_e;
             iu = pixel_u(k), iv = pixel_v(k);
@@ -152,44 +169,29 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     // measured point inside the pixel when that depth lies in its range there.
     const double x = 1.0 / inv, half_step = 0.5 * x * x * std::abs(dinv);
     if (half_step > tau && std::abs(s) <= tau + half_step) {
-      const Eigen::Vector3d at = point(double(k) / n);
-      if (!in_zone) {
-        r.visible = false;
-        r.end = at;
-        r.samples = k + 1;
-        return r;
-      }
-      if (!provisional) provisional = true, provisional_end = at;
+      // Where the line's depth equals the measured one (1/x is linear in the image).
+      const double sigma = inv1 != inv0 ? std::clamp((1.0 / D - inv0) / (inv1 - inv0), (k - 0.5) / n, (k + 0.5) / n)
+                                        : double(k) / n;
+      const Eigen::Vector3d at = point(std::clamp(sigma, 0.0, 1.0));
+      if (event(at, in_zone)) return blocked(at, k);
     }
     // A blocking event inside the target's zone may be its own surface: it stands unless
     // the line is seen in front of the measured surface again before the centre (free
     // space between that surface and the target: the surface was not the target's).
-    if (side == kFront && provisional) {
-      r.visible = false;
-      r.end = provisional_end;
-      r.samples = k + 1;
-      return r;
-    }
+    // Confidently in front: beyond the band widened by the pixel's depth range, so that a
+    // line still approaching the surface it touched does not confirm it.
+    if (provisional && s < -(tau + half_step)) return blocked(provisional_end, k);
     if (side == kBehind && s <= tau + p.thickness_m && !local().edge) {
       // Inside the solid the continuous surface bounds (the thickness prior).
       const Eigen::Vector3d at = point(double(k) / n);
-      if (!in_zone) {
-        r.visible = false;
-        r.end = at;
-        r.samples = k + 1;
-        return r;
-      }
-      if (!provisional) provisional = true, provisional_end = at;
+      if (event(at, in_zone)) return blocked(at, k);
     } else if (side == kBehind && !in_zone) {
       ++unobserved;
     }
     if (side == kOn && last == kBehind && !in_zone) {
       // Out of the camera's shadow onto a measured surface point: the line meets that
       // surface there (at a silhouette too, where no continuous crossing is seen).
-      r.visible = false;
-      r.end = point(double(k) / n);
-      r.samples = k + 1;
-      return r;
+      return blocked(point(double(k) / n), k);
     }
     if (side != kOn) {
       if (last != kNone && side != last && !broken) {
@@ -198,13 +200,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
         const double sp = 1.0 / D - inv;
         const double a = k == 0 ? 0.0 : std::clamp(prev_s / (prev_s - sp), 0.0, 1.0);
         const Eigen::Vector3d at = point(std::max(0.0, (k - 1 + a) / n));
-        if ((at - to).squaredNorm() > zone2) {
-          r.visible = false;
-          r.end = at;
-          r.samples = k + 1;
-          return r;
-        }
-        if (!provisional) provisional = true, provisional_end = at;
+        if (event(at, (at - to).squaredNorm() <= zone2)) return blocked(at, k);
       }
       last = side;
       broken = false;

@@ -81,7 +81,7 @@ TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
   // Measured on this code (deterministic), asserted exactly: {false visible, false occluded}.
   const std::vector<std::pair<int, int>> kMeasured = {{21, 5}, {46, 5}, {29, 5}, {23, 5}, {19, 8},
                                                       {17, 10}, {8, 17}, {26, 6}, {24, 3}, {23, 0},
-                                                      {20, 8}, {23, 1}, {22, 3}, {24, 1}};
+                                                      {20, 6}, {23, 1}, {22, 3}, {24, 1}};
   ASSERT_EQ(kMeasured.size(), variants.size());
   std::cout << "| variant | pairs | false visible | false occluded | accuracy |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < variants.size(); ++k) {

@@ -267,7 +267,7 @@ TEST(OcclusionFailures, ClassifyGeneratedSceneFailures) {
         {"FO barrier: exact surface 1-3 cm from the line", 27},
         {"FO barrier: exact surface farther than 3 cm", 1},
         {"FO barrier: exact surface within 1 cm of the line (grazing)", 16},
-        {"FO the target itself: exact surface within 1 cm of the line (grazing)", 7},
+        {"FO the target itself: exact surface within 1 cm of the line (grazing)", 4},
         {"FV barrier: blocked inside the target's own zone", 19},
         {"FV barrier: blocking part not observed (shadow/no depth/outside)", 20},
         {"FV barrier: blocking part wholly in camera shadow", 14},

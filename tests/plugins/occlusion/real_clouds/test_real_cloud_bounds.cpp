@@ -57,7 +57,7 @@ struct Measured {
 };
 const std::map<std::string, std::map<std::string, Measured>> kMeasured = {
     {"five_people", {{"voxel_traversal", {0.891, 0}}, {"octomap", {0.891, 0}}, {"surface_march", {0.677, 2}}}},
-    {"table_scene_mug", {{"voxel_traversal", {0.881, 0}}, {"octomap", {0.881, 0}}, {"surface_march", {0.665, 4}}}},
+    {"table_scene_mug", {{"voxel_traversal", {0.881, 0}}, {"octomap", {0.881, 0}}, {"surface_march", {0.684, 4}}}},
     {"icl_nuim", {{"voxel_traversal", {0.882, 0}}, {"octomap", {0.882, 0}}, {"surface_march", {0.737, 10}}}},
 };
 

@@ -2,6 +2,7 @@
 // edges do not, unobserved space is flagged, the person's and the target's own zones.
 #define PERSPECTA_CONFORMANCE_HELPERS_ONLY
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 
 using namespace perspecta;
 using namespace perspecta::occlusion;
+using perspecta::testing::conformance::add_sphere;
 using perspecta::testing::conformance::add_wall_x;
 using perspecta::testing::conformance::make_head;
 
@@ -80,6 +82,78 @@ TEST(SurfaceMarch, FarEndsCostNoMoreThanTheImage) {
   // Non-finite input: visible, nothing marched.
   const double nan = std::nan("");
   EXPECT_EQ(march_line(img, {nan, 0, 0}, {1, 0, 0}, {}).samples, 0);
+}
+
+TEST(SurfaceMarch, TheThicknessPriorBlocksJustBehindAContinuousSurface) {
+  const RangeImage img = board_scene();
+  // Behind the board (x = 1.5) by 2 cm, parallel to it, well inside its silhouette: inside
+  // the solid it bounds.
+  SurfaceMarchParams p;
+  const MarchResult inside = march_line(img, {1.52, 0.1, -0.1}, {1.52, -0.1, -0.1}, p);
+  EXPECT_FALSE(inside.visible);
+  EXPECT_NEAR(inside.end.x(), 1.52, 1e-6);
+  // 20 cm behind it: the camera's shadow, unobserved, assumed free and flagged.
+  const MarchResult shadow = march_line(img, {1.7, 0.1, -0.1}, {1.7, -0.1, -0.1}, p);
+  EXPECT_TRUE(shadow.visible);
+  EXPECT_TRUE(shadow.unknown);
+  // Without the prior, 2 cm behind is shadow too.
+  p.thickness_m = 0.0;
+  EXPECT_TRUE(march_line(img, {1.52, 0.1, -0.1}, {1.52, -0.1, -0.1}, p).visible);
+}
+
+TEST(SurfaceMarch, TheThicknessPriorIsNotAppliedOnARim) {
+  const RangeImage img = board_scene();
+  // 2 cm behind the board and along its top edge (z = 0.1), in the rim's pixels: the
+  // board's solid may taper there, so only the shadow is known.
+  const double f = img.focal();
+  const double z_rim = 0.1 - 0.5 / f * 1.52;   // half a pixel below the top edge
+  const MarchResult r = march_line(img, {1.52, 0.1, z_rim}, {1.52, -0.1, z_rim}, {});
+  EXPECT_TRUE(r.visible);
+}
+
+TEST(SurfaceMarch, ACrossingInsideTheTargetsZoneIsTheTargetsOnlyIfNoFreeSpaceFollows) {
+  const RangeImage img = board_scene();
+  // The target 8 cm in front of the board (camera side), its zone 12 cm: the line crosses
+  // the board inside the zone, then runs in front of it to the centre: another's surface.
+  // (Zone 0.2 m: the thickness prior's first hit, 1.54 m, lies inside it too.)
+  const MarchResult board = march_line(img, {2.2, 0.0, -0.1}, {1.42, 0.0, -0.1}, {}, 0.2);
+  EXPECT_FALSE(board.visible);
+  EXPECT_NEAR(board.end.x(), 1.53, 0.04);
+  // The target 4 cm behind the board's surface (inside the solid the board bounds, as an
+  // object's centre lies behind its own surface): reached.
+  EXPECT_TRUE(march_line(img, {0.8, 0.0, -0.1}, {1.54, 0.0, -0.1}, {}, 0.12).visible);
+}
+
+TEST(SurfaceMarch, ALineAlongTheCamerasRayMeetsTheSurfaceInsideOnePixel) {
+  const RangeImage img = board_scene();
+  // From the camera's centre through the board: every sample in one or two pixels.
+  const MarchResult r = march_line(img, {0.3, 0.0, -0.01}, {2.5, 0.0, -0.07}, {});
+  EXPECT_FALSE(r.visible);
+  EXPECT_NEAR(r.end.x(), 1.5, 0.1);
+}
+
+TEST(SurfaceMarch, SkippingEmptyTilesGivesTheSampleBySampleAnswers) {
+  PointCloud c;
+  add_wall_x(c, 1.5, -0.2, 0.2, -0.3, 0.1, 0.003);
+  add_wall_x(c, 3.0, -1.5, 1.5, -1.2, 0.8, 0.006);
+  add_sphere(c, {1.2, 0.3, -0.2}, 0.08, 4000);
+  RangeImage img;
+  img.build(c.points.data(), c.points.size(), Eigen::Isometry3d::Identity());
+  SurfaceMarchParams fast, reference;
+  reference.skip_empty = false;
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> x(0.6, 3.2), y(-1.0, 1.0), z(-0.8, 0.6);
+  int occluded = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3d a(x(rng), y(rng), z(rng)), b(x(rng), y(rng), z(rng));
+    const MarchResult f = march_line(img, a, b, fast, 0.05), s = march_line(img, a, b, reference, 0.05);
+    ASSERT_EQ(f.visible, s.visible) << i;
+    ASSERT_EQ(f.unknown, s.unknown) << i;
+    ASSERT_LT((f.end - s.end).norm(), 1e-9) << i;
+    occluded += !f.visible;
+  }
+  EXPECT_GT(occluded, 300);
+  EXPECT_LT(occluded, 2700);
 }
 
 TEST(SurfaceMarchTracer, OnlyTheJudgedPartCounts) {

@@ -35,6 +35,9 @@ struct SurfaceMarchParams {
   // continuous over that window (no edge, no hole) is the solid the surface bounds: a line
   // passing there is blocked. 0: off (space behind the surface is unobserved, as beyond).
   double thickness_m = 0.04;
+  // Skip runs of samples in front of every depth of a tile (exact: the answers are the
+  // sample-by-sample ones; false gives that reference, for tests).
+  bool skip_empty = true;
 };
 
 struct MarchResult {
