@@ -73,39 +73,134 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   float prev_depth = RangeImage::kNone;
   double prev_s = 0.0;      // 1/D - 1/x of the previous measured sample
   int unobserved = 0;
+  bool provisional = false;   // a blocking event inside the target's zone, not yet confirmed
+  Eigen::Vector3d provisional_end = to;
+  const int radius = std::max(0, p.smooth_radius_px);
+  // The line stops at `at` (sample k).
+  const auto blocked = [&](const Eigen::Vector3d& at, int k) {
+    r.visible = false;
+    r.end = at;
+    r.samples = k + 1;
+    return r;
+  };
+  // A blocking event at `at`: final outside the target's zone; inside it, provisional
+  // (the first one is kept). True when final.
+  const auto event = [&](const Eigen::Vector3d& at, bool in_zone) {
+    if (!in_zone) return true;
+    if (!provisional) provisional = true, provisional_end = at;
+    return false;
+  };
+  const auto pixel_u = [&](int k) { return std::clamp(int(u0 + k * du), 0, w - 1); };
+  const auto pixel_v = [&](int k) { return std::clamp(int(v0 + k * dv), 0, h - 1); };
+  constexpr int S = RangeImage::kTileShift, T = RangeImage::kTile;
+  // The noise band's front limit g(D) = D - τ(D); concave, so over a tile's depths
+  // [nearest, farthest] it is least at one of the two.
+  const auto front_limit = [&](double D) { return D - p.tau_const_m - p.tau_quad_per_m * D * D; };
+  const double inv_du = du != 0 ? 1.0 / du : 0.0, inv_dv = dv != 0 ? 1.0 / dv : 0.0;
+  int tried_u = -1, tried_v = -1;   // the tile of the last skipping attempt
+  const double k_zone = sigma_zone * n;   // samples past it lie in the target's zone
   for (int k = 0; k <= n; ++k) {
-    const double inv = inv0 + k * dinv;
-    const int iu = std::clamp(int(u0 + k * du), 0, w - 1), iv = std::clamp(int(v0 + k * dv), 0, h - 1);
-    const float depth = img.depth(iu, iv);
-    const bool in_zone = double(k) / n > sigma_zone;
-    if (depth == RangeImage::kNone) {
+    double inv = inv0 + k * dinv;
+    int iu = pixel_u(k), iv = pixel_v(k);
+    // Empty-space skipping: while the line is confidently in front (or nothing was seen
+    // yet) and nothing is provisional, a run of samples in one fully measured tile that
+    // all lie in front of the tile's every depth changes nothing but the state at its
+    // last sample: jump there (the result is the sample-by-sample one). Smoothing reads
+    // pixels outside the tile: no skipping then.
+    const int tu = iu >> S, tv = iv >> S;
+    if (p.skip_empty && radius == 0 && !provisional && last != kBehind && (tu != tried_u || tv != tried_v)) {
+      tried_u = tu, tried_v = tv;   // one attempt per tile
+      const RangeImage::Tile& tile = img.tile(iu, iv);
+      if (tile.nearest > 0) {
+        // The last sample in the tile (or one before it): from the tile's faces, checked.
+        double kf = n;
+        if (du > 0) kf = std::min(kf, ((tu + 1) * T - u0) * inv_du);
+        else if (du < 0) kf = std::min(kf, (tu * T - u0) * inv_du);
+        if (dv > 0) kf = std::min(kf, ((tv + 1) * T - v0) * inv_dv);
+        else if (dv < 0) kf = std::min(kf, (tv * T - v0) * inv_dv);
+        int ke = std::clamp(int(kf), k, n);
+        const auto inside = [&](int kk) { return (pixel_u(kk) >> S) == tu && (pixel_v(kk) >> S) == tv; };
+        while (ke > k && !inside(ke)) --ke;   // rounding at the tile's face: at most a step or two
+        if (ke > k) {
+          const double inv_e = inv0 + ke * dinv;
+          // x is monotonic along the line; the in-pixel test widens the band by x² |Δ(1/x)| / 2,
+          // which grows with x: the farthest sample bounds both.
+          const double x_far = 1.0 / std::min(inv, inv_e);
+          const double reach = x_far + 0.5 * x_far * x_far * std::abs(dinv);
+          if (reach < std::min(front_limit(tile.nearest), front_limit(tile.farthest))) {
+            k = ke;
+            inv = inv_e;
+            iu = pixel_u(k), iv = pixel_v(k);
+            const float raw = img.depth(iu, iv);
+            last = kFront;
+            broken = false;
+            prev_depth = raw;
+            prev_s = 1.0 / double(raw) - inv;
+            continue;
+          }
+        }
+      }
+    }
+    const float raw = img.depth(iu, iv);
+    const bool in_zone = k > k_zone;
+    if (raw == RangeImage::kNone) {
       unobserved += !in_zone;
       broken = true;
-      prev_depth = depth;
+      prev_depth = raw;
       continue;
     }
-    const double D = depth;
+    // The local surface (smoothed depth, edge) only where it is used: smoothing on, or a
+    // sample behind the pixel's depth within the thickness prior.
+    const auto local = [&] {
+      const double band = p.jump_const_m + p.jump_quad_per_m * double(raw) * double(raw);
+      return img.local(iu, iv, radius, float(band));
+    };
+    const double D = radius > 0 ? double(local().depth) : double(raw);
     if (prev_depth != RangeImage::kNone) {
       const double jump = std::abs(D - double(prev_depth)), far = std::max(D, double(prev_depth));
       if (jump > p.jump_const_m + p.jump_quad_per_m * far * far) broken = true;
     }
-    prev_depth = depth;
+    prev_depth = float(D);
     const double s = 1.0 / inv - D;   // > 0: behind the surface
     const double tau = p.tau_const_m + p.tau_quad_per_m * D * D;
     const Side side = s < -tau ? kFront : s > tau ? kBehind : kOn;
-    if (side == kBehind && !in_zone) ++unobserved;
+    // A line running nearly along the camera's ray changes depth by more than the noise
+    // band within one pixel (half a sample: x² |Δ(1/x)| / 2): it passes through the
+    // measured point inside the pixel when that depth lies in its range there.
+    const double x = 1.0 / inv, half_step = 0.5 * x * x * std::abs(dinv);
+    if (half_step > tau && std::abs(s) <= tau + half_step) {
+      // Where the line's depth equals the measured one (1/x is linear in the image).
+      const double sigma = inv1 != inv0 ? std::clamp((1.0 / D - inv0) / (inv1 - inv0), (k - 0.5) / n, (k + 0.5) / n)
+                                        : double(k) / n;
+      const Eigen::Vector3d at = point(std::clamp(sigma, 0.0, 1.0));
+      if (event(at, in_zone)) return blocked(at, k);
+    }
+    // A blocking event inside the target's zone may be its own surface: it stands unless
+    // the line is seen in front of the measured surface again before the centre (free
+    // space between that surface and the target: the surface was not the target's).
+    // Confidently in front: beyond the band widened by the pixel's depth range, so that a
+    // line still approaching the surface it touched does not confirm it.
+    if (provisional && s < -(tau + half_step)) return blocked(provisional_end, k);
+    if (side == kBehind && s <= tau + p.thickness_m && !local().edge) {
+      // Inside the solid the continuous surface bounds (the thickness prior).
+      const Eigen::Vector3d at = point(double(k) / n);
+      if (event(at, in_zone)) return blocked(at, k);
+    } else if (side == kBehind && !in_zone) {
+      ++unobserved;
+    }
+    if (side == kOn && last == kBehind && !in_zone) {
+      // Out of the camera's shadow onto a measured surface point: the line meets that
+      // surface there (at a silhouette too, where no continuous crossing is seen).
+      return blocked(point(double(k) / n), k);
+    }
     if (side != kOn) {
       if (last != kNone && side != last && !broken) {
         // Crossed a continuous surface: blocked where the line meets it between the two
         // samples (1/D - 1/x is linear in the image for a flat patch: interpolated there).
         const double sp = 1.0 / D - inv;
         const double a = k == 0 ? 0.0 : std::clamp(prev_s / (prev_s - sp), 0.0, 1.0);
-        r.end = point(std::max(0.0, (k - 1 + a) / n));
-        r.samples = k + 1;
-        // Within the target's zone: its own surface, reached.
-        r.visible = (r.end - to).squaredNorm() <= zone2;
-        if (r.visible) r.end = to;
-        return r;
+        const Eigen::Vector3d at = point(std::max(0.0, (k - 1 + a) / n));
+        if (event(at, (at - to).squaredNorm() <= zone2)) return blocked(at, k);
       }
       last = side;
       broken = false;

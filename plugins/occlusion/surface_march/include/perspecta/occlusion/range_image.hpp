@@ -15,7 +15,7 @@ namespace perspecta::occlusion {
 struct RangeImageParams {
   // Angular size of a pixel at the image centre. Coarser than the sensor (Kinect: 1.9 mrad)
   // so every pixel of an observed surface holds a point.
-  double pixel_rad = 0.0025;
+  double pixel_rad = 0.003;
   double half_fov_h_rad = 0.70;   // about 40 degrees: the sensor's 31 degrees and a margin
   double half_fov_v_rad = 0.56;   // about 32 degrees (sensor: 24.6)
   double near_m = 0.05;           // points closer along x are ignored
@@ -42,12 +42,35 @@ class RangeImage {
   // Depth (x in K) of the nearest point in pixel (u, v); kNone when none. No bounds check.
   float depth(int u, int v) const { return depth_[std::size_t(v) * std::size_t(width_) + std::size_t(u)]; }
 
+  // The surface about pixel (u, v) (measured): the mean of the depths within `band` of the
+  // pixel's own over the (2r+1)² window (the depth noise averaged down), and whether one of
+  // its 8 neighbours lacks a measurement or lies farther than the band (the pixel is on
+  // the rim of a nearer surface).
+  struct Local {
+    float depth = kNone;
+    bool edge = true;
+  };
+  Local local(int u, int v, int r, float band) const;
+
+  // Tiles of kTile x kTile pixels: the nearest and farthest depth in the tile of pixel
+  // (u, v); the nearest is 0 when a pixel of the tile has no measurement (the march skips a
+  // tile only when the line is in front of all of it).
+  static constexpr int kTileShift = 4, kTile = 1 << kTileShift;
+  struct Tile {
+    float nearest, farthest;
+  };
+  const Tile& tile(int u, int v) const {
+    return tiles_[std::size_t(v >> kTileShift) * std::size_t(tiles_w_) + std::size_t(u >> kTileShift)];
+  }
+
  private:
   RangeImageParams p_;
   int width_ = 0, height_ = 0;
   double f_ = 0, cx_ = 0, cy_ = 0;
   std::vector<float> depth_;
   std::size_t filled_ = 0;
+  int tiles_w_ = 0, tiles_h_ = 0;
+  std::vector<Tile> tiles_;
 };
 
 }  // namespace perspecta::occlusion
