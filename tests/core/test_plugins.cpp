@@ -5,6 +5,7 @@
 
 #include "cli_runner.hpp"
 #include "perspecta/core/plugin_registry.hpp"
+#include "perspecta/version.hpp"
 
 namespace fs = std::filesystem;
 using perspecta_test::run_perspecta;
