@@ -217,11 +217,11 @@ Rendered render_camera_view(const TrainingDataOptions& o, const synthetic::MakeH
 
 // The normalised view (see the header): the robot's camera image, moved into P around an
 // anchor found as head_pose.normalise finds it, in a crop x crop window around the head.
-Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::MakeHumanHeadBuilder* builder,
-                                const std::vector<std::string>& targets, int index) {
+NormalisedSample normalised_sample(const TrainingDataOptions& o, const synthetic::MakeHumanHeadBuilder* builder,
+                                   const std::vector<std::string>& targets, int index) {
   const NormalisedViewOptions& n = o.normalised;
   Rng r(mix(o.seed * 0x100000001B3ULL + std::uint64_t(index)) ^ 0x6E6F726D616C6973ULL);
-  Rendered out;
+  NormalisedSample out;
   const ChosenHead head = choose_head(r, o, builder, targets);
   out.makehuman = head.makehuman;
   out.nose_G = head.model.nose_G;
@@ -290,6 +290,8 @@ Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::M
   const double s = n.skeleton_noise_m;
   if (!anchor_R) anchor_R = c_R + Eigen::Vector3d(r.uniform(-s, s), r.uniform(-s, s), r.uniform(-s, s));
   const Eigen::Isometry3d T_P_R = anchoring.T_R_P(*anchor_R).inverse();
+  out.anchor_R = *anchor_R;
+  out.T_R_G = T_R_G;
 
   // Label in P (the virtual camera's body frame), in the release's convention.
   HeadPose truth_P;
@@ -318,6 +320,20 @@ Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::M
   out.label.assign(out.depth.data.size(), 0);
   for (std::size_t i = 0; i < out.label.size(); ++i)
     if (head_depth.data[i] > 0.f && std::abs(head_depth.data[i] - out.depth.data[i]) < 0.01f) out.label[i] = kHeadLabel;
+  out.camera = std::move(frame);
+  return out;
+}
+
+Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::MakeHumanHeadBuilder* builder,
+                                const std::vector<std::string>& targets, int index) {
+  NormalisedSample n = normalised_sample(o, builder, targets, index);
+  Rendered out;
+  out.depth = std::move(n.depth);
+  out.K = n.K;
+  out.pose = n.pose;
+  out.nose_G = n.nose_G;
+  out.makehuman = n.makehuman;
+  out.label = std::move(n.label);
   return out;
 }
 
@@ -327,20 +343,33 @@ Rendered render_one(const TrainingDataOptions& o, const synthetic::MakeHumanHead
                                               : render_camera_view(o, builder, targets, index);
 }
 
+// The MakeHuman head builder and its targets (none without makehuman_dir).
+struct HeadSource {
+  explicit HeadSource(const std::filesystem::path& dir) {
+    if (dir.empty()) return;
+    builder = std::make_unique<synthetic::MakeHumanHeadBuilder>(dir);
+    targets = builder->available_targets();
+  }
+  std::unique_ptr<synthetic::MakeHumanHeadBuilder> builder;
+  std::vector<std::string> targets;
+};
+
 }  // namespace
+
+NormalisedSample render_normalised_sample(const TrainingDataOptions& options, int index) {
+  const HeadSource heads(options.makehuman_dir);
+  return normalised_sample(options, heads.builder.get(), heads.targets, index);
+}
 
 std::vector<ValidationImage> render_validation_images(const TrainingDataOptions& options, int count) {
   TrainingDataOptions o = options;
   o.samples.crop = 480;   // the whole height; the window is shifted into a 640x480 image below
-  std::unique_ptr<synthetic::MakeHumanHeadBuilder> builder;
-  std::vector<std::string> targets;
-  if (!o.makehuman_dir.empty()) {
-    builder = std::make_unique<synthetic::MakeHumanHeadBuilder>(o.makehuman_dir);
-    targets = builder->available_targets();
-  }
+  const HeadSource heads(o.makehuman_dir);
+  const synthetic::MakeHumanHeadBuilder* builder = heads.builder.get();
+  const std::vector<std::string>& targets = heads.targets;
   std::vector<ValidationImage> out;
   for (int i = 0; i < count; ++i) {
-    Rendered r = render_one(o, builder.get(), targets, i);
+    Rendered r = render_one(o, builder, targets, i);
     ValidationImage v;
     v.K = Intrinsics{575.816, 575.816, 320.0, 240.0, 640, 480};
     v.depth = DepthImage(640, 480, 0.f);
@@ -356,12 +385,9 @@ std::vector<ValidationImage> render_validation_images(const TrainingDataOptions&
 
 TrainingData render_training_data(const TrainingDataOptions& o, const std::function<void(int, int)>& progress) {
   if (o.images < 1) throw InvalidInput("training data: images must be >= 1");
-  std::unique_ptr<synthetic::MakeHumanHeadBuilder> builder;
-  std::vector<std::string> targets;
-  if (!o.makehuman_dir.empty()) {
-    builder = std::make_unique<synthetic::MakeHumanHeadBuilder>(o.makehuman_dir);
-    targets = builder->available_targets();
-  }
+  const HeadSource heads(o.makehuman_dir);
+  const synthetic::MakeHumanHeadBuilder* builder = heads.builder.get();
+  const std::vector<std::string>& targets = heads.targets;
   std::vector<Rendered> rendered(std::size_t(o.images));
   std::atomic<int> next{0}, done{0};
   std::exception_ptr error;
@@ -369,7 +395,7 @@ TrainingData render_training_data(const TrainingDataOptions& o, const std::funct
   const auto worker = [&] {
     for (int i; (i = next.fetch_add(1)) < o.images;) {
       try {
-        rendered[std::size_t(i)] = render_one(o, builder.get(), targets, i);
+        rendered[std::size_t(i)] = render_one(o, builder, targets, i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();

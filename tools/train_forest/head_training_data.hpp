@@ -20,6 +20,7 @@
 
 #include "perspecta/head_pose/forest_trainer.hpp"
 #include "perspecta/head_pose/training_samples.hpp"
+#include "perspecta/messages/rgbd_frame.hpp"
 
 namespace perspecta::head_pose {
 
@@ -70,6 +71,23 @@ struct ValidationImage {
 };
 // Images rendered like the training ones (with `seed`), for held-out validation.
 std::vector<ValidationImage> render_validation_images(const TrainingDataOptions& options, int count);
+
+// One normalised training view with everything it was made from (for tests): the robot
+// camera's frame, the true head G in R, the anchor P was put on, the window of the virtual
+// camera (depth, intrinsics, head-pixel labels) and the label in that window's optical frame.
+struct NormalisedSample {
+  RgbdFrame camera;                     // the robot camera's noisy frame (T_R_K, intrinsics)
+  Eigen::Isometry3d T_R_G = Eigen::Isometry3d::Identity();   // head centre frame (H's axes) in R
+  Eigen::Vector3d nose_G = Eigen::Vector3d::Zero();
+  Eigen::Vector3d anchor_R = Eigen::Vector3d::Zero();
+  DepthImage depth;                     // the virtual camera's window
+  Intrinsics K;
+  std::vector<std::uint16_t> label;     // 1 = head pixel
+  ReleasePose pose;                     // the training label
+  bool makehuman = false;
+};
+// Image `index` of options (views = normalised) as render_training_data renders it.
+NormalisedSample render_normalised_sample(const TrainingDataOptions& options, int index);
 
 // Renders options.images images (in parallel; image i depends only on (seed, i)) and
 // extracts their patches. `progress(done, total)` is called from the calling thread.

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -52,6 +53,16 @@ std::string clock(double s) {
   return b;
 }
 
+double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = double(x.size());
+  if (x.size() < 2) return 0;
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / n, my += y[i] / n;
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+  return sxx > 0 ? sxy / sxx : 0;
+}
+
 // Detection rate and errors of a forest on held-out renders and on the real Biwi frames.
 void run_validation(const std::string& file, TrainingDataOptions d, int count) {
   auto forest = std::make_shared<const Forest>(load_forest(file));
@@ -60,6 +71,7 @@ void run_validation(const std::string& file, TrainingDataOptions d, int count) {
   const auto images = render_validation_images(d, count);
   int found = 0;
   double pos = 0, ang = 0, yaw = 0, pitch = 0;
+  std::vector<double> true_yaw, est_yaw, true_pitch, est_pitch;
   for (const auto& v : images) {
     const auto heads = est.estimate(v.depth, v.K);
     if (heads.empty()) continue;
@@ -69,10 +81,16 @@ void run_validation(const std::string& file, TrainingDataOptions d, int count) {
     ang += rad2deg(Eigen::AngleAxisd(rotation_K_H(e).transpose() * rotation_K_H(v.truth)).angle());
     yaw += std::abs(e.yaw_deg - v.truth.yaw_deg);
     pitch += std::abs(e.pitch_deg - v.truth.pitch_deg);
+    true_yaw.push_back(v.truth.yaw_deg), est_yaw.push_back(e.yaw_deg);
+    true_pitch.push_back(v.truth.pitch_deg), est_pitch.push_back(e.pitch_deg);
   }
   std::fprintf(stderr, "[validate] renders: %d/%d detected; mean position %.1f mm, angle %.1f deg, |yaw| %.1f, |pitch| %.1f\n",
                found, count, pos / std::max(1, found), ang / std::max(1, found), yaw / std::max(1, found),
                pitch / std::max(1, found));
+  // Centre bias: the least-squares slope of the estimated against the true angle (1 = none,
+  // 0 = the estimate does not follow the truth at all).
+  std::fprintf(stderr, "[validate] renders: slope of estimated on true angle: yaw %.2f, pitch %.2f\n",
+               least_squares_slope(true_yaw, est_yaw), least_squares_slope(true_pitch, est_pitch));
   const auto biwi = data_path("fanelli-forest") / "biwi-frames";
   if (!std::filesystem::exists(biwi)) return;
   const Intrinsics K = read_biwi_calibration(biwi / "depth.cal");
@@ -144,7 +162,20 @@ int main(int argc, char** argv) {
   app.add_option("--evaluate-scenes", evaluate_scenes,
                  "only evaluate this forest behind head_pose.normalise on the demo and Fig. 8 scenes at 1-2.5 m");
   app.add_option("--frame-step", frame_step, "--evaluate-scenes: every n-th frame")->check(CLI::PositiveNumber);
-  bool smooth = false;
+  bool smooth = false, no_noise = false;
+  app.add_flag("--no-noise", no_noise, "render without the Kinect-like depth noise");
+  std::vector<double> view_distance, view_pitch;
+  double view_yaw = 0, view_roll = -1, parametric = -1;
+  int min_samples = 0, positives = 0;
+  app.add_option("--view-yaw", view_yaw, "normalised views: heads turned up to this many degrees from facing the robot");
+  app.add_option("--view-pitch", view_pitch, "normalised views: Eq. 10 pitch range (min max, degrees, down > 0)")
+      ->expected(2);
+  app.add_option("--view-roll", view_roll, "normalised views: roll up to this many degrees");
+  app.add_option("--parametric", parametric, "share of parametric heads (overrides the preset)");
+  app.add_option("--min-samples", min_samples, "fewest patches per leaf (overrides the preset)");
+  app.add_option("--positives", positives, "head patches per image (overrides the preset)");
+  app.add_option("--view-distance", view_distance, "normalised views: head distance range from R (min max, metres)")
+      ->expected(2);
   app.add_flag("--smooth", smooth, "--evaluate-scenes: score head_pose.smooth's output (defaults)");
   CLI11_PARSE(app, argc, argv);
 
@@ -159,9 +190,30 @@ int main(int argc, char** argv) {
     d.images = images > 0 ? images : p.images;
     d.views = views.empty() ? p.views : views == "normalised" ? TrainingViews::normalised : TrainingViews::camera;
     d.parametric_fraction = p.parametric_fraction;
+    d.noise = !no_noise;
+    if (view_distance.size() == 2) {
+      if (!(view_distance[0] > 0 && view_distance[1] > view_distance[0]))
+        throw InvalidInput("--view-distance: expected 0 < min < max, got " + std::to_string(view_distance[0]) + " " +
+                           std::to_string(view_distance[1]));
+      d.normalised.min_distance_m = view_distance[0];
+      d.normalised.max_distance_m = view_distance[1];
+    }
+    if (view_yaw > 0) d.normalised.yaw_deg = view_yaw;
+    if (view_roll >= 0) d.normalised.roll_deg = view_roll;
+    if (view_pitch.size() == 2) {
+      if (!(view_pitch[0] < view_pitch[1]))
+        throw InvalidInput("--view-pitch: expected min < max, got " + std::to_string(view_pitch[0]) + " " +
+                           std::to_string(view_pitch[1]));
+      d.normalised.min_pitch_deg = view_pitch[0];
+      d.normalised.max_pitch_deg = view_pitch[1];
+    }
+    if (parametric >= 0) {
+      if (parametric > 1) throw InvalidInput("--parametric: expected a share in [0, 1], got " + std::to_string(parametric));
+      d.parametric_fraction = parametric;
+    }
     d.seed = seed;
     d.threads = threads;
-    d.samples.positives = p.positives;
+    d.samples.positives = positives > 0 ? positives : p.positives;
     d.samples.negatives = p.negatives;
     d.samples.crop = p.crop;
     if (!no_makehuman) d.makehuman_dir = makehuman;
@@ -170,7 +222,7 @@ int main(int argc, char** argv) {
     t.max_depth = depth > 0 ? depth : p.depth;
     t.tests_per_node = tests > 0 ? tests : p.tests;
     t.thresholds_per_test = p.thresholds;
-    t.min_samples = p.min_samples;
+    t.min_samples = min_samples > 0 ? min_samples : p.min_samples;
     t.sample_fraction = p.sample_fraction;
     t.threads = threads;
     t.seed = seed;
@@ -221,6 +273,8 @@ int main(int argc, char** argv) {
         {"views", d.views == TrainingViews::normalised ? "normalised" : "camera"},
         {"parametric_fraction", d.parametric_fraction},
         {"crop_px", d.samples.crop},
+        {"positives_per_image", d.samples.positives},
+        {"negatives_per_image", d.samples.negatives},
         {"lambda", t.lambda},
         {"pose_range_deg", d.views == TrainingViews::normalised
                                ? nlohmann::json{{"yaw", d.normalised.yaw_deg},

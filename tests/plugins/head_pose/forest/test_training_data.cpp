@@ -9,6 +9,8 @@
 #include "perspecta/data.hpp"
 #include "perspecta/head_pose/forest_estimator.hpp"
 #include "perspecta/head_pose/forest_trainer.hpp"
+#include "perspecta/head_pose/release_convention.hpp"
+#include "perspecta/head_pose/viewpoint_normaliser.hpp"
 
 using namespace perspecta;
 using namespace perspecta::head_pose;
@@ -107,4 +109,109 @@ TEST(TrainingData, ATinyForestLearnsFromIt) {
     if (!heads.empty() && (heads[0].pose.centre_mm - im.truth.centre_mm).norm() < 40) ++found;
   }
   EXPECT_GE(found, 4);
+}
+
+namespace {
+
+TrainingDataOptions normalised_options() {
+  TrainingDataOptions o;
+  o.views = TrainingViews::normalised;
+  o.noise = false;   // the geometry, not the sensor
+  o.seed = 11;
+  o.samples.crop = 260;
+  if (std::filesystem::exists(data_path("makehuman") / "base.obj")) o.makehuman_dir = data_path("makehuman");
+  return o;
+}
+
+// The nose tip of the true head, in the optical frame of the virtual camera P that the
+// sample's anchor defines (Eq. 3: P = anchor - (d, 0, 0), R's axes; d = 1 m by default).
+Eigen::Vector3d true_nose_in_virtual_optical(const NormalisedSample& s) {
+  const Eigen::Vector3d nose_R = s.T_R_G * s.nose_G;
+  return body_to_optical(nose_R - (s.anchor_R - Eigen::Vector3d(NormaliserParams{}.distance_m, 0, 0)));
+}
+
+// Depth of the nearest valid pixel within `r` pixels of (u, v) (the splat leaves no holes on
+// a surface, but the nose tip can fall between two rendered rows).
+float depth_near(const DepthImage& d, const Eigen::Vector2d& px, int r) {
+  float best = 0.f;
+  for (int dv = -r; dv <= r; ++dv)
+    for (int du = -r; du <= r; ++du) {
+      const int u = int(std::lround(px.x())) + du, v = int(std::lround(px.y())) + dv;
+      if (d.contains(u, v) && d.at(u, v) > 0.f && (best == 0.f || d.at(u, v) < best)) best = d.at(u, v);
+    }
+  return best;
+}
+
+}  // namespace
+
+// Step 1 of the normalised-view forest (issue 11, item 3): the label of a normalised
+// training view is the pose of the head the view shows. Geometrically: the true nose tip
+// (from the scene: T_R_G, the head's nose, the anchor) is where the virtual image has its
+// surface, and the label (release convention in the window's optical frame) puts the nose
+// there and the gaze along the true gaze seen from P.
+TEST(NormalisedViews, TheLabelIsThePoseOfTheHeadTheVirtualImageShows) {
+  const TrainingDataOptions o = normalised_options();
+  int nose_seen = 0, nose_on_surface = 0;
+  for (int i = 0; i < 12; ++i) {
+    SCOPED_TRACE("image " + std::to_string(i));
+    const NormalisedSample s = render_normalised_sample(o, i);
+    const Eigen::Vector3d nose_V = true_nose_in_virtual_optical(s);
+    // The label, as the forest node turns a perfect estimate of it into a head (nose frame).
+    const HeadPose h = head_pose_from_release(s.pose, s.nose_G);
+    EXPECT_LT((body_to_optical(h.T_K_H.translation()) - nose_V).norm(), 1e-6);
+    const Eigen::Matrix3d R_P_H_true = s.T_R_G.linear();   // P has R's axes
+    EXPECT_LT(rad2deg(Eigen::AngleAxisd(h.T_K_H.linear().transpose() * R_P_H_true).angle()), 1e-6);
+    // The virtual image shows the surface at the nose when the robot's camera saw the nose.
+    const Eigen::Vector3d nose_K = s.camera.T_R_K.inverse() * (s.T_R_G * s.nose_G);
+    const Eigen::Vector3d nose_C = body_to_optical(nose_K);
+    const float seen = depth_near(s.camera.depth, s.camera.intrinsics.project_optical(nose_C), 1);
+    if (seen == 0.f || std::abs(seen - nose_C.z()) > 0.01) continue;
+    ++nose_seen;
+    const float z = depth_near(s.depth, s.K.project_optical(nose_V), 2);
+    if (z > 0.f && std::abs(z - nose_V.z()) < 0.01) ++nose_on_surface;
+  }
+  EXPECT_GE(nose_seen, 8);
+  EXPECT_EQ(nose_on_surface, nose_seen);
+}
+
+// ... and head_pose.normalise maps a perfect estimate of that label back to the true head:
+// the inner estimator, run on the node's virtual image for the sample's anchor (P*, Eq. 3),
+// returns the label as the forest node would (head_pose_from_release); the normaliser's
+// head (Eq. 4) is the true head in R. The inner estimator also finds the true nose on the
+// surface of the full virtual image it is given, where the training window had it.
+TEST(NormalisedViews, APerfectEstimateOfTheLabelMapsBackToTheTrueHead) {
+  const TrainingDataOptions o = normalised_options();
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE("image " + std::to_string(i));
+    const NormalisedSample s = render_normalised_sample(o, i);
+    const Eigen::Vector3d nose_V = true_nose_in_virtual_optical(s);
+    bool called = false;
+    float z_at_nose = 0.f;
+    const ViewpointNormaliser normaliser(
+        [&](std::shared_ptr<const RgbdFrame> f) {
+          called = true;
+          z_at_nose = depth_near(f->depth, f->intrinsics.project_optical(nose_V), 2);
+          HeadPoses hp;
+          HeadPose h = head_pose_from_release(s.pose, s.nose_G);
+          h.confidence = 1;
+          hp.heads.push_back(h);
+          return hp;
+        },
+        [] {
+          NormaliserParams p;
+          p.mode = NormaliseMode::skeleton;
+          return p;
+        }());
+    HeadPositions skeleton;
+    skeleton.positions_K.push_back(s.camera.T_R_K.inverse() * s.anchor_R);
+    const HeadPoses heads = normaliser.estimate(s.camera, &skeleton);
+    ASSERT_TRUE(called);
+    ASSERT_EQ(heads.heads.size(), 1u);
+    const Eigen::Isometry3d T_R_H = s.camera.T_R_K * heads.heads[0].T_K_H;
+    EXPECT_LT((T_R_H.translation() - s.T_R_G * s.nose_G).norm(), 1e-6);
+    EXPECT_LT(rad2deg(Eigen::AngleAxisd(T_R_H.linear().transpose() * s.T_R_G.linear()).angle()), 1e-6);
+    // The same virtual view as the training window (a crop of it).
+    const float w = depth_near(s.depth, s.K.project_optical(nose_V), 2);
+    EXPECT_NEAR(z_at_nose, w, 1e-4);
+  }
 }
