@@ -255,17 +255,46 @@ NormalisedSample normalised_sample(const TrainingDataOptions& o, const synthetic
   // A table between the robot and the person, its top below the head.
   Mesh table;
   Eigen::Isometry3d T_R_T = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
   const bool has_table = r.chance(n.table_probability);
   if (has_table) {
-    const Eigen::Vector3d size(r.uniform(0.6, 1.4), r.uniform(0.8, 1.6), 0.75);
+    size = Eigen::Vector3d(r.uniform(0.6, 1.4), r.uniform(0.8, 1.6), 0.75);
     const double top = c_R.z() - r.uniform(0.3, 0.55), edge = c_R.x() - r.uniform(0.2, 0.5);
     table = synthetic::make_box(size);
     T_R_T.translation() = Eigen::Vector3d(edge - size.x() / 2, c_R.y() + r.uniform(-0.3, 0.3), top - size.z() / 2);
+  }
+  // Objects on the table (bottles, boxes, balls: tops head_pose.normalise may anchor on).
+  std::vector<Mesh> on_table;
+  std::vector<Eigen::Isometry3d> on_table_poses;
+  if (has_table && n.table_objects > 0) {
+    const Eigen::Vector3d t = T_R_T.translation();
+    const double top = t.z() + size.z() / 2;
+    const int count = 1 + r.below(n.table_objects);
+    for (int k = 0; k < count; ++k) {
+      const int kind = r.below(3);
+      double h = 0;
+      if (kind == 0) {
+        h = r.uniform(0.08, 0.3);
+        on_table.push_back(synthetic::make_cylinder(r.uniform(0.03, 0.06), h, 20));
+      } else if (kind == 1) {
+        h = r.uniform(0.04, 0.35);
+        on_table.push_back(synthetic::make_box({r.uniform(0.05, 0.2), r.uniform(0.05, 0.25), h}));
+      } else {
+        h = 2 * r.uniform(0.04, 0.09);
+        on_table.push_back(synthetic::make_sphere(h / 2, 20, 12));
+      }
+      // Anywhere on the top, at most 0.4 m sideways of the person.
+      const double reach_x = size.x() / 2 - 0.1;
+      on_table_poses.push_back(pose_from_ypr({t.x() + r.uniform(-reach_x, reach_x), c_R.y() + r.uniform(-0.4, 0.4), top + h / 2},
+                                             deg2rad(r.uniform(-90, 90)), 0, 0));
+    }
   }
   std::vector<synthetic::RenderItem> items;
   items.push_back({&head.model.mesh, T_C_R * T_R_G, nullptr, true, kHeadLabel});
   props.add_to(items, T_C_R, T_R_B);
   if (has_table) items.push_back({&table, T_C_R * T_R_T, nullptr, false, kClutterLabel});
+  for (std::size_t k = 0; k < on_table.size(); ++k)
+    items.push_back({&on_table[k], T_C_R * on_table_poses[k], nullptr, false, kClutterLabel});
 
   synthetic::RenderBuffers buf;
   synthetic::Renderer(K_cam).render(items, synthetic::Shading{}, buf);
@@ -282,7 +311,19 @@ NormalisedSample normalised_sample(const TrainingDataOptions& o, const synthetic
   const NormaliserParams defaults;
   const ViewpointNormaliser anchoring([](std::shared_ptr<const RgbdFrame>) { return HeadPoses{}; }, defaults);
   std::optional<Eigen::Vector3d> anchor_R;
-  if (r.chance(n.head_top_anchor_fraction)) {
+  // A decoy view: the anchor is a top that is not this head's (an object, the body, clutter),
+  // as head_tops finds them; the view then holds negatives only (and maybe part of the head).
+  out.decoy = n.decoy_fraction > 0 && r.chance(n.decoy_fraction);
+  if (out.decoy) {
+    std::vector<Eigen::Vector3d> others;
+    for (const Eigen::Vector3d& t : anchoring.head_tops(frame))
+      if ((t - c_R).norm() > defaults.accept_radius_m + 0.1) others.push_back(t);
+    if (others.empty())
+      out.decoy = false;
+    else
+      anchor_R = others[std::size_t(r.below(int(others.size())))];
+  }
+  if (!out.decoy && r.chance(n.head_top_anchor_fraction)) {
     for (const Eigen::Vector3d& t : anchoring.head_tops(frame))
       if ((t - c_R).norm() < defaults.accept_radius_m && (!anchor_R || (t - c_R).norm() < (*anchor_R - c_R).norm()))
         anchor_R = t;
@@ -302,7 +343,8 @@ NormalisedSample normalised_sample(const TrainingDataOptions& o, const synthetic
   // Splat into a window of the virtual camera around the head; a second splat of the head's
   // pixels alone labels the window (head where both agree).
   const Intrinsics& V = defaults.virtual_K;
-  const Eigen::Vector2d c = V.project_optical(out.pose.centre_mm / 1000.0);
+  const Eigen::Vector2d c =
+      out.decoy ? Eigen::Vector2d(V.cx, V.cy) : V.project_optical(out.pose.centre_mm / 1000.0);   // decoy: the anchor
   const int crop = std::min({o.samples.crop, V.width, V.height});
   const int x0 = std::clamp(int(std::lround(c.x())) - crop / 2, 0, V.width - crop);
   const int y0 = std::clamp(int(std::lround(c.y())) - crop / 2, 0, V.height - crop);

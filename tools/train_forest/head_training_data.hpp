@@ -38,6 +38,8 @@ struct NormalisedViewOptions {
   double table_probability = 0.6;                      // a table in front of the person
   double head_top_anchor_fraction = 0.6;               // else a skeleton-like anchor
   double skeleton_noise_m = 0.03;                      // uniform +- per axis around the head centre
+  int table_objects = 0;                               // up to this many objects on the table (0 = none)
+  double decoy_fraction = 0;                           // views anchored on a top that is not the head
 };
 
 struct TrainingDataOptions {
@@ -85,6 +87,7 @@ struct NormalisedSample {
   std::vector<std::uint16_t> label;     // 1 = head pixel
   ReleasePose pose;                     // the training label
   bool makehuman = false;
+  bool decoy = false;                   // anchored away from the head: negatives only
 };
 // Image `index` of options (views = normalised) as render_training_data renders it.
 NormalisedSample render_normalised_sample(const TrainingDataOptions& options, int index);

@@ -68,6 +68,7 @@ void run_validation(const std::string& file, TrainingDataOptions d, int count) {
   auto forest = std::make_shared<const Forest>(load_forest(file));
   ForestEstimator est(forest);
   d.seed = d.seed * 7919 + 13;   // images the forest has not seen
+  d.normalised.decoy_fraction = 0;   // every validation view holds its head
   const auto images = render_validation_images(d, count);
   int found = 0;
   double pos = 0, ang = 0, yaw = 0, pitch = 0;
@@ -166,7 +167,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-noise", no_noise, "render without the Kinect-like depth noise");
   std::vector<double> view_distance, view_pitch;
   double view_yaw = 0, view_roll = -1, parametric = -1;
-  int min_samples = 0, positives = 0;
+  int min_samples = 0, positives = 0, negatives = 0, table_objects = 0;
+  double decoys = 0;
+  app.add_option("--table-objects", table_objects, "normalised views: up to this many objects on the table");
+  app.add_option("--decoys", decoys, "normalised views: share of views anchored on a top that is not the head");
   app.add_option("--view-yaw", view_yaw, "normalised views: heads turned up to this many degrees from facing the robot");
   app.add_option("--view-pitch", view_pitch, "normalised views: Eq. 10 pitch range (min max, degrees, down > 0)")
       ->expected(2);
@@ -174,6 +178,7 @@ int main(int argc, char** argv) {
   app.add_option("--parametric", parametric, "share of parametric heads (overrides the preset)");
   app.add_option("--min-samples", min_samples, "fewest patches per leaf (overrides the preset)");
   app.add_option("--positives", positives, "head patches per image (overrides the preset)");
+  app.add_option("--negatives", negatives, "non-head patches per image (overrides the preset)");
   app.add_option("--view-distance", view_distance, "normalised views: head distance range from R (min max, metres)")
       ->expected(2);
   app.add_flag("--smooth", smooth, "--evaluate-scenes: score head_pose.smooth's output (defaults)");
@@ -199,6 +204,10 @@ int main(int argc, char** argv) {
       d.normalised.max_distance_m = view_distance[1];
     }
     if (view_yaw > 0) d.normalised.yaw_deg = view_yaw;
+    if (table_objects < 0) throw InvalidInput("--table-objects: expected >= 0, got " + std::to_string(table_objects));
+    if (!(decoys >= 0 && decoys < 1)) throw InvalidInput("--decoys: expected a share in [0, 1), got " + std::to_string(decoys));
+    d.normalised.table_objects = table_objects;
+    d.normalised.decoy_fraction = decoys;
     if (view_roll >= 0) d.normalised.roll_deg = view_roll;
     if (view_pitch.size() == 2) {
       if (!(view_pitch[0] < view_pitch[1]))
@@ -214,7 +223,7 @@ int main(int argc, char** argv) {
     d.seed = seed;
     d.threads = threads;
     d.samples.positives = positives > 0 ? positives : p.positives;
-    d.samples.negatives = p.negatives;
+    d.samples.negatives = negatives > 0 ? negatives : p.negatives;
     d.samples.crop = p.crop;
     if (!no_makehuman) d.makehuman_dir = makehuman;
     TrainerParams t;
@@ -285,6 +294,8 @@ int main(int argc, char** argv) {
                            ? nlohmann::json{d.normalised.min_distance_m, d.normalised.max_distance_m}
                            : nlohmann::json{d.min_distance_m, d.max_distance_m}},
         {"noise", d.noise},
+        {"table_objects", d.normalised.table_objects},
+        {"decoy_fraction", d.normalised.decoy_fraction},
         {"nose_offset_m", {data.mean_nose_G.x(), data.mean_nose_G.y(), data.mean_nose_G.z()}},
         {"render_seconds", render_s},
         {"train_seconds", train_s},

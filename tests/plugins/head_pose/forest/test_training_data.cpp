@@ -215,3 +215,34 @@ TEST(NormalisedViews, APerfectEstimateOfTheLabelMapsBackToTheTrueHead) {
     EXPECT_NEAR(z_at_nose, w, 1e-4);
   }
 }
+
+// Decoy views (the tops of objects on the table, of the body or of clutter, where
+// head_pose.normalise also puts anchors) are anchored away from the head: their patches
+// are non-head patches from those views (few or no head patches).
+TEST(NormalisedViews, DecoyViewsAreAnchoredAwayFromTheHead) {
+  TrainingDataOptions o = normalised_options();
+  o.makehuman_dir.clear();
+  o.normalised.table_probability = 1.0;
+  o.normalised.table_objects = 3;
+  o.normalised.decoy_fraction = 1.0;
+  int decoys = 0;
+  for (int i = 0; i < 6; ++i) {
+    const NormalisedSample s = render_normalised_sample(o, i);
+    if (!s.decoy) continue;
+    ++decoys;
+    EXPECT_GT((s.anchor_R - s.T_R_G.translation()).norm(), NormaliserParams{}.accept_radius_m + 0.1);
+    // The window is centred on the anchor (P's axis), not on the head.
+    EXPECT_NEAR(s.K.cx, double(s.K.width) / 2, 1.0);
+  }
+  EXPECT_GE(decoys, 3);
+  o.images = 6;
+  const TrainingData with = render_training_data(o);
+  o.normalised.decoy_fraction = 0;
+  const TrainingData without = render_training_data(o);
+  const auto heads = [](const TrainingData& d) {
+    int n = 0;
+    for (const TrainingSample& s : d.set.samples) n += s.head;
+    return n;
+  };
+  EXPECT_LT(heads(with), heads(without) / 2);
+}
