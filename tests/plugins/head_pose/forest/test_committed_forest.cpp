@@ -1,4 +1,4 @@
-// The committed models/heads.forest (trained on normalised views, run D of docs/head_pose.md;
+// The committed models/heads.forest (trained on normalised views, run E of docs/head_pose.md;
 // it misses issue 11's 6 deg, see the docs) behind head_pose.normalise (defaults: robot_frame,
 // head-top anchors), from the robot's camera with Kinect-like noise, on the demo scene
 // (parametric heads) and the Fig. 8 scene (MakeHuman heads), the robot moved so that the
@@ -48,12 +48,12 @@ const fs::path kScenes = fs::path(PERSPECTA_SOURCE_DIR) / "configs" / "scenes";
 
 TEST(CommittedForest, DemoSceneParametricHeadsAtOneToTwoAndAHalfMetres) {
   // Measured 2026-12-22: 30/30 heads per band (15 frames x 2 people), no false positive.
-  check(kScenes / "two_people_table.yaml", 6, {{1.0, 18.94, 1.0}, {1.5, 11.74, 1.0}, {2.0, 9.72, 1.0}, {2.5, 9.96, 1.0}});
+  check(kScenes / "two_people_table.yaml", 6, {{1.0, 18.30, 1.0}, {1.5, 11.03, 1.0}, {2.0, 9.33, 1.0}, {2.5, 9.91, 1.0}});
 }
 
 TEST(CommittedForest, Fig8SceneMakeHumanHeadsAtOneToTwoAndAHalfMetres) {
   if (!fs::exists(data_path("makehuman") / "base.obj"))
     GTEST_SKIP() << "MakeHuman data missing: " << data_path("makehuman");
   // Measured 2026-12-22: 10/10 heads per band, no false positive.
-  check(kScenes / "fig8_focal_points.yaml", 6, {{1.0, 6.91, 1.0}, {1.5, 6.96, 1.0}, {2.0, 6.89, 1.0}, {2.5, 6.92, 1.0}});
+  check(kScenes / "fig8_focal_points.yaml", 6, {{1.0, 6.50, 1.0}, {1.5, 6.40, 1.0}, {2.0, 6.34, 1.0}, {2.5, 6.43, 1.0}});
 }

@@ -36,16 +36,16 @@ std::map<std::string, double> run_scene(const fs::path& scene, const fs::path& o
 
 // Levels: measured by this test (it prints the figures; the run is deterministic, the
 // margin only absorbs rounding), with the forest trained on normalised views
-// (models/heads.forest of 2026-12-22, run D of docs/head_pose.md):
+// (models/heads.forest of 2026-12-22, run E of docs/head_pose.md):
 //   ctest --test-dir build -R GeneratedScenes --output-on-failure
-// Measured: heads 172/172; objects 646/702 (0.920; target 0.95 missed), labels 1.000
-// (target 0.95 met), person parts in 0 of 100 frames (target <= 1% met), entries 1270:
-// S 0.775, L 0.668, P 0.607 (target 0.85 missed). With the camera-view forest before
+// Measured: heads 172/172; objects 652/702 (0.929; target 0.95 missed), labels 1.000
+// (target 0.95 met), person parts in 0 of 100 frames (target <= 1% met), entries 1255:
+// S 0.786, L 0.682, P 0.616 (target 0.85 missed). With the camera-view forest before
 // (cfbfa9f): objects 652/702 (0.929), entries 1255: S 0.786, L 0.585, P 0.535.
-constexpr double kObjectRecall = 0.915;
+constexpr double kObjectRecall = 0.925;
 constexpr double kLabelAccuracy = 0.995;
 constexpr double kPersonPartFrames = 0.01;
-constexpr double kPAccuracy = 0.60;
+constexpr double kPAccuracy = 0.61;
 }  // namespace
 
 TEST(GeneratedScenes, MarkerlessOnFiftyUnseenScenes) {

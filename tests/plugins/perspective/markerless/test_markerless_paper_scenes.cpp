@@ -75,8 +75,8 @@ void print(const std::string& scene, const SceneRun& r) {
 // Measured (5 frames each) with
 //   build/bin/perspecta run configs/perspective_taking.yaml --set camera.scene=scenes/<scene>.yaml --frames 5
 // with the forest trained on normalised views (models/heads.forest of 2026-12-22):
-// fig6a/b/c: heads 5/5 (angle error 14.1-14.3 deg, yaw 1.6-1.8 deg), objects 15/15 labelled
-// right, S, L, P 15/15. fig7: heads 5/5 (13.4 deg, yaw 1.8 deg), no spurious head at the toy
+// fig6a/b/c: heads 5/5 (angle error 13.8-13.9 deg, yaw 1.2-1.3 deg), objects 15/15 labelled
+// right, S, L, P 15/15. fig7: heads 5/5 (13.0 deg, yaw 1.3 deg), no spurious head at the toy
 // any more (the camera-view forest found one there), objects 15/15, S, L, P 15/15.
 constexpr double kFig6P = 1.0;
 constexpr double kFig7P = 1.0;
