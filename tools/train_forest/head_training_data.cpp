@@ -217,11 +217,11 @@ Rendered render_camera_view(const TrainingDataOptions& o, const synthetic::MakeH
 
 // The normalised view (see the header): the robot's camera image, moved into P around an
 // anchor found as head_pose.normalise finds it, in a crop x crop window around the head.
-Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::MakeHumanHeadBuilder* builder,
-                                const std::vector<std::string>& targets, int index) {
+NormalisedSample normalised_sample(const TrainingDataOptions& o, const synthetic::MakeHumanHeadBuilder* builder,
+                                   const std::vector<std::string>& targets, int index) {
   const NormalisedViewOptions& n = o.normalised;
   Rng r(mix(o.seed * 0x100000001B3ULL + std::uint64_t(index)) ^ 0x6E6F726D616C6973ULL);
-  Rendered out;
+  NormalisedSample out;
   const ChosenHead head = choose_head(r, o, builder, targets);
   out.makehuman = head.makehuman;
   out.nose_G = head.model.nose_G;
@@ -255,17 +255,46 @@ Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::M
   // A table between the robot and the person, its top below the head.
   Mesh table;
   Eigen::Isometry3d T_R_T = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
   const bool has_table = r.chance(n.table_probability);
   if (has_table) {
-    const Eigen::Vector3d size(r.uniform(0.6, 1.4), r.uniform(0.8, 1.6), 0.75);
+    size = Eigen::Vector3d(r.uniform(0.6, 1.4), r.uniform(0.8, 1.6), 0.75);
     const double top = c_R.z() - r.uniform(0.3, 0.55), edge = c_R.x() - r.uniform(0.2, 0.5);
     table = synthetic::make_box(size);
     T_R_T.translation() = Eigen::Vector3d(edge - size.x() / 2, c_R.y() + r.uniform(-0.3, 0.3), top - size.z() / 2);
+  }
+  // Objects on the table (bottles, boxes, balls: tops head_pose.normalise may anchor on).
+  std::vector<Mesh> on_table;
+  std::vector<Eigen::Isometry3d> on_table_poses;
+  if (has_table && n.table_objects > 0) {
+    const Eigen::Vector3d t = T_R_T.translation();
+    const double top = t.z() + size.z() / 2;
+    const int count = 1 + r.below(n.table_objects);
+    for (int k = 0; k < count; ++k) {
+      const int kind = r.below(3);
+      double h = 0;
+      if (kind == 0) {
+        h = r.uniform(0.08, 0.3);
+        on_table.push_back(synthetic::make_cylinder(r.uniform(0.03, 0.06), h, 20));
+      } else if (kind == 1) {
+        h = r.uniform(0.04, 0.35);
+        on_table.push_back(synthetic::make_box({r.uniform(0.05, 0.2), r.uniform(0.05, 0.25), h}));
+      } else {
+        h = 2 * r.uniform(0.04, 0.09);
+        on_table.push_back(synthetic::make_sphere(h / 2, 20, 12));
+      }
+      // Anywhere on the top, at most 0.4 m sideways of the person.
+      const double reach_x = size.x() / 2 - 0.1;
+      on_table_poses.push_back(pose_from_ypr({t.x() + r.uniform(-reach_x, reach_x), c_R.y() + r.uniform(-0.4, 0.4), top + h / 2},
+                                             deg2rad(r.uniform(-90, 90)), 0, 0));
+    }
   }
   std::vector<synthetic::RenderItem> items;
   items.push_back({&head.model.mesh, T_C_R * T_R_G, nullptr, true, kHeadLabel});
   props.add_to(items, T_C_R, T_R_B);
   if (has_table) items.push_back({&table, T_C_R * T_R_T, nullptr, false, kClutterLabel});
+  for (std::size_t k = 0; k < on_table.size(); ++k)
+    items.push_back({&on_table[k], T_C_R * on_table_poses[k], nullptr, false, kClutterLabel});
 
   synthetic::RenderBuffers buf;
   synthetic::Renderer(K_cam).render(items, synthetic::Shading{}, buf);
@@ -282,7 +311,19 @@ Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::M
   const NormaliserParams defaults;
   const ViewpointNormaliser anchoring([](std::shared_ptr<const RgbdFrame>) { return HeadPoses{}; }, defaults);
   std::optional<Eigen::Vector3d> anchor_R;
-  if (r.chance(n.head_top_anchor_fraction)) {
+  // A decoy view: the anchor is a top that is not this head's (an object, the body, clutter),
+  // as head_tops finds them; the view then holds negatives only (and maybe part of the head).
+  out.decoy = n.decoy_fraction > 0 && r.chance(n.decoy_fraction);
+  if (out.decoy) {
+    std::vector<Eigen::Vector3d> others;
+    for (const Eigen::Vector3d& t : anchoring.head_tops(frame))
+      if ((t - c_R).norm() > defaults.accept_radius_m + 0.1) others.push_back(t);
+    if (others.empty())
+      out.decoy = false;
+    else
+      anchor_R = others[std::size_t(r.below(int(others.size())))];
+  }
+  if (!out.decoy && r.chance(n.head_top_anchor_fraction)) {
     for (const Eigen::Vector3d& t : anchoring.head_tops(frame))
       if ((t - c_R).norm() < defaults.accept_radius_m && (!anchor_R || (t - c_R).norm() < (*anchor_R - c_R).norm()))
         anchor_R = t;
@@ -290,6 +331,8 @@ Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::M
   const double s = n.skeleton_noise_m;
   if (!anchor_R) anchor_R = c_R + Eigen::Vector3d(r.uniform(-s, s), r.uniform(-s, s), r.uniform(-s, s));
   const Eigen::Isometry3d T_P_R = anchoring.T_R_P(*anchor_R).inverse();
+  out.anchor_R = *anchor_R;
+  out.T_R_G = T_R_G;
 
   // Label in P (the virtual camera's body frame), in the release's convention.
   HeadPose truth_P;
@@ -300,7 +343,8 @@ Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::M
   // Splat into a window of the virtual camera around the head; a second splat of the head's
   // pixels alone labels the window (head where both agree).
   const Intrinsics& V = defaults.virtual_K;
-  const Eigen::Vector2d c = V.project_optical(out.pose.centre_mm / 1000.0);
+  const Eigen::Vector2d c =
+      out.decoy ? Eigen::Vector2d(V.cx, V.cy) : V.project_optical(out.pose.centre_mm / 1000.0);   // decoy: the anchor
   const int crop = std::min({o.samples.crop, V.width, V.height});
   const int x0 = std::clamp(int(std::lround(c.x())) - crop / 2, 0, V.width - crop);
   const int y0 = std::clamp(int(std::lround(c.y())) - crop / 2, 0, V.height - crop);
@@ -318,6 +362,20 @@ Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::M
   out.label.assign(out.depth.data.size(), 0);
   for (std::size_t i = 0; i < out.label.size(); ++i)
     if (head_depth.data[i] > 0.f && std::abs(head_depth.data[i] - out.depth.data[i]) < 0.01f) out.label[i] = kHeadLabel;
+  out.camera = std::move(frame);
+  return out;
+}
+
+Rendered render_normalised_view(const TrainingDataOptions& o, const synthetic::MakeHumanHeadBuilder* builder,
+                                const std::vector<std::string>& targets, int index) {
+  NormalisedSample n = normalised_sample(o, builder, targets, index);
+  Rendered out;
+  out.depth = std::move(n.depth);
+  out.K = n.K;
+  out.pose = n.pose;
+  out.nose_G = n.nose_G;
+  out.makehuman = n.makehuman;
+  out.label = std::move(n.label);
   return out;
 }
 
@@ -327,20 +385,33 @@ Rendered render_one(const TrainingDataOptions& o, const synthetic::MakeHumanHead
                                               : render_camera_view(o, builder, targets, index);
 }
 
+// The MakeHuman head builder and its targets (none without makehuman_dir).
+struct HeadSource {
+  explicit HeadSource(const std::filesystem::path& dir) {
+    if (dir.empty()) return;
+    builder = std::make_unique<synthetic::MakeHumanHeadBuilder>(dir);
+    targets = builder->available_targets();
+  }
+  std::unique_ptr<synthetic::MakeHumanHeadBuilder> builder;
+  std::vector<std::string> targets;
+};
+
 }  // namespace
+
+NormalisedSample render_normalised_sample(const TrainingDataOptions& options, int index) {
+  const HeadSource heads(options.makehuman_dir);
+  return normalised_sample(options, heads.builder.get(), heads.targets, index);
+}
 
 std::vector<ValidationImage> render_validation_images(const TrainingDataOptions& options, int count) {
   TrainingDataOptions o = options;
   o.samples.crop = 480;   // the whole height; the window is shifted into a 640x480 image below
-  std::unique_ptr<synthetic::MakeHumanHeadBuilder> builder;
-  std::vector<std::string> targets;
-  if (!o.makehuman_dir.empty()) {
-    builder = std::make_unique<synthetic::MakeHumanHeadBuilder>(o.makehuman_dir);
-    targets = builder->available_targets();
-  }
+  const HeadSource heads(o.makehuman_dir);
+  const synthetic::MakeHumanHeadBuilder* builder = heads.builder.get();
+  const std::vector<std::string>& targets = heads.targets;
   std::vector<ValidationImage> out;
   for (int i = 0; i < count; ++i) {
-    Rendered r = render_one(o, builder.get(), targets, i);
+    Rendered r = render_one(o, builder, targets, i);
     ValidationImage v;
     v.K = Intrinsics{575.816, 575.816, 320.0, 240.0, 640, 480};
     v.depth = DepthImage(640, 480, 0.f);
@@ -356,12 +427,9 @@ std::vector<ValidationImage> render_validation_images(const TrainingDataOptions&
 
 TrainingData render_training_data(const TrainingDataOptions& o, const std::function<void(int, int)>& progress) {
   if (o.images < 1) throw InvalidInput("training data: images must be >= 1");
-  std::unique_ptr<synthetic::MakeHumanHeadBuilder> builder;
-  std::vector<std::string> targets;
-  if (!o.makehuman_dir.empty()) {
-    builder = std::make_unique<synthetic::MakeHumanHeadBuilder>(o.makehuman_dir);
-    targets = builder->available_targets();
-  }
+  const HeadSource heads(o.makehuman_dir);
+  const synthetic::MakeHumanHeadBuilder* builder = heads.builder.get();
+  const std::vector<std::string>& targets = heads.targets;
   std::vector<Rendered> rendered(std::size_t(o.images));
   std::atomic<int> next{0}, done{0};
   std::exception_ptr error;
@@ -369,7 +437,7 @@ TrainingData render_training_data(const TrainingDataOptions& o, const std::funct
   const auto worker = [&] {
     for (int i; (i = next.fetch_add(1)) < o.images;) {
       try {
-        rendered[std::size_t(i)] = render_one(o, builder.get(), targets, i);
+        rendered[std::size_t(i)] = render_one(o, builder, targets, i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();

@@ -74,14 +74,14 @@ void print(const std::string& scene, const SceneRun& r) {
 
 // Measured (5 frames each) with
 //   build/bin/perspecta run configs/perspective_taking.yaml --set camera.scene=scenes/<scene>.yaml --frames 5
-// fig6a/b/c: heads 5/5, objects 15/15 labelled right, S, L, P 15/15. fig7: a second,
-// spurious head is found at the toy (a 6 cm sphere on the table); since session 3 the
-// person filter ignores a head low over the table (person_min_head_height_m), so the toy
-// stays an object: objects 15/15 (session 2: 10/15), 30 entries (15 of the spurious head),
-// P 15/30 = 0.50 (session 2: 0.40). The target (P >= 90% on the paper scenes) is
-// missed on fig7 (the spurious head, head_pose's).
+// with the forest trained on normalised views (models/heads.forest of 2026-12-22) and
+// objects.tabletop of the same day: fig6a/b/c: heads 5/5 (angle error 13.8-13.9 deg, yaw
+// 1.2-1.3 deg), objects 15/15 labelled right, S, L, P 15/15. fig7: heads 5/5 (13.0 deg, yaw
+// 1.3 deg), no spurious head at the toy any more (the camera-view forest found one there; the
+// person filter also ignores a head low over the table, person_min_head_height_m), objects
+// 15/15, S, L, P 15/15.
 constexpr double kFig6P = 1.0;
-constexpr double kFig7P = 0.50;
+constexpr double kFig7P = 1.0;
 constexpr double kFig7ObjectRecall = 1.0;
 
 TEST(MarkerlessPaperScenes, Figure6ScenesGiveTheRightPerceptionMatrix) {
@@ -101,7 +101,7 @@ TEST(MarkerlessPaperScenes, SectionVICHoldsWithTheEstimatedHead) {
   EXPECT_EQ(frames_with_sides(r, {{"pen", "left"}, {"joystick", "central"}, {"clock", "right"}}), 5);
 }
 
-TEST(MarkerlessPaperScenes, Figure7KeepsTheToyDespiteASpuriousHeadAtIt) {
+TEST(MarkerlessPaperScenes, Figure7GivesTheRightPerceptionMatrix) {
   const SceneRun r = run_scene("fig7_left_centre_right", 5);
   print("fig7_left_centre_right", r);
   EXPECT_GE(r.final.at("P_accuracy"), kFig7P - 1e-9);
