@@ -94,13 +94,21 @@ void subscriber(int fd, const std::vector<std::string>& topics) {
 json publish(const std::string& topic, std::int64_t frames, double rate) {
   perspecta::testing::Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
   network(pub, topic);
-  pub.param("wait_for_subscribers", 1).param("wait_for_subscribers_s", 60.0).param("max_rate_hz", rate);
+  pub.param("wait_for_subscribers", 1).param("wait_for_subscribers_s", 60.0);
   pub.open();
   // Eight frames made once; only the stamp changes (after the previous write returned).
   std::vector<std::shared_ptr<RgbdFrame>> ring;
   for (int i = 0; i < 8; ++i) ring.push_back(dds::testing::test_frame(i));
   const double t0 = now_s(), cpu0 = cpu_s();
+  // Paced here, not by the node's max_rate_hz: that sleeps inside tick(), after the stamp was
+  // taken, and the sleep (up to a frame period) would count as latency (it did until
+  // 2026-12-22: 38 ms at 30 Hz on an idle machine, a 33 ms period plus the transfer).
+  double next = t0;
   for (std::int64_t i = 0; i < frames; ++i) {
+    if (rate > 0) {
+      while (now_s() < next) std::this_thread::sleep_for(std::chrono::duration<double>(next - now_s()));
+      next += 1.0 / rate;
+    }
     auto& f = ring[std::size_t(i % 8)];
     f->index = i;
     f->stamp = now_s();

@@ -69,6 +69,7 @@ BridgeReader::~BridgeReader() {
          return v;
        }()) {
     r->queue.clear();
+    r->spare.reset();
     if (r->reader) dds_delete(r->reader);
     if (r->topic) dds_delete(r->topic);
   }
@@ -79,21 +80,26 @@ BridgeReader::~BridgeReader() {
 void BridgeReader::drain(PartReader& r, const Part& part, std::size_t index) {
   const bool pixels = index != kNoPart;
   for (;;) {
-    auto s = std::make_unique<OwnedSample>(part.descriptor);
     // Pixels are deserialised straight into storage the image takes over (no copy after
-    // Cyclone's deserialisation), sized like the part's last sample.
-    if (pixels) codec_.prime(index, *s, r.last_pixel_size);
-    void* buf = s->get();
+    // Cyclone's deserialisation), sized like the part's last sample. The primed sample waits
+    // in `spare` until a take fills it: priming allocates the image, which a take that finds
+    // nothing (most calls) must not pay for.
+    if (!r.spare) {
+      r.spare = std::make_unique<OwnedSample>(part.descriptor);
+      if (pixels) codec_.prime(index, *r.spare, r.last_pixel_size);
+    }
+    void* buf = r.spare->get();
     dds_sample_info_t info;
     const dds_return_t n = dds_take(r.reader, &buf, &info, 1, 1);
     if (n <= 0) return;
     if (!info.valid_data) {
       if (info.instance_state != DDS_IST_ALIVE) r.writer_left = true;
+      r.spare.reset();   // a fresh one for the next take
       continue;
     }
     r.writer_left = false;
-    if (pixels) r.last_pixel_size = codec_.pixel_size(index, s->get());
-    r.queue.push_back(std::move(s));
+    if (pixels) r.last_pixel_size = codec_.pixel_size(index, r.spare->get());
+    r.queue.push_back(std::move(r.spare));
   }
 }
 

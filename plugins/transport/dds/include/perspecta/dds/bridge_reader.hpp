@@ -56,6 +56,7 @@ class BridgeReader {
     std::deque<std::unique_ptr<OwnedSample>> queue;
     bool writer_left = false;          // an invalid sample said the writer is gone
     PixelSize last_pixel_size;         // of the part's last sample: the size the next one is primed for
+    std::unique_ptr<OwnedSample> spare;   // primed, waiting for the next take to fill it
   };
   static constexpr std::size_t kNoPart = std::size_t(-1);
   // `index`: the part's index in the codec's parts, or kNoPart for the tick topic.
