@@ -59,14 +59,14 @@ INSTANTIATE_TEST_SUITE_P(Configs, UserConfig, ::testing::ValuesIn(user_configs()
 // each; re-measure with
 //   build/bin/perspecta run configs/perspective_taking.yaml --frames 10 --out runs/demo
 // (node `evaluate`'s final lines in runs/demo/metrics.jsonl). The head figures depend on
-// models/heads.forest (measured with the forest of cfbfa9f): re-measure after a new forest.
+// models/heads.forest (measured with run E of 2026-12-22): re-measure after a new forest.
 constexpr double kDemoHeadDetection = 1.0;        // measured 20/20
-constexpr double kDemoMaxHeadAngleDeg = 16.0;     // measured 14.5 deg (forest of cfbfa9f)
+constexpr double kDemoMaxHeadAngleDeg = 9.0;      // measured 8.5 deg (forest run E of 2026-12-22; 14.5 with cfbfa9f's)
 constexpr double kDemoObjectRecall = 1.0;         // measured 60/60
 constexpr double kDemoLabelAccuracy = 1.0;        // measured 60/60
 constexpr double kDemoS = 0.98;                   // measured 120/120
-constexpr double kDemoL = 0.30;                   // measured 0.383 (46/120): the head's yaw error limits it
-constexpr double kDemoP = 0.30;                   // measured 0.383
+constexpr double kDemoL = 0.72;                   // measured 0.725 (87/120): the head's yaw error limits it
+constexpr double kDemoP = 0.72;                   // measured 0.725
 constexpr double kDemoTruthP = 1.0;               // variant truth: measured 120/120
 
 using perspecta_test::final_metrics;
