@@ -65,6 +65,19 @@ std::size_t decode_all(const fs::path& bag, std::vector<perspecta::cdr::Value>* 
   return n;
 }
 
+// A writable copy of the rosbag2 project's cdr_test .db3 in a fresh folder, changed by `sql`.
+fs::path edited_cdr_test_db3(const fs::path& bags, const std::string& test, const std::string& sql) {
+  const auto dir = perspecta::testing::fresh_test_dir("rosbag2", test);
+  const fs::path db = dir / (test + ".db3");
+  fs::copy_file(bags / "sqlite3-cdr_test" / "cdr_test_0.db3", db);
+  fs::permissions(db, fs::perms::owner_read | fs::perms::owner_write);
+  sqlite3* h = nullptr;
+  EXPECT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(h);
+  sqlite3_close(h);
+  return db;
+}
+
 }  // namespace
 
 TEST(Rosbag2, BagInfoMatchesMetadataOfEveryTestBag) {
@@ -136,18 +149,9 @@ TEST(Rosbag2, MissingTopicNamesTheBagAndItsTopics) {
 
 TEST(Rosbag2, Db3WithAnUnknownTypeIsListedAndItsDecodeNamesFileAndTopic) {
   PERSPECTA_REQUIRE_DATA(bags, "ros2-bags");
-  const auto dir = perspecta::testing::fresh_test_dir("rosbag2", "unknown-type");
-  const fs::path db = dir / "unknown.db3";
-  fs::copy_file(bags / "sqlite3-cdr_test" / "cdr_test_0.db3", db);
-  fs::permissions(db, fs::perms::owner_read | fs::perms::owner_write);
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(h,
-                         "UPDATE topics SET type='acme_msgs/msg/Gadget' WHERE name='/test_topic';"
-                         "DELETE FROM message_definitions WHERE topic_type='test_msgs/msg/BasicTypes';",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(h);
+  const fs::path db = edited_cdr_test_db3(bags, "unknown-type",
+                                          "UPDATE topics SET type='acme_msgs/msg/Gadget' WHERE name='/test_topic';"
+                                          "DELETE FROM message_definitions WHERE topic_type='test_msgs/msg/BasicTypes';");
   const BagInfo info = bag_info(db.string());
   EXPECT_EQ(info.unknown_types, std::vector<std::string>{"acme_msgs/msg/Gadget"});
   EXPECT_NE(format_bag_info(info).find("Unknown type:      acme_msgs/msg/Gadget"), std::string::npos);
@@ -174,18 +178,10 @@ TEST(Rosbag2, Db3WithAnUnknownTypeIsListedAndItsDecodeNamesFileAndTopic) {
 // bytes is the same case through the reader.
 TEST(Rosbag2, Db3NamesThatAreNotUtf8AreEscapedInErrors) {
   PERSPECTA_REQUIRE_DATA(bags, "ros2-bags");
-  const auto dir = perspecta::testing::fresh_test_dir("rosbag2", "not-utf8");
-  const fs::path db = dir / "not_utf8.db3";
-  fs::copy_file(bags / "sqlite3-cdr_test" / "cdr_test_0.db3", db);
-  fs::permissions(db, fs::perms::owner_read | fs::perms::owner_write);
-  sqlite3* h = nullptr;
-  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(h,
-                         "UPDATE topics SET name=CAST(X'2F746F70FF' AS TEXT), type=CAST(X'61FE2F6D73672F42' AS TEXT) "
-                         "WHERE name='/test_topic';",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(h);
+  const fs::path db = edited_cdr_test_db3(
+      bags, "not-utf8",
+      "UPDATE topics SET name=CAST(X'2F746F70FF' AS TEXT), type=CAST(X'61FE2F6D73672F42' AS TEXT) "
+      "WHERE name='/test_topic';");
   BagReader reader(db.string());
   bool checked = false;
   while (auto m = reader.next()) {
