@@ -41,8 +41,20 @@ class LintHandler : public YAML::EventHandler {
 
   std::vector<Diagnostic> out;
   int documents = 0;
+  // yaml-cpp 0.7 can report empty documents at one place for ever (a stray ',' at the start
+  // of a block, found by fuzz_config): a document that starts where the last one started
+  // means the parser does not move on.
+  bool stuck = false;
+  int stuck_pos = -1;   // byte offset of that place
 
   void OnDocumentStart(const YAML::Mark& m) override {
+    if (documents > 0 && m.pos == last_document_pos_) {
+      stuck = true;
+      stuck_pos = m.pos;
+      add(m, "", "YAML syntax error: the parser cannot go on here");
+      return;
+    }
+    last_document_pos_ = m.pos;
     if (++documents == 2)
       add(m, "", "a second YAML document (after '---'); a config file holds one document");
   }
@@ -79,6 +91,7 @@ class LintHandler : public YAML::EventHandler {
   void OnMapEnd() override { close(); }
 
  private:
+  int last_document_pos_ = -1;
   struct Frame {
     bool map = false;
     bool in_key = false;          // this collection is itself a key (reported; its content is not)
@@ -193,7 +206,12 @@ std::vector<Diagnostic> lint_yaml(const std::string& text, const std::string& fi
   LintHandler h(file);
   try {
     YAML::Parser parser(in);
-    while (parser.HandleNextDocument(h)) {
+    while (!h.stuck && parser.HandleNextDocument(h)) {
+    }
+    if (h.stuck && h.stuck_pos >= 0 && std::size_t(h.stuck_pos) < text.size()) {
+      // Name what stops it: the first character from there that is not white space.
+      const auto at = text.find_first_not_of(" \t\r\n", std::size_t(h.stuck_pos));
+      if (at != std::string::npos) h.out.back().message += ": unexpected " + quoted_text(text.substr(at, 1));
     }
   } catch (const YAML::Exception& e) {
     h.out.push_back(Diagnostic{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + escape_invalid_utf8(e.msg)});
