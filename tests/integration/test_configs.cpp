@@ -105,6 +105,24 @@ TEST(Demo, MarkerlessPerspectiveTakingScoresEveryStageAgainstTheTruth) {
   EXPECT_GE(final_metrics(dir / "truth")["P_accuracy"], kDemoTruthP);
 }
 
+// The figures of `scripts/demo` (all 30 frames) quoted in docs/perspective_taking.md and the
+// README's demo: measured 2026-12-22 with forest run E: heads 60/60 (8.0 deg, yaw 4.5 deg),
+// objects 180/180, S 1.000, L = P 0.803 (289/360). Deterministic; the margin covers one entry.
+TEST(Demo, AllThirtyFramesAsScriptsDemoRunsThem) {
+  const fs::path cfg = kConfigs / "perspective_taking.yaml";
+  const auto dir = perspecta_test::temp_dir("demo30");
+  const auto r = run_perspecta("run " + cfg.string() + " --quiet --out " + (dir / "run").string(), false);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  auto m = final_metrics(dir / "run");
+  EXPECT_EQ(m["entries"], 360.0);
+  EXPECT_GE(m["head_detection"], 1.0);
+  EXPECT_LE(m["head_angle_error_deg"], 8.5);
+  EXPECT_GE(m["object_recall"], 1.0);
+  EXPECT_GE(m["S_accuracy"], 1.0 - 1e-9);
+  EXPECT_GE(m["L_accuracy"], 288.0 / 360.0 - 1e-9);
+  EXPECT_GE(m["P_accuracy"], 288.0 / 360.0 - 1e-9);
+}
+
 TEST(Demo, IsDeterministic) {
   const fs::path cfg = kConfigs / "perspective_taking.yaml";
   ASSERT_TRUE(fs::exists(cfg)) << cfg;
