@@ -4,7 +4,7 @@
 #include <set>
 #include <vector>
 
-#include "perspecta/eval/visibility_eval.hpp"   // match_heads: eval.perception's greedy nearest pairs
+#include "perspecta/eval/matching.hpp"   // nearest_pairs: eval.perception's greedy matching
 #include "perspecta/messages/rgbd_frame.hpp"
 #include "perspecta/synthetic/scene_generator.hpp"
 #include "perspecta/synthetic/scene_parser.hpp"
@@ -78,8 +78,7 @@ MissDiagnosis diagnose_misses(const std::shared_ptr<const ObjectClassifier>& mod
       const auto& to = truth.objects.objects;
       std::vector<Eigen::Vector3d> true_centres;
       for (const auto& o : to) true_centres.push_back(o.position_R);
-      const std::vector<int> pair = eval::match_heads(std::vector<int>(centres.size(), 0), centres,
-                                                      std::vector<int>(to.size(), 0), true_centres, {true, d.match_m});
+      const std::vector<int> pair = eval::nearest_pairs(centres, true_centres, d.match_m);
       std::vector<int> emitted_of_true(to.size(), -1);
       for (std::size_t e = 0; e < pair.size(); ++e)
         if (pair[e] >= 0) emitted_of_true[std::size_t(pair[e])] = int(e);

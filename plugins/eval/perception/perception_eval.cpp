@@ -5,23 +5,13 @@
 #include <limits>
 #include <map>
 
-#include "perspecta/eval/visibility_eval.hpp"   // match_heads: greedy nearest pairs
+#include "perspecta/eval/matching.hpp"
 
 namespace perspecta::eval {
 
 namespace {
 double ratio(std::int64_t a, std::int64_t b) {
   return b ? double(a) / double(b) : std::numeric_limits<double>::quiet_NaN();
-}
-std::map<int, int> positions(const std::vector<int>& ids) {
-  std::map<int, int> m;
-  for (std::size_t k = 0; k < ids.size(); ++k) m.emplace(ids[k], int(k));
-  return m;
-}
-// Nearest one-to-one pairs (the head evaluators' greedy matching, reused for objects).
-std::vector<int> nearest_pairs(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b,
-                               double radius) {
-  return match_heads(std::vector<int>(a.size(), 0), a, std::vector<int>(b.size(), 0), b, {true, radius});
 }
 }  // namespace
 
@@ -65,12 +55,12 @@ PerceptionScore score_perception(const PerceptionMatrix& P, const HeadPoses& hea
   const auto& th = truth.heads.heads;
   const auto& to = truth.objects.objects;
   // The estimates P was built from, by id.
-  const auto est_head = positions([&] {
+  const auto est_head = index_by_id([&] {
     std::vector<int> v;
     for (const auto& h : heads.heads) v.push_back(h.id);
     return v;
   }());
-  const auto est_obj = positions([&] {
+  const auto est_obj = index_by_id([&] {
     std::vector<int> v;
     for (const auto& o : objects.objects) v.push_back(o.id);
     return v;
@@ -136,8 +126,8 @@ PerceptionScore score_perception(const PerceptionMatrix& P, const HeadPoses& hea
   s.frames_with_person_part = s.person_parts > 0;
 
   // Entries. Truth of S and L: the scene's exact values for the true head and true object.
-  const auto tv_h = positions(truth.visibility.head_ids), tv_o = positions(truth.visibility.object_ids);
-  const auto ts_h = positions(truth.sides.head_ids), ts_o = positions(truth.sides.object_ids);
+  const auto tv_h = index_by_id(truth.visibility.head_ids), tv_o = index_by_id(truth.visibility.object_ids);
+  const auto ts_h = index_by_id(truth.sides.head_ids), ts_o = index_by_id(truth.sides.object_ids);
   std::vector<int> head_of_true(th.size(), -1), obj_of_true(to.size(), -1);
   for (std::size_t j = 0; j < hm.size(); ++j)
     if (hm[j] >= 0) head_of_true[std::size_t(hm[j])] = int(j);

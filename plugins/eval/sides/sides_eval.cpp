@@ -1,9 +1,7 @@
 #include "perspecta/eval/sides_eval.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <sstream>
 
 namespace perspecta::eval {
@@ -32,70 +30,26 @@ SideCounts& SideCounts::operator+=(const SideCounts& o) {
   return *this;
 }
 
-namespace {
-std::vector<int> pair_heads(const SideMatrix& est, const SideMatrix& truth, bool by_position,
-                            const std::vector<Eigen::Vector3d>& en, const std::vector<Eigen::Vector3d>& tn,
-                            double radius) {
-  std::vector<int> out(std::size_t(est.heads), -1);
-  if (!by_position) {
-    std::map<int, int> pos;
-    for (std::size_t k = 0; k < truth.head_ids.size(); ++k) pos.emplace(truth.head_ids[k], int(k));
-    for (std::size_t k = 0; k < est.head_ids.size(); ++k) {
-      auto it = pos.find(est.head_ids[k]);
-      if (it != pos.end()) out[k] = it->second;
-    }
-    return out;
-  }
-  if (en.size() != std::size_t(est.heads) || tn.size() != std::size_t(truth.heads))
-    throw RuntimeFailure("eval.sides: position matching needs one nose tip per head of the estimate and the truth");
-  struct P {
-    double d;
-    int e, t;
-  };
-  std::vector<P> ps;
-  for (std::size_t e = 0; e < en.size(); ++e)
-    for (std::size_t t = 0; t < tn.size(); ++t)
-      if ((en[e] - tn[t]).norm() <= radius) ps.push_back({(en[e] - tn[t]).norm(), int(e), int(t)});
-  std::sort(ps.begin(), ps.end(), [](const P& a, const P& b) {
-    return a.d < b.d || (a.d == b.d && (a.e < b.e || (a.e == b.e && a.t < b.t)));
-  });
-  std::vector<bool> used(tn.size(), false);
-  for (const P& p : ps)
-    if (out[std::size_t(p.e)] < 0 && !used[std::size_t(p.t)]) out[std::size_t(p.e)] = p.t, used[std::size_t(p.t)] = true;
-  return out;
-}
-}  // namespace
-
 SideCounts compare_sides(const SideMatrix& est, const SideMatrix& truth, bool by_position,
                          const std::vector<Eigen::Vector3d>& est_noses, const std::vector<Eigen::Vector3d>& true_noses,
                          double radius_m) {
+  if (by_position && (est_noses.size() != std::size_t(est.heads) || true_noses.size() != std::size_t(truth.heads)))
+    throw RuntimeFailure("eval.sides: position matching needs one nose tip per head of the estimate and the truth");
   SideCounts c;
-  const std::vector<int> hm = pair_heads(est, truth, by_position, est_noses, true_noses, radius_m);
-  std::map<int, int> tobj;
-  for (std::size_t i = 0; i < truth.object_ids.size(); ++i) tobj.emplace(truth.object_ids[i], int(i));
-  std::vector<bool> hu(std::size_t(truth.heads), false), ou(std::size_t(truth.objects), false);
-  for (int j = 0; j < est.heads; ++j) {
-    const int tj = hm[std::size_t(j)];
-    if (tj >= 0) hu[std::size_t(tj)] = true;
-    for (int i = 0; i < est.objects; ++i) {
-      auto it = tobj.find(est.object_ids[std::size_t(i)]);
-      if (tj < 0 || it == tobj.end()) {
-        ++c.unmatched;
-        continue;
-      }
-      ou[std::size_t(it->second)] = true;
-      const std::size_t ke = std::size_t(j) * est.objects + i, kt = std::size_t(tj) * truth.objects + it->second;
-      ++c.confusion[std::size_t(truth.sides[kt])][std::size_t(est.sides[ke])];
-      if (ke < est.azimuth_rad.size() && kt < truth.azimuth_rad.size()) {
-        c.abs_azimuth_error_sum += std::abs(angle_difference(est.azimuth_rad[ke], truth.azimuth_rad[kt]));
-        ++c.azimuth_pairs;
-      }
-    }
-  }
-  std::int64_t h = 0, o = 0;
-  for (bool b : hu) h += b;
-  for (bool b : ou) o += b;
-  c.missed = std::int64_t(truth.heads) * truth.objects - h * o;
+  const std::vector<int> hm =
+      match_heads(est.head_ids, est_noses, truth.head_ids, true_noses, {by_position, radius_m});
+  const EntryTally tally =
+      pair_entries(hm, est.object_ids, truth.heads, truth.object_ids, [&](int j, int i, int tj, int ti) {
+        const std::size_t ke = std::size_t(j) * std::size_t(est.objects) + std::size_t(i);
+        const std::size_t kt = std::size_t(tj) * std::size_t(truth.objects) + std::size_t(ti);
+        ++c.confusion[std::size_t(truth.sides[kt])][std::size_t(est.sides[ke])];
+        if (ke < est.azimuth_rad.size() && kt < truth.azimuth_rad.size()) {
+          c.abs_azimuth_error_sum += std::abs(angle_difference(est.azimuth_rad[ke], truth.azimuth_rad[kt]));
+          ++c.azimuth_pairs;
+        }
+      });
+  c.unmatched = tally.unmatched;
+  c.missed = tally.missed;
   return c;
 }
 

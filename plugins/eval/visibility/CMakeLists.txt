@@ -1,4 +1,5 @@
+include(${CMAKE_CURRENT_SOURCE_DIR}/../matching.cmake)
 add_library(visibility_eval_algo STATIC visibility_eval.cpp)
 target_include_directories(visibility_eval_algo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(visibility_eval_algo PUBLIC perspecta_sdk)
+target_link_libraries(visibility_eval_algo PUBLIC perspecta_sdk eval_matching)
 perspecta_add_plugin(eval_visibility SOURCES node.cpp LIBRARIES visibility_eval_algo)

@@ -1,9 +1,7 @@
 #include "perspecta/eval/visibility_eval.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <sstream>
 
 namespace perspecta::eval {
@@ -15,42 +13,6 @@ double VisibilityCounts::accuracy() const {
 VisibilityCounts& VisibilityCounts::operator+=(const VisibilityCounts& o) {
   tp += o.tp, tn += o.tn, fp += o.fp, fn += o.fn, unmatched += o.unmatched, missed += o.missed;
   return *this;
-}
-
-std::vector<int> match_heads(const std::vector<int>& est_ids, const std::vector<Eigen::Vector3d>& est_noses,
-                             const std::vector<int>& true_ids, const std::vector<Eigen::Vector3d>& true_noses,
-                             const HeadMatching& matching) {
-  std::vector<int> out(est_ids.size(), -1);
-  if (!matching.by_position) {
-    std::map<int, int> pos;
-    for (std::size_t k = 0; k < true_ids.size(); ++k) pos.emplace(true_ids[k], int(k));
-    for (std::size_t k = 0; k < est_ids.size(); ++k) {
-      auto it = pos.find(est_ids[k]);
-      if (it != pos.end()) out[k] = it->second;
-    }
-    return out;
-  }
-  // Greedy nearest pairs, closest first, each true head used once.
-  struct Pair {
-    double d;
-    int e, t;
-  };
-  std::vector<Pair> pairs;
-  for (std::size_t e = 0; e < est_noses.size(); ++e)
-    for (std::size_t t = 0; t < true_noses.size(); ++t) {
-      const double d = (est_noses[e] - true_noses[t]).norm();
-      if (d <= matching.radius_m) pairs.push_back({d, int(e), int(t)});
-    }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
-    return a.d < b.d || (a.d == b.d && (a.e < b.e || (a.e == b.e && a.t < b.t)));
-  });
-  std::vector<bool> used(true_noses.size(), false);
-  for (const Pair& p : pairs)
-    if (out[std::size_t(p.e)] < 0 && !used[std::size_t(p.t)]) {
-      out[std::size_t(p.e)] = p.t;
-      used[std::size_t(p.t)] = true;
-    }
-  return out;
 }
 
 namespace {
@@ -65,32 +27,16 @@ VisibilityCounts compare_visibility(const VisibilityMatrix& est, const Visibilit
                                     const HeadMatching& matching) {
   VisibilityCounts c;
   const std::vector<int> hm = match_heads(est.head_ids, noses(est), truth.head_ids, noses(truth), matching);
-  std::map<int, int> tobj;
-  for (std::size_t i = 0; i < truth.object_ids.size(); ++i) tobj.emplace(truth.object_ids[i], int(i));
-  std::vector<bool> true_head_used(std::size_t(truth.heads), false);
-  std::vector<bool> true_obj_seen(std::size_t(truth.objects), false);
-  for (int j = 0; j < est.heads; ++j) {
-    const int tj = hm[std::size_t(j)];
-    if (tj >= 0) true_head_used[std::size_t(tj)] = true;
-    for (int i = 0; i < est.objects; ++i) {
-      auto it = tobj.find(est.object_ids[std::size_t(i)]);
-      if (tj < 0 || it == tobj.end()) {
-        ++c.unmatched;
-        continue;
-      }
-      true_obj_seen[std::size_t(it->second)] = true;
-      const bool e = est.visible(j, i), t = truth.visible(tj, it->second);
-      if (e && t) ++c.tp;
-      else if (!e && !t) ++c.tn;
-      else if (e) ++c.fp;
-      else ++c.fn;
-    }
-  }
-  // True pairs without an estimate.
-  std::int64_t heads_used = 0, objs_seen = 0;
-  for (bool b : true_head_used) heads_used += b;
-  for (bool b : true_obj_seen) objs_seen += b;
-  c.missed = std::int64_t(truth.heads) * truth.objects - heads_used * objs_seen;
+  const EntryTally tally =
+      pair_entries(hm, est.object_ids, truth.heads, truth.object_ids, [&](int j, int i, int tj, int ti) {
+        const bool e = est.visible(j, i), t = truth.visible(tj, ti);
+        if (e && t) ++c.tp;
+        else if (!e && !t) ++c.tn;
+        else if (e) ++c.fp;
+        else ++c.fn;
+      });
+  c.unmatched = tally.unmatched;
+  c.missed = tally.missed;
   return c;
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 
+#include "perspecta/eval/matching.hpp"
 #include "perspecta/messages/head_poses.hpp"
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/perception.hpp"

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "perspecta/eval/matching.hpp"
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/perception.hpp"
 #include "perspecta/messages/scene_truth.hpp"
@@ -21,22 +22,9 @@ struct VisibilityCounts {
   VisibilityCounts& operator+=(const VisibilityCounts& o);
 };
 
-// How estimated heads are paired with true heads: by id, or each estimated head with the
-// nearest true nose tip within `radius_m` (estimators whose ids are arbitrary).
-struct HeadMatching {
-  bool by_position = false;
-  double radius_m = 0.3;
-};
-
 // Compares S with the truth; objects are paired by id.
 VisibilityCounts compare_visibility(const VisibilityMatrix& estimate, const VisibilityMatrix& truth,
                                     const HeadMatching& matching = {});
-
-// Pairs estimated heads (by id or nose position) with true heads: index into the truth's
-// heads for each estimated head, -1 when unmatched. Shared by the evaluators.
-std::vector<int> match_heads(const std::vector<int>& est_ids, const std::vector<Eigen::Vector3d>& est_noses,
-                             const std::vector<int>& true_ids, const std::vector<Eigen::Vector3d>& true_noses,
-                             const HeadMatching& matching);
 
 class VisibilityEvaluator : public Node {
  public:
