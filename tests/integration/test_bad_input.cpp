@@ -72,7 +72,24 @@ double at(const DemoRun& r, const std::string& node, const std::string& name, st
   return f == k->second.end() ? std::nan("") : f->second;
 }
 
-int entries(const nlohmann::json& p) { return p["heads"].get<int>() * p["objects"].get<int>(); }
+// Every per-frame metric in `expected` has its value on frames [from, to).
+struct Expected {
+  const char* node;
+  const char* metric;
+  double value;
+};
+void expect_on_frames(const DemoRun& r, std::int64_t from, std::int64_t to, std::initializer_list<Expected> expected) {
+  for (std::int64_t k = from; k < to; ++k)
+    for (const Expected& e : expected) EXPECT_EQ(at(r, e.node, e.metric, k), e.value) << e.node << "." << e.metric << ", frame " << k;
+}
+
+// P of frames [from, to): `heads` rows (-1: any) and `objects` columns (-1: any).
+void expect_p_size(const DemoRun& r, std::size_t from, std::size_t to, int heads, int objects) {
+  for (std::size_t k = from; k < to; ++k) {
+    if (heads >= 0) EXPECT_EQ(r.perception[k]["heads"].get<int>(), heads) << "frame " << k;
+    if (objects >= 0) EXPECT_EQ(r.perception[k]["objects"].get<int>(), objects) << "frame " << k;
+  }
+}
 
 }  // namespace
 
@@ -80,14 +97,10 @@ TEST(BadInput, EmptyCloudGivesEmptyResultsAndSaysWhy) {
   const DemoRun r = run_demo_on("bad_input_empty", 3);
   ASSERT_EQ(r.exit_code, 0) << r.log;
   ASSERT_EQ(r.perception.size(), 3u) << r.log;
-  for (std::int64_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(at(r, "objects", "empty_cloud", k), 1.0) << k;
-    EXPECT_EQ(at(r, "objects", "objects", k), 0.0) << k;
-    EXPECT_EQ(at(r, "extrinsics", "no_floor", k), 1.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "no_heads", k), 1.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "no_objects", k), 1.0) << k;
-    EXPECT_EQ(entries(r.perception[std::size_t(k)]), 0) << k;
-  }
+  expect_on_frames(r, 0, 3,
+                   {{"objects", "empty_cloud", 1.0}, {"objects", "objects", 0.0}, {"extrinsics", "no_floor", 1.0},
+                    {"evaluate", "no_heads", 1.0}, {"evaluate", "no_objects", 1.0}});
+  expect_p_size(r, 0, 3, 0, 0);
   EXPECT_NE(r.log.find("the cloud is empty"), std::string::npos) << r.log;
 }
 
@@ -95,13 +108,10 @@ TEST(BadInput, NoTableGivesNoObjectsAndSaysWhy) {
   const DemoRun r = run_demo_on("bad_input_no_table", 3);
   ASSERT_EQ(r.exit_code, 0) << r.log;
   ASSERT_EQ(r.perception.size(), 3u) << r.log;
-  for (std::int64_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(at(r, "objects", "no_table", k), 1.0) << k;
-    EXPECT_EQ(at(r, "objects", "empty_cloud", k), 0.0) << k;
-    EXPECT_EQ(at(r, "objects", "objects", k), 0.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "no_objects", k), 1.0) << k;
-    EXPECT_EQ(r.perception[std::size_t(k)]["objects"].get<int>(), 0) << k;
-  }
+  expect_on_frames(r, 0, 3,
+                   {{"objects", "no_table", 1.0}, {"objects", "empty_cloud", 0.0}, {"objects", "objects", 0.0},
+                    {"evaluate", "no_objects", 1.0}});
+  expect_p_size(r, 0, 3, -1, 0);
   EXPECT_NE(r.log.find("no table"), std::string::npos) << r.log;
 }
 
@@ -109,45 +119,29 @@ TEST(BadInput, NoPersonGivesNoHeadsAndAnEmptyP) {
   const DemoRun r = run_demo_on("bad_input_no_person", 3);
   ASSERT_EQ(r.exit_code, 0) << r.log;
   ASSERT_EQ(r.perception.size(), 3u) << r.log;
-  for (std::int64_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(at(r, "evaluate", "no_heads", k), 1.0) << k;
-    EXPECT_EQ(r.perception[std::size_t(k)]["heads"].get<int>(), 0) << k;
-    EXPECT_EQ(entries(r.perception[std::size_t(k)]), 0) << k;
-    // The table and its two objects are still found.
-    EXPECT_EQ(at(r, "objects", "no_table", k), 0.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "found_objects", k), 2.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "spurious_objects", k), 0.0) << k;
-  }
+  // No head, so P is empty; the table and its two objects are still found.
+  expect_on_frames(r, 0, 3,
+                   {{"evaluate", "no_heads", 1.0}, {"objects", "no_table", 0.0}, {"evaluate", "found_objects", 2.0},
+                    {"evaluate", "spurious_objects", 0.0}});
+  expect_p_size(r, 0, 3, 0, -1);
 }
 
 TEST(BadInput, NoFloorKeepsTheRoughMountingAndSaysSo) {
   const DemoRun r = run_demo_on("bad_input_no_floor", 3);
   ASSERT_EQ(r.exit_code, 0) << r.log;
   ASSERT_EQ(r.perception.size(), 3u) << r.log;
-  for (std::int64_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(at(r, "extrinsics", "no_floor", k), 1.0) << k;
-    // The rough mounting is the scene's: the table, its objects and the person are found.
-    EXPECT_EQ(at(r, "objects", "no_table", k), 0.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "found_objects", k), 2.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "found_heads", k), 1.0) << k;
-  }
+  // The rough mounting is the scene's: the table, its objects and the person are found.
+  expect_on_frames(r, 0, 3,
+                   {{"extrinsics", "no_floor", 1.0}, {"objects", "no_table", 0.0}, {"evaluate", "found_objects", 2.0},
+                    {"evaluate", "found_heads", 1.0}});
 }
 
 TEST(BadInput, TurningAwayEmptiesPInsteadOfKeepingTheLastOne) {
   const DemoRun r = run_demo_on("bad_input_turn_away", 6);
   ASSERT_EQ(r.exit_code, 0) << r.log;
   ASSERT_EQ(r.perception.size(), 6u) << r.log;
-  // Frames 0-1: the person and the three objects.
-  for (std::size_t k = 0; k < 2; ++k) {
-    EXPECT_EQ(r.perception[k]["heads"].get<int>(), 1) << k;
-    EXPECT_EQ(r.perception[k]["objects"].get<int>(), 3) << k;
-  }
-  // Frames 3-5: floor and wall only.
-  for (std::int64_t k = 3; k < 6; ++k) {
-    EXPECT_EQ(entries(r.perception[std::size_t(k)]), 0) << k;
-    EXPECT_EQ(r.perception[std::size_t(k)]["objects"].get<int>(), 0) << k;
-    EXPECT_EQ(at(r, "objects", "no_table", k), 1.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "no_heads", k), 1.0) << k;
-    EXPECT_EQ(at(r, "evaluate", "no_objects", k), 1.0) << k;
-  }
+  // Frames 0-1: the person and the three objects; frames 3-5: floor and wall only.
+  expect_p_size(r, 0, 2, 1, 3);
+  expect_p_size(r, 3, 6, 0, 0);
+  expect_on_frames(r, 3, 6, {{"objects", "no_table", 1.0}, {"evaluate", "no_heads", 1.0}, {"evaluate", "no_objects", 1.0}});
 }
