@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../sink_test_messages.hpp"
 #include "perspecta/messages.hpp"
 #include "perspecta/sinks/foxglove_json.hpp"
 #include "perspecta/sinks/foxglove_sink.hpp"
@@ -19,23 +20,8 @@ using nlohmann::json;
 namespace {
 
 void push_tick(perspecta::testing::Harness& h, int i) {
-  auto f = std::make_shared<RgbdFrame>();
-  f->index = i;
-  f->stamp = 10.0 + i / 30.0;
-  f->rgb = ColorImage(8, 6, 100);
-  f->depth = DepthImage(8, 6, 1.5f);
-  f->intrinsics = {6, 6, 3.5, 2.5, 8, 6};
-  f->T_R_K = camera_mount(0.575, deg2rad(26));
-  auto heads = std::make_shared<HeadPoses>();
-  HeadPose hp;
-  hp.id = 3;
-  hp.centre_K = {2.0, 0.1, 0.0};
-  hp.T_K_H = pose_from_ypr({1.9, 0.1, 0.0}, kPi, 0.1, 0);
-  heads->heads = {hp};
-  auto metrics = std::make_shared<Metrics>();
-  metrics->set("accuracy", 0.75);
-  h.push("frame", f).push("cloud", std::make_shared<PointCloud>(cloud_from_frame(*f))).push("heads", heads)
-      .push("metrics", metrics);
+  const auto t = perspecta_test::sink_tick(i, false);
+  h.push("frame", t.frame).push("cloud", t.cloud).push("heads", t.heads).push("metrics", t.metrics);
 }
 
 double stat(const Metrics& m, const std::string& name) {

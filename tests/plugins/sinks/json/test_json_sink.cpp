@@ -15,6 +15,7 @@
 #include "perspecta/messages.hpp"
 #include "perspecta/sinks/json_sink.hpp"
 #include "perspecta/testing/harness.hpp"
+#include "perspecta/testing/temp_dir.hpp"
 
 namespace {
 
@@ -22,28 +23,7 @@ namespace fs = std::filesystem;
 using namespace perspecta;
 using perspecta::sinks::JsonSink;
 
-// Per-process temporary folders (ctest may run the cases of one binary in parallel),
-// removed at exit unless PERSPECTA_KEEP_TEST_FILES is set.
-struct TempDirs {
-  std::vector<fs::path> dirs;
-  ~TempDirs() {
-    if (std::getenv("PERSPECTA_KEEP_TEST_FILES")) return;
-    for (const auto& d : dirs) {
-      std::error_code ec;
-      fs::remove_all(d, ec);
-    }
-  }
-};
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("perspecta-test-sink-json-" + std::to_string(::getpid()) + "-" + name);
-  static TempDirs temp;
-  temp.dirs.push_back(d);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return perspecta::testing::fresh_test_dir("sink-json", name); }
 
 std::vector<std::string> lines_of(const fs::path& f) {
   std::ifstream in(f);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../../../support/node_client.hpp"
+#include "../sink_test_messages.hpp"
 #include "perspecta/mcap/stream_reader.hpp"
 #include "perspecta/mcap/summary_reader.hpp"
 #include "perspecta/messages.hpp"
@@ -22,34 +23,9 @@ using namespace perspecta;
 namespace {
 
 void feed_tick(perspecta::testing::Harness& h, int i) {
-  auto f = std::make_shared<RgbdFrame>();
-  f->index = i;
-  f->stamp = 10.0 + i / 30.0;
-  f->rgb = ColorImage(8, 6, 100);
-  f->depth = DepthImage(8, 6, 1.5f);
-  f->intrinsics = {6, 6, 3.5, 2.5, 8, 6};
-  f->T_R_K = camera_mount(0.575, deg2rad(26));
-  f->has_world_pose = true;
-  auto cloud = std::make_shared<PointCloud>(cloud_from_frame(*f));
-  auto heads = std::make_shared<HeadPoses>();
-  HeadPose hp;
-  hp.id = 3;
-  hp.centre_K = {2.0, 0.1, 0.0};
-  hp.T_K_H = pose_from_ypr({1.9, 0.1, 0.0}, kPi, 0.1, 0);
-  heads->heads = {hp};
-  auto objects = std::make_shared<Objects>();
-  objects->objects = {{1, "mug", {1.0, 0.2, 0.8}, 0.05, 1.0}, {2, "book", {1.2, -0.3, 0.8}, 0.1, 1.0}};
-  auto vis = std::make_shared<VisibilityMatrix>();
-  vis->heads = 1;
-  vis->objects = 2;
-  vis->traces = {{true, {1.9, 0.1, 0}, {1, 0.2, 0.3}, {1, 0.2, 0.3}}, {false, {1.9, 0.1, 0}, {1.2, -0.3, 0.3}, {1.5, 0, 0.1}}};
-  auto views = std::make_shared<ImageSet>();
-  views->names = {"person_3"};
-  views->images = {ColorImage(4, 3, 50)};
-  auto metrics = std::make_shared<Metrics>();
-  metrics->set("accuracy", 0.75);
-  h.push("frame", f).push("cloud", cloud).push("heads", heads).push("objects", objects).push("visibility", vis)
-      .push("views", views).push("metrics", metrics);
+  const auto t = perspecta_test::sink_tick(i);
+  h.push("frame", t.frame).push("cloud", t.cloud).push("heads", t.heads).push("objects", t.objects)
+      .push("visibility", t.visibility).push("views", t.views).push("metrics", t.metrics);
   h.tick();
 }
 
