@@ -5,6 +5,7 @@ add_library(perspecta_sdk SHARED
   src/dataset_player.cpp
   src/harness.cpp
   src/messages_json.cpp
+  src/names.cpp
   src/node_instance.cpp
   src/occlusion_trace_params.cpp
   src/params.cpp

@@ -10,6 +10,7 @@
 #include "perspecta/core/graph.hpp"
 #include "perspecta/core/variant_merge.hpp"
 #include "perspecta/data_text.hpp"
+#include "perspecta/yaml_syntax.hpp"
 #include "perspecta/core/yaml_lint.hpp"
 #include "perspecta/data.hpp"
 #include "yaml_support.hpp"
@@ -362,7 +363,8 @@ GraphConfig parse_graph(const std::string& text, const fs::path& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigErrors({Diagnostic{file_label(file), e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + escape_invalid_utf8(e.msg)}});
+    const YamlSyntaxError y = yaml_syntax_error(e);
+    throw ConfigErrors({Diagnostic{file_label(file), y.line, y.column, "", y.message}});
   }
   return parse_document(root, file, "");
 }

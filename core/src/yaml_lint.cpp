@@ -9,6 +9,7 @@
 #include <yaml-cpp/parser.h>
 
 #include "perspecta/data_text.hpp"
+#include "perspecta/yaml_syntax.hpp"
 
 namespace perspecta::core {
 
@@ -214,7 +215,8 @@ std::vector<Diagnostic> lint_yaml(const std::string& text, const std::string& fi
       if (at != std::string::npos) h.out.back().message += ": unexpected " + quoted_text(text.substr(at, 1));
     }
   } catch (const YAML::Exception& e) {
-    h.out.push_back(Diagnostic{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + escape_invalid_utf8(e.msg)});
+    const YamlSyntaxError y = yaml_syntax_error(e);
+    h.out.push_back(Diagnostic{file, y.line, y.column, "", y.message});
   }
   return h.out;
 }

@@ -12,24 +12,14 @@
 
 #include "perspecta/data_text.hpp"
 #include "perspecta/errors.hpp"
+#include "perspecta/names.hpp"
+#include "perspecta/yaml_syntax.hpp"
 
 namespace perspecta::synthetic {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
 
 // Collects every problem of a scene with its location, then throws them together.
 class Reader {
@@ -65,20 +55,13 @@ class Reader {
     }
     for (const auto& kv : n) {
       const std::string k = kv.first.Scalar();
-      bool known = false;
-      std::string best;
-      std::size_t best_d = 1000;
-      for (const char* c : keys) {
-        if (k == c) known = true;
-        const std::size_t d = edit_distance(k, c);
-        if (d < best_d) best_d = d, best = c;
-      }
-      if (!known) {
+      std::vector<std::string> names(keys.begin(), keys.end());
+      if (std::find(names.begin(), names.end(), k) == names.end()) {
         std::string valid;
         for (const char* c : keys) valid += std::string(valid.empty() ? "" : ", ") + c;
+        const std::string best = closest_name(k, names);
         error(kv.first, join(path, k),
-              "unknown key" + (best_d <= std::max<std::size_t>(2, k.size() / 3) ? " (did you mean '" + best + "'?)"
-                                                                                 : std::string()) +
+              "unknown key" + (best.empty() ? std::string() : " (did you mean '" + best + "'?)") +
                   "; valid keys: " + valid);
       }
     }
@@ -546,8 +529,7 @@ Scene parse_scene(const std::string& yaml_text, const fs::path& file, const Scen
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw InvalidInput(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                       ": YAML syntax error: " + escape_invalid_utf8(e.msg));
+    throw InvalidInput(yaml_syntax_error(e).located(file.string()));
   }
   Scene s;
   s.file = file;
