@@ -108,3 +108,20 @@ TEST(CsvSource, MismatchedColumnsAcrossFiles) {
     EXPECT_NE(std::string(e.what()).find("b.csv"), std::string::npos) << e.what();
   }
 }
+
+TEST(CsvSource, ASelectedIndexBeyondTheDemonstrationsNamesTheSourceAndTheValidRange) {
+  TempDir d("perspecta_test_csv5");
+  d.write("a.csv", "t,x\n0,0\n1,1\n");
+  d.write("b.csv", "t,x\n0,0\n1,2\n");
+  perspecta::testing::Harness h(std::make_unique<perspecta::CsvDemoSource>());
+  h.param("path", d.path.string()).param("demonstrations", perspecta::ParamValue(std::vector<double>{1, 2}));
+  try {
+    h.open();
+    FAIL() << "index 2 of 2 demonstrations accepted";
+  } catch (const perspecta::InvalidInput& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("index 2 is not one of the demonstrations of " + d.path.string() + " (they are 0..1)"),
+              std::string::npos)
+        << m;
+  }
+}
