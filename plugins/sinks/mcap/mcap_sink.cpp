@@ -1,5 +1,7 @@
 #include "perspecta/sinks/mcap_sink.hpp"
 
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "perspecta/errors.hpp"
@@ -88,7 +90,10 @@ void McapSink::write_bytes(const std::string& topic, const std::string& schema, 
       schema_id = schema_ids_.emplace(schema, id).first;
     }
     const auto id = static_cast<std::uint16_t>(channel_of_topic_.size() + 1);
-    writer_->add_channel({id, schema_id->second, topic, message_encoding, {}});
+    // ROS 2 channels carry their QoS, as rosbag2's own MCAP storage writes them.
+    std::map<std::string, std::string> metadata;
+    if (message_encoding == "cdr") metadata["offered_qos_profiles"] = ros2::offered_qos_profiles();
+    writer_->add_channel({id, schema_id->second, topic, message_encoding, std::move(metadata)});
     channel = channel_of_topic_.emplace(topic, id).first;
     schema_of_topic_[topic] = schema;
   }

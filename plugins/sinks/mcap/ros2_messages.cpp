@@ -46,6 +46,26 @@ void point_field(CdrWriter& w, const char* name, std::uint32_t offset) {
 
 std::string definition(const std::string& type) { return cdr::builtin_definition_text(type); }
 
+std::string offered_qos_profiles() {
+  // rmw_qos_profile_default; history 1 = KEEP_LAST, reliability 1 = RELIABLE, durability 2 =
+  // VOLATILE, liveliness 1 = AUTOMATIC; durations 0 = the default (infinite), as rosbag2 writes them.
+  return "- history: 1\n"
+         "  depth: 10\n"
+         "  reliability: 1\n"
+         "  durability: 2\n"
+         "  deadline:\n"
+         "    sec: 0\n"
+         "    nsec: 0\n"
+         "  lifespan:\n"
+         "    sec: 0\n"
+         "    nsec: 0\n"
+         "  liveliness: 1\n"
+         "  liveliness_lease_duration:\n"
+         "    sec: 0\n"
+         "    nsec: 0\n"
+         "  avoid_ros_namespace_conventions: false";
+}
+
 void image(CdrWriter& w, const ColorImage& bgr, double stamp, const std::string& frame_id) {
   const std::size_t step = std::size_t(bgr.width) * 3;
   w.reset();

@@ -2,9 +2,11 @@
 // message valid against @foxglove/schemas' JSON schemas.
 #include <cstring>
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "../../../support/node_client.hpp"
 #include "../sink_test_messages.hpp"
@@ -14,6 +16,7 @@
 #include "perspecta/rosbag2/bag_reader.hpp"
 #include "perspecta/sinks/foxglove_json.hpp"
 #include "perspecta/sinks/mcap_sink.hpp"
+#include "perspecta/testing/data.hpp"
 #include "perspecta/testing/harness.hpp"
 #include "perspecta/testing/temp_dir.hpp"
 
@@ -198,5 +201,59 @@ TEST(McapSink, AWriteFailureOnTheWriterThreadIsReportedNamingTheFile) {
     }
     EXPECT_NE(error.find("mcap"), std::string::npos) << error;
     EXPECT_NE(error.find("/dev/full"), std::string::npos) << error;
+  }
+}
+
+namespace {
+// The keys of a rosbag2 `offered_qos_profiles` YAML, nested keys as "deadline.sec".
+std::set<std::string> qos_keys(const std::string& yaml) {
+  const YAML::Node list = YAML::Load(yaml);
+  std::set<std::string> keys;
+  if (!list.IsSequence() || list.size() == 0) return keys;
+  for (const auto& kv : list[0]) {
+    const std::string k = kv.first.as<std::string>();
+    if (kv.second.IsMap())
+      for (const auto& sub : kv.second) keys.insert(k + "." + sub.first.as<std::string>());
+    else
+      keys.insert(k);
+  }
+  return keys;
+}
+}  // namespace
+
+TEST(McapSink, Ros2ChannelsOfferTheirQosAsRosbag2RecordsIt) {
+  const fs::path file = record("ros2-qos", "zstd", 2, "ros2");
+  const auto summary = mcap::read_summary(file.string());
+  ASSERT_TRUE(summary);
+  ASSERT_FALSE(summary->channels.empty());
+  std::set<std::string> ours;
+  int cdr_channels = 0;
+  for (const auto& [id, channel] : summary->channels) {
+    SCOPED_TRACE(channel.topic);
+    if (channel.message_encoding != "cdr") {   // the JSON channels (scene, views, metrics) are not ROS 2 topics
+      EXPECT_EQ(channel.metadata.count("offered_qos_profiles"), 0u);
+      continue;
+    }
+    ++cdr_channels;
+    ASSERT_EQ(channel.metadata.count("offered_qos_profiles"), 1u);
+    const YAML::Node qos = YAML::Load(channel.metadata.at("offered_qos_profiles"));
+    ASSERT_TRUE(qos.IsSequence());
+    ASSERT_EQ(qos.size(), 1u);
+    EXPECT_EQ(qos[0]["reliability"].as<int>(), 1);   // RELIABLE
+    EXPECT_EQ(qos[0]["durability"].as<int>(), 2);    // VOLATILE
+    EXPECT_EQ(qos[0]["history"].as<int>(), 1);       // KEEP_LAST
+    EXPECT_EQ(qos[0]["depth"].as<int>(), 10);
+    ours = qos_keys(channel.metadata.at("offered_qos_profiles"));
+  }
+  EXPECT_GE(cdr_channels, 5);   // /tf, /camera/calibration, /camera/rgb, /camera/depth, /cloud, views
+  // The same fields as a bag that rosbag2 itself recorded (its mcap-cdr_test bag).
+  PERSPECTA_REQUIRE_DATA(bags, "ros2-bags");
+  const auto theirs_summary = mcap::read_summary((bags / "mcap-cdr_test" / "cdr_test_0.mcap").string());
+  ASSERT_TRUE(theirs_summary);
+  ASSERT_FALSE(theirs_summary->channels.empty());
+  for (const auto& [id, channel] : theirs_summary->channels) {
+    SCOPED_TRACE(channel.topic);
+    ASSERT_EQ(channel.metadata.count("offered_qos_profiles"), 1u);
+    EXPECT_EQ(qos_keys(channel.metadata.at("offered_qos_profiles")), ours);
   }
 }

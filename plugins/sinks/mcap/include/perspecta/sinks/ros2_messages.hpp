@@ -25,6 +25,12 @@ inline constexpr const char* kTfMessage = "tf2_msgs/msg/TFMessage";
 // type's fields, then each type it names after a line of 80 '=' and "MSG: pkg/Name".
 std::string definition(const std::string& type);
 
+// A channel's `offered_qos_profiles` metadata, as rosbag2 records it (a YAML list of the
+// publishers' QoS, rmw's enum values): one publisher with ROS 2's default profile (keep last
+// 10, reliable, volatile, automatic liveliness, no deadline or lifespan), which is what
+// `ros2 bag play` then offers.
+std::string offered_qos_profiles();
+
 // Each encoder starts `out` anew (out.reset(): its capacity is kept) and writes one message;
 // out.bytes() is then the serialised message, header included.
 
