@@ -16,11 +16,14 @@
 #   multimodal_promp_from_start  modes, a ProMP per mode, the nearest mode conditioned on the start
 # The "from start" variants use the held-out start (where the robot is when it reproduces
 # the task), nothing else of the held-out demonstrations.
-# Another shape: copy this file and change demos.file (a sweep may not change a source:
-# sources are recorded once). tools/lasa_experiment runs the same learners on all 20
-# shapes (docs/learning.md).
+# The shapes are a sweep over the source's file: `perspecta ab` runs the graph once per shape
+# (each shape's demonstrations recorded once and replayed into every variant;
+# DIR/sweep/file=..._<Shape>.mat/, indexed by DIR/sweep.json). The variants' final
+# evaluate.rmse_aligned per shape are the columns of the LASA table in docs/learning.md
+# (tools/lasa_experiment makes the table; it also has dtw_mean_from_start and the mode
+# count, which no node here computes). The learners are deterministic.
 perspecta: 1
-description: LASA GShape, 5 demonstrations in, 2 held out; the paper's HMM pipeline, the DTW mean, GMR, ProMP, multi-modal
+description: LASA, all 20 shapes, 5 demonstrations in, 2 held out; the paper's HMM pipeline, the DTW mean, GMR, ProMP, multi-modal
 seed: 1
 nodes:
   demos:
@@ -32,6 +35,30 @@ nodes:
   evaluate:
     plugin: eval.trajectory
     inputs: { trajectory: learner.generalised, reference: demos.held_out }
+sweep:
+  node: demos
+  param: file
+  values:
+    - "${PERSPECTA_DATA}/lasa-handwriting/CShape.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/GShape.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/JShape.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/LShape.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Leaf_1.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Line.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Multi_Models_1.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Multi_Models_2.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Multi_Models_4.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/NShape.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/RShape.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Saeghe.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Sharpc.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Snake.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Spoon.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Sshape.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Trapezoid.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Worm.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/Zshape.mat"
+    - "${PERSPECTA_DATA}/lasa-handwriting/heee.mat"
 variants:
   hmm_keypoints: { learner: { plugin: learner.hmm_keypoints } }
   dtw_mean:      { learner: { plugin: learner.dtw_mean } }

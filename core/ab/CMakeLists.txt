@@ -10,6 +10,7 @@ add_library(perspecta_ab STATIC
   src/paired_t_test.cpp
   src/wilcoxon.cpp
   src/units.cpp
+  src/unit_comparison.cpp
   src/permutation_test.cpp
   src/bootstrap.cpp
   src/run_metrics.cpp

@@ -1,7 +1,10 @@
 #include "perspecta/core/ab_runner.hpp"
 #include "perspecta/core/config_check.hpp"
 
+#include <fstream>
 #include <iostream>
+#include <sstream>
+#include <tuple>
 
 #include "perspecta/ab/report_writer.hpp"
 #include "perspecta/ab/run_directory.hpp"
@@ -51,7 +54,93 @@ AbResult write_ab_report(const GraphConfig& cfg, const AbOptions& o,
   return res;
 }
 
+namespace {
+
+AbResult run_recorded_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o);
+
+// A sweep over a source's parameter: each value is its own recording, into which the
+// variants are replayed; units pair across the variants of one value, as without a sweep.
+AbResult run_source_sweep(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o) {
+  const YAML::Node sweep = cfg.root["sweep"];
+  const std::string node = sweep["node"].Scalar(), param = sweep["param"].Scalar();
+  const auto v = cfg.root["variants"];
+  if (!v || !v.IsMap() || v.size() == 0)
+    throw ConfigErrors({Diagnostic{cfg.file.string(), sweep["node"].Mark().line + 1, sweep["node"].Mark().column + 1,
+                                   "sweep.node",
+                                   "the sweep changes source node '" + node +
+                                       "', so each value is its own recording: add 'variants:' to compare on each "
+                                       "value's recording (a source sweep alone has nothing to pair)"}});
+  const std::vector<std::string> names = sweep_names(cfg);
+  // Validate every value with every variant before running anything; report them all.
+  std::vector<GraphConfig> configs;
+  std::vector<Diagnostic> errors;
+  for (const std::string& name : names) {
+    try {
+      GraphConfig sub = apply_sweep_value(cfg, name);
+      check_variants(sub, registry, o.variants.empty() ? variant_names(sub) : o.variants);
+      configs.push_back(std::move(sub));
+    } catch (const ConfigErrors& e) {
+      // A problem of the base graph comes once per value: report it once, for no value in
+      // particular. A value's own problem points at the value in `sweep.values`
+      // (apply_sweep_value keeps the marks).
+      for (const Diagnostic& d : e.diagnostics) {
+        bool seen = false;
+        for (Diagnostic& x : errors)
+          if (std::tie(x.file, x.line, x.column, x.path, x.message) == std::tie(d.file, d.line, d.column, d.path, d.message)) {
+            if (x.variant != d.variant && x.variant.rfind(param + "=", 0) == 0) x.variant.clear();
+            seen = true;
+          }
+        if (!seen) errors.push_back(d);
+      }
+    }
+  }
+  if (!errors.empty()) throw ConfigErrors(errors);
+  fs::create_directories(o.out_dir);
+  ab::SweepIndex index{node, param, {}};
+  AbResult res;
+  res.inputs_identical = true;
+  std::ostringstream md;
+  md << "# A/B sweep: " << (cfg.file.empty() ? std::string("config") : cfg.file.filename().string()) << "\n\n"
+     << "The sweep changes source node `" << node << "` (`" << param
+     << "`), so each value is its own recording of the sources, replayed into every variant; each value's "
+        "report pairs the variants by frame (docs/ab_report.md).\n\n"
+     << "| value | frames | input identity | report |\n|---|---|---|---|\n";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string folder = "sweep/" + variant_folder(names[i]);
+    AbOptions so = o;
+    so.out_dir = o.out_dir / folder;
+    if (o.progress) std::cerr << "[perspecta ab] sweep " << names[i] << "\n";
+    AbResult r = run_recorded_ab(configs[i], registry, so);
+    res.frames += r.frames;
+    res.inputs_identical = res.inputs_identical && r.inputs_identical;
+    if (res.variants.empty()) res.variants = r.variants;
+    res.sweep.push_back(names[i]);
+    const std::string prefix = param + "=";
+    index.runs.push_back({names[i], names[i].substr(prefix.size()), folder});
+    md << "| `" << names[i] << "` | " << r.frames << " | "
+       << (r.inputs_identical ? "OK: identical in every variant" : "**WARNING: input differed**") << " | [report](../"
+       << folder << "/report/report.md) |\n";
+  }
+  ab::write_sweep_index(o.out_dir.string(), index);
+  fs::create_directories(o.out_dir / "report");
+  res.report_markdown = o.out_dir / "report" / "report.md";
+  std::ofstream out(res.report_markdown, std::ios::binary);
+  out << md.str();
+  out.flush();
+  if (!out) throw InvalidInput("cannot write '" + res.report_markdown.string() + "'");
+  return res;
+}
+
+}  // namespace
+
 AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o) {
+  if (sweep_changes_source(cfg)) return run_source_sweep(cfg, registry, o);
+  return run_recorded_ab(cfg, registry, o);
+}
+
+namespace {
+
+AbResult run_recorded_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o) {
   const std::vector<std::string> variants = o.variants.empty() ? variant_names(cfg) : o.variants;
   // Validate everything before running anything, and report every failing variant.
   CheckedConfig checked = check_variants(cfg, registry, variants);
@@ -103,5 +192,7 @@ AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOption
   // 3. Pair by frame, test, plot, write the report.
   return write_ab_report(cfg, o, dirs, std::int64_t(recording.size()));
 }
+
+}  // namespace
 
 }  // namespace perspecta::core

@@ -227,7 +227,9 @@ int run_cli(int argc, char** argv) {
       AbResult res = !dist.merge.empty() ? merge_ab_runs(cfg, o)
                      : dist.jobs > 1     ? run_ab_jobs(config, cfg, reg, o, dist.jobs, plugin_paths)
                                          : run_ab(cfg, reg, o);
-      std::cout << "perspecta ab: " << res.variants.size() << " variants on " << res.frames << " recorded frames ("
+      std::cout << "perspecta ab: " << res.variants.size() << " variants";
+      if (!res.sweep.empty()) std::cout << " x " << res.sweep.size() << " values of a source sweep";
+      std::cout << " on " << res.frames << " recorded frames ("
                 << (res.inputs_identical ? "identical input in every variant" : "INPUT DIFFERED between variants")
                 << "); report " << res.report_markdown.string() << "\n";
       return kOk;

@@ -98,6 +98,9 @@ int run_launch(const std::string& config, const GraphConfig& cfg, const Distribu
 
 AbResult run_ab_jobs(const std::string& config, const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& o,
                      int jobs, const std::vector<std::string>& plugin_paths) {
+  if (sweep_changes_source(cfg))
+    throw InvalidInput("ab --jobs: " + config + " sweeps a parameter of source node '" + cfg.root["sweep"]["node"].Scalar() +
+                       "' (one recording per value); run it without --jobs");
   const std::vector<std::string> variants = o.variants.empty() ? variant_names(cfg) : o.variants;
   validated_variants(cfg, registry, variants);
   fs::create_directories(o.out_dir);
@@ -137,6 +140,9 @@ AbResult run_ab_jobs(const std::string& config, const GraphConfig& cfg, PluginRe
 }
 
 AbResult merge_ab_runs(const GraphConfig& cfg, const AbOptions& o) {
+  if (sweep_changes_source(cfg))
+    throw InvalidInput("ab --merge: " + cfg.file.string() + " sweeps a parameter of source node '" +
+                       cfg.root["sweep"]["node"].Scalar() + "' (one recording per value); run it without --jobs or --merge");
   const fs::path variants_dir = o.out_dir / "variants";
   std::error_code ec;
   if (!fs::is_directory(variants_dir, ec))

@@ -397,16 +397,71 @@ YAML::Node sweep_patch(const YAML::Node& sweep, const YAML::Node& value) {
   return patch;
 }
 
+
+// The sweep's node, param and values, or nullopt when the config has no well-formed sweep
+// (parse_document has reported what is wrong with it).
+std::optional<YAML::Node> sweep_of(const GraphConfig& g) {
+  const YAML::Node s = g.root["sweep"];
+  if (!s || !s.IsMap() || !s["node"] || !s["node"].IsScalar() || !s["param"] || !s["param"].IsScalar() ||
+      !s["values"] || !s["values"].IsSequence())
+    return std::nullopt;
+  return s;
+}
+
+std::string sweep_value_name(const YAML::Node& s, std::size_t i) {
+  return s["param"].Scalar() + "=" + scalar_text(s["values"][i]);
+}
+
+// The document with `patch` merged into its nodes, without `sweep:` (and without `variants:`
+// unless keep_variants), checked as `label`. The merged document shares the original nodes
+// (and so their marks): no text is regenerated.
+GraphConfig patched_document(const GraphConfig& g, const YAML::Node& patch, const std::string& label,
+                             bool keep_variants) {
+  YAML::Node root(YAML::NodeType::Map);
+  for (auto it = g.root.begin(); it != g.root.end(); ++it) {
+    const std::string k = key_text(it->first);
+    if (k == "sweep" || (k == "variants" && !keep_variants)) continue;
+    root.force_insert(it->first, k == "nodes" ? merge_variant_nodes(it->second, patch) : it->second);
+  }
+  GraphConfig out = parse_document(root, g.file, label);
+  out.base_dir = g.base_dir;
+  out.plugin_path = g.plugin_path;
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> sweep_names(const GraphConfig& g) {
+  std::vector<std::string> out;
+  if (const auto s = sweep_of(g))
+    for (std::size_t i = 0; i < (*s)["values"].size(); ++i) out.push_back(sweep_value_name(*s, i));
+  return out;
+}
 
 std::vector<std::string> variant_names(const GraphConfig& g) {
   std::vector<std::string> out;
   if (auto v = g.root["variants"]; v && v.IsMap())
     for (auto it = v.begin(); it != v.end(); ++it) out.push_back(key_text(it->first));
-  if (auto s = g.root["sweep"]; s && s.IsMap() && s["param"] && s["param"].IsScalar() && s["values"] && s["values"].IsSequence())
-    for (std::size_t i = 0; i < s["values"].size(); ++i)
-      out.push_back(s["param"].Scalar() + "=" + scalar_text(s["values"][i]));
+  for (auto& name : sweep_names(g)) out.push_back(std::move(name));
   return out;
+}
+
+bool sweep_changes_source(const GraphConfig& g) {
+  const auto s = sweep_of(g);
+  if (!s) return false;
+  for (const NodeConfig& n : g.nodes)
+    if (n.name == (*s)["node"].Scalar()) return n.inputs.empty();
+  return false;
+}
+
+GraphConfig apply_sweep_value(const GraphConfig& g, const std::string& name) {
+  if (const auto s = sweep_of(g))
+    for (std::size_t i = 0; i < (*s)["values"].size(); ++i)
+      if (sweep_value_name(*s, i) == name) return patched_document(g, sweep_patch(*s, (*s)["values"][i]), name, true);
+  const std::vector<std::string> names = sweep_names(g);
+  throw ConfigErrors({Diagnostic{file_label(g.file), 0, 0, "sweep",
+                                 "unknown sweep value '" + printable_utf8(name) + "'" + suggest(name, names) +
+                                     "; defined: " + list(names)}});
 }
 
 GraphConfig apply_variant(const GraphConfig& g, const std::string& variant) {
@@ -418,11 +473,10 @@ GraphConfig apply_variant(const GraphConfig& g, const std::string& variant) {
         patch = it->second;
         found = true;
       }
-  if (auto s = g.root["sweep"]; !found && s && s.IsMap() && s["node"] && s["node"].IsScalar() && s["param"] &&
-                                s["param"].IsScalar() && s["values"] && s["values"].IsSequence())
-    for (std::size_t i = 0; i < s["values"].size() && !found; ++i)
-      if (s["param"].Scalar() + "=" + scalar_text(s["values"][i]) == variant) {
-        patch = sweep_patch(s, s["values"][i]);
+  if (const auto s = sweep_of(g); !found && s)
+    for (std::size_t i = 0; i < (*s)["values"].size() && !found; ++i)
+      if (sweep_value_name(*s, i) == variant) {
+        patch = sweep_patch(*s, (*s)["values"][i]);
         found = true;
       }
   if (!found) {
@@ -431,17 +485,7 @@ GraphConfig apply_variant(const GraphConfig& g, const std::string& variant) {
                                    "unknown variant '" + printable_utf8(variant) + "'" + suggest(variant, names) +
                                        "; defined: " + list(names)}});
   }
-  // The merged document shares the original nodes (and so their marks): no text is regenerated.
-  YAML::Node root(YAML::NodeType::Map);
-  for (auto it = g.root.begin(); it != g.root.end(); ++it) {
-    const std::string k = key_text(it->first);
-    if (k == "variants" || k == "sweep") continue;
-    root.force_insert(it->first, k == "nodes" ? merge_variant_nodes(it->second, patch) : it->second);
-  }
-  GraphConfig out = parse_document(root, g.file, variant);
-  out.base_dir = g.base_dir;
-  out.plugin_path = g.plugin_path;
-  return out;
+  return patched_document(g, patch, variant, false);
 }
 
 void load_plugins_for(const GraphConfig& g, PluginRegistry& registry) {

@@ -1,5 +1,8 @@
 // `perspecta ab` and `perspecta compare` (issue 6): identical input, same numbers as
 // running each variant alone, a report with every metric's n, test, p and effect size.
+#include <algorithm>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -63,6 +66,84 @@ TEST(AbCommand, SweepTurnsAParameterListIntoVariants) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("3 variants on 8 recorded frames"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir / "ab" / "variants" / "offset=2" / "metrics.jsonl"));
+}
+
+// A sweep over a source's parameter (issue 15: the subjects' distance is the scene): each
+// value is its own recording, replayed into the variants; the same numbers as running that
+// value alone.
+const char* kSourceSweep =
+    "perspecta: 1\nnodes:\n  count: { plugin: test.counter, params: { frames: 4 } }\n"
+    "  add: { plugin: test.add, inputs: { a: count.value } }\n"
+    "  m: { plugin: test.metric, inputs: { in: add.sum } }\n"
+    "sweep: { node: count, param: frames, values: [3, 5] }\n"
+    "variants:\n  a: {}\n  b: { add: { params: { offset: 1 } } }\n";
+
+TEST(AbCommand, ASweepOverASourceRunsTheGraphOncePerValueWithTheVariantsInside) {
+  const auto dir = perspecta_test::temp_dir("ab-source-sweep");
+  std::ofstream(dir / "g.yaml") << kSourceSweep;
+  const auto r = run_perspecta("ab " + (dir / "g.yaml").string() + " --out " + (dir / "ab").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 variants x 2 values of a source sweep on 8 recorded frames (identical input in every variant)"),
+            std::string::npos)
+      << r.out;
+  for (const char* value : {"frames=3", "frames=5"}) {
+    const fs::path run = dir / "ab" / "sweep" / value;
+    EXPECT_TRUE(fs::exists(run / "recording" / "inputs.jsonl")) << value;
+    EXPECT_TRUE(fs::exists(run / "report" / "report.md")) << value;
+    // One recording per value, replayed into both variants.
+    EXPECT_EQ(slurp(run / "variants" / "a" / "inputs.jsonl"), slurp(run / "variants" / "b" / "inputs.jsonl")) << value;
+    EXPECT_EQ(slurp(run / "variants" / "a" / "inputs.jsonl"), slurp(run / "recording" / "inputs.jsonl")) << value;
+  }
+  // The source was re-created with each value: 3 and 5 frames (test.metric writes two
+  // metrics a frame).
+  const auto three = slurp(dir / "ab" / "sweep" / "frames=3" / "variants" / "b" / "metrics.jsonl");
+  const auto five = slurp(dir / "ab" / "sweep" / "frames=5" / "variants" / "b" / "metrics.jsonl");
+  EXPECT_EQ(std::count(three.begin(), three.end(), '\n'), 2 * 3) << three;
+  EXPECT_EQ(std::count(five.begin(), five.end(), '\n'), 2 * 5) << five;
+  // The value run alone gives the same metrics as the baseline variant inside the sweep.
+  const auto solo = dir / "solo";
+  ASSERT_EQ(run_perspecta("run " + (dir / "g.yaml").string() + " --variant frames=5 --out " + solo.string() + " --quiet")
+                .exit_code,
+            0);
+  EXPECT_EQ(slurp(solo / "metrics.jsonl"), slurp(dir / "ab" / "sweep" / "frames=5" / "variants" / "a" / "metrics.jsonl"));
+  // The index and the summary report.
+  const auto index = nlohmann::json::parse(slurp(dir / "ab" / "sweep.json"));
+  EXPECT_EQ(index["format"], "perspecta.ab_sweep");
+  EXPECT_EQ(index["node"], "count");
+  ASSERT_EQ(index["runs"].size(), 2u);
+  EXPECT_EQ(index["runs"][1]["name"], "frames=5");
+  EXPECT_EQ(index["runs"][1]["value"], "5");
+  EXPECT_EQ(index["runs"][1]["folder"], "sweep/frames=5");
+  const auto md = slurp(dir / "ab" / "report" / "report.md");
+  EXPECT_NE(md.find("../sweep/frames=3/report/report.md"), std::string::npos) << md;
+}
+
+TEST(AbCommand, ASourceSweepWithoutVariantsOrWithJobsIsAClearError) {
+  const auto dir = perspecta_test::temp_dir("ab-source-sweep-bad");
+  std::ofstream(dir / "alone.yaml") << "perspecta: 1\nnodes:\n  count: { plugin: test.counter }\n"
+                                       "  m: { plugin: test.metric, inputs: { in: count.value } }\n"
+                                       "sweep: { node: count, param: frames, values: [3, 5] }\n";
+  auto r = run_perspecta("ab " + (dir / "alone.yaml").string() + " --out " + (dir / "a").string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("alone.yaml:5:16: sweep.node:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the sweep changes source node 'count'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("add 'variants:'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "a"));
+  std::ofstream(dir / "g.yaml") << kSourceSweep;
+  r = run_perspecta("ab " + (dir / "g.yaml").string() + " --jobs 2 --out " + (dir / "j").string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sweeps a parameter of source node 'count'"), std::string::npos) << r.err;
+  // A value the source rejects is reported at the value, before anything runs.
+  std::string bad = kSourceSweep;
+  bad.replace(bad.find("[3, 5]"), 6, "[3, many]");
+  std::ofstream(dir / "bad.yaml") << bad;
+  r = run_perspecta("ab " + (dir / "bad.yaml").string() + " --out " + (dir / "b").string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:6:50: variant 'frames=many': nodes.count.params.frames: expected an integer, got 'many'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("nothing was run"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "b"));
 }
 
 TEST(CompareCommand, ComparesTwoExistingRunDirectories) {

@@ -228,20 +228,3 @@ TEST(Docs, PluginReferenceMatchesTheBuiltPlugins) {
 }
 }  // namespace
 
-TEST(Experiments, LasaConfigReproducesTheGShapeRowOfTheLasaTable) {
-  // configs/experiments/lasa_learning.yaml through `perspecta ab` gives the same numbers as
-  // tools/lasa_experiment (docs/learning.md, GShape row; deterministic learners).
-  if (!fs::is_directory(perspecta::data_path("lasa-handwriting")))
-    GTEST_SKIP() << "needs " << perspecta::data_path("lasa-handwriting").string();
-  const auto dir = perspecta_test::temp_dir("lasa_ab");
-  const auto r = run_perspecta("ab " + (kConfigs / "experiments" / "lasa_learning.yaml").string() + " --quiet --out " +
-                                   (dir / "ab").string(),
-                               false);
-  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  const auto report = nlohmann::json::parse(slurp(dir / "ab" / "report" / "report.json"));
-  const auto& v = report["final_metrics"]["evaluate.rmse_aligned"]["values"];
-  const std::map<std::string, double> mm = {{"hmm_keypoints", 2.13}, {"dtw_mean", 2.09},       {"gmr", 2.06},
-                                            {"promp", 2.10},         {"multimodal_gmr", 2.06}, {"promp_from_start", 4.12},
-                                            {"multimodal_promp_from_start", 4.12}};
-  for (const auto& [variant, want] : mm) EXPECT_NEAR(1000 * v[variant].get<double>(), want, 0.006) << variant;
-}

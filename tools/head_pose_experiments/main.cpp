@@ -1,8 +1,13 @@
-// perspecta-head-pose-experiments: paper A §VI-A (Fig. 5), §VI-C (Fig. 8) in simulation and
-// the real Biwi frames seen from a virtual robot camera; writes the tables into
-// docs/head_pose.md (between the experiments markers) and plots into docs/images/.
+// perspecta-head-pose-experiments: paper A §VI-A (Fig. 5), §VI-C (Fig. 8) in simulation,
+// tabulated from the run folder of `perspecta ab configs/experiments/fig8_distance_*.yaml`
+// through core/ab (the ab-experiments sections of docs/head_pose.md, plots into
+// docs/images/head_pose_ab_*.png); and the real Biwi frames seen from a virtual robot
+// camera, which it still computes itself (no player moves Biwi frames into a robot camera
+// yet; the experiments section).
 //
-//   perspecta-head-pose-experiments --docs docs            # from the source tree
+//   perspecta ab configs/experiments/fig8_distance_release.yaml --out DIR
+//   perspecta-head-pose-experiments --from-ab DIR --docs docs
+//   perspecta-head-pose-experiments --docs docs            # the Biwi frames
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,7 +25,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "perspecta/ab/descriptive.hpp"
 #include "perspecta/ab/run_directory.hpp"
+#include "perspecta/ab/unit_comparison.hpp"
 #include "perspecta/data.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta/eval/head_pose_eval.hpp"
@@ -29,13 +36,8 @@
 #include "perspecta/head_pose/forest_node.hpp"
 #include "perspecta/head_pose/normalise_node.hpp"
 #include "perspecta/head_pose/release_convention.hpp"
-#include "perspecta/messages/scene_truth.hpp"
-#include "perspecta/synthetic/scene_parser.hpp"
-#include "perspecta/synthetic/truth_message.hpp"
-#include "perspecta/synthetic/world.hpp"
 #include "perspecta/testing/harness.hpp"
 #include "plot.hpp"
-#include "fig8_statistics.hpp"
 
 using namespace perspecta;
 using namespace perspecta::head_pose;
@@ -44,7 +46,30 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kFocal[5] = {"far_left", "left", "centre", "right", "far_right"};
+// Per (method, frame) record of the scene experiment.
+struct Record {
+  int subject = 0, focal = 0;
+  bool detected = false;
+  double yaw_err = NAN, pitch_err = NAN, position_mm = NAN, horizontal_err = NAN;
+};
+
+// Fig. 8: a - b of the horizontal error over independent units (core/ab): the frames of one
+// subject looking at one focal point where both methods detected the head are one unit;
+// subjects are the clusters. a and b: the same frames in the same order.
+ab::UnitComparison fig8_test(const std::vector<Record>& a, const std::vector<Record>& b) {
+  if (a.size() != b.size())
+    throw InvalidInput("Fig. 8 test: " + std::to_string(a.size()) + " and " + std::to_string(b.size()) + " frames");
+  std::vector<ab::PairedObservation> obs;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].subject != b[i].subject || a[i].focal != b[i].focal)
+      throw InvalidInput("Fig. 8 test: frame " + std::to_string(i) + " is of another subject or focal point");
+    if (!a[i].detected || !b[i].detected) continue;
+    const std::string subject = "subject " + std::to_string(a[i].subject);
+    obs.push_back({subject, subject + " / focal " + std::to_string(a[i].focal), a[i].horizontal_err,
+                   b[i].horizontal_err});
+  }
+  return ab::compare_units(obs);
+}
 
 // One estimator under test: a forest node, alone or inside head_pose.normalise.
 struct Method {
@@ -93,21 +118,9 @@ std::string fmt(double v, int digits = 1) {
   return b;
 }
 
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  int n = 0;
-  for (double x : v)
-    if (std::isfinite(x)) s += x, ++n;
-  return n ? s / n : NAN;
-}
-double stddev(const std::vector<double>& v) {
-  const double m = mean(v);
-  double s = 0;
-  int n = 0;
-  for (double x : v)
-    if (std::isfinite(x)) s += (x - m) * (x - m), ++n;
-  return n > 1 ? std::sqrt(s / (n - 1)) : NAN;
-}
+// Mean and standard deviation of the finite values (core/ab); NaN when undefined.
+double mean(const std::vector<double>& v) { return ab::describe(v).mean; }
+double stddev(const std::vector<double>& v) { return ab::describe(v).std_dev; }
 
 std::string pfmt(double p) {
   if (!std::isfinite(p)) return "–";
@@ -116,89 +129,6 @@ std::string pfmt(double p) {
   return b;
 }
 
-double wrap180(double deg) {
-  while (deg > 180) deg -= 360;
-  while (deg <= -180) deg += 360;
-  return deg;
-}
-
-// The head's horizontal angle as seen from the robot: 0 = facing the robot, positive = the
-// person turned to their left (Eq. 10 yaw of H in R minus 180 degrees).
-double facing_angle_deg(const Eigen::Matrix3d& R_R_H) { return wrap180(rad2deg(ypr_from_rotation(R_R_H)[0]) - 180.0); }
-
-// The Fig. 5 / Fig. 8 scene with the subjects (and their focal points, gaze targets and the
-// table) moved so that the subjects stand `distance` m in front of the robot root.
-// The skeleton's head is replaced by a noisy one: a Kinect v1 skeleton's head joint is off
-// by 2-5 cm (skeleton_noise_m per coordinate; 0.02 m gives a mean 3-D offset of 3.2 cm).
-synthetic::Scene shifted_scene(const fs::path& file, double distance, double skeleton_noise_m) {
-  synthetic::SceneLoadOptions o;
-  o.makehuman_dir = data_path("makehuman");
-  synthetic::Scene scene = synthetic::load_scene(file, o);
-  scene.truth.skeleton_noise_m = skeleton_noise_m;
-  if (scene.people.empty()) throw InvalidInput(file.string() + ": the experiment needs people in the scene");
-  const double dx = distance - scene.people[0].pose.position.x();
-  for (auto& p : scene.people) {
-    p.pose.position.x() += dx;
-    if (p.pose.gaze_target) p.pose.gaze_target->x() += dx;
-    for (auto& k : p.pose.motion.keyframes) {
-      if (k.position) k.position->x() += dx;
-      if (k.gaze_target) k.gaze_target->x() += dx;
-    }
-  }
-  for (auto& o : scene.objects) o.pose.position.x() += dx;
-  if (scene.table) scene.table->centre.x() += dx;
-  return scene;
-}
-
-void scene_experiment(const fs::path& scene_file, double distance, double skeleton_noise_m,
-                      const std::vector<Method*>& methods, std::uint64_t seed,
-                      std::map<std::string, std::vector<Record>>& records) {
-  const synthetic::World world(shifted_scene(scene_file, distance, skeleton_noise_m));
-  for (std::int64_t k = 0; k < world.scene().frames; ++k) {
-    synthetic::RenderedFrame r = world.render(k, true, seed, false);
-    auto frame = std::make_shared<RgbdFrame>();
-    frame->index = k;
-    frame->depth = std::move(r.buffers.depth);
-    frame->intrinsics = r.intrinsics;
-    frame->T_R_K = r.T_R_K;
-    auto truth = std::make_shared<SceneTruth>(synthetic::to_scene_truth(world.truth(k, seed)));
-    auto skeleton = std::make_shared<HeadPositions>(truth->skeleton);
-    if (truth->heads.heads.empty()) continue;
-    const HeadPose& th = truth->heads.heads[0];
-    const int subject = int(frame->index / 10), focal = int(frame->index % 10) / 2;
-    // The focal point this subject looks at (a truth-only object).
-    const std::string label = "focal_" + std::string(kFocal[focal]) + "_s" + std::to_string(subject + 1);
-    Eigen::Vector3d focal_R = Eigen::Vector3d::Constant(NAN);
-    for (const Object& o : truth->objects.objects)
-      if (o.label == label) focal_R = o.position_R;
-    for (Method* m : methods) {
-      auto est = m->run(frame, skeleton);
-      const auto err = eval::compare_head_poses(*est, truth->heads, 0.25);
-      Record r;
-      r.subject = subject;
-      r.focal = focal;
-      r.true_yaw = facing_angle_deg(truth->T_R_K.linear() * th.T_K_H.linear());
-      if (!err.empty() && err[0].detected()) {
-        const HeadPose& eh = est->heads[std::size_t(err[0].estimate_index)];
-        r.detected = true;
-        r.est_yaw = facing_angle_deg(est->T_R_K.linear() * eh.T_K_H.linear());
-        r.yaw_err = err[0].yaw_deg;
-        r.pitch_err = err[0].pitch_deg;
-        r.position_mm = err[0].position_mm;
-        if (focal_R.allFinite()) {
-          // Eq. 13-14: azimuth of the focal point in the estimated head frame; the subject looks at
-          // it, so the true azimuth is 0 and |azimuth| is the horizontal error.
-          const Eigen::Isometry3d T_R_H = est->T_R_K * eh.T_K_H;
-          const Eigen::Vector3d o_H = T_R_H.inverse() * focal_R;
-          r.horizontal_err = std::abs(rad2deg(std::atan2(o_H.y(), o_H.x())));
-        }
-      }
-      records[m->name].push_back(r);
-    }
-    std::fprintf(stderr, "\r[experiments] %.1f m: frame %lld", distance, static_cast<long long>(k + 1));
-  }
-  std::fprintf(stderr, "\n");
-}
 
 // prefix: of the plot files ("head_pose_" for the simulation here, "head_pose_ab_" for an ab run);
 // scene_text: where the frames come from.
@@ -241,42 +171,25 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
     md << " |\n";
   }
 
-  // ---- Fig. 5 plots: estimated vs true horizontal angle, and detection per angle ----
+  // ---- Fig. 5 plot: detection per focal point (an ab run records the errors, not the
+  // estimated angles: no scatter of estimated against true angle) ----
   const plot::Colour orig{60, 60, 220}, norm{60, 170, 60}, skel{200, 120, 40};
   std::set<std::string> forests;
   for (Method* m : methods) forests.insert(m->forest_name);
   for (const std::string& fname : forests) {
-    std::vector<plot::Series> scatter;
     std::vector<plot::Series> det_bars;
     for (Method* m : methods) {
       if (m->forest_name != fname) continue;
       const plot::Colour c = m->variant == "original" ? orig : m->variant == "normalised" ? norm : skel;
-      plot::Series s{m->variant, c, {}, {}, {}, false, true};
       double det[5] = {0, 0, 0, 0, 0}, cnt[5] = {0, 0, 0, 0, 0};
       for (const Record& r : records[m->name]) {
         cnt[r.focal] += 1;
         det[r.focal] += r.detected;
-        if (r.detected && std::isfinite(r.est_yaw)) {
-          // Side by side, not on top of each other: a small horizontal offset per variant.
-          const double shift = m->variant == "original" ? -1.2 : m->variant == "normalised" ? 0.0 : 1.2;
-          s.x.push_back(r.true_yaw + shift);
-          s.y.push_back(r.est_yaw);
-        }
       }
-      scatter.push_back(s);
       plot::Series b{m->variant, c, {}, {}, {}};
       for (int f = 0; f < 5; ++f) b.y.push_back(cnt[f] > 0 ? 100.0 * det[f] / cnt[f] : NAN);
       det_bars.push_back(b);
     }
-    plot::Axes a;
-    a.title = "Fig. 5: estimated vs true horizontal head angle (" + fname + " forest, " + fmt(distance) + " m)";
-    a.x_label = "true horizontal angle (deg, + = subject turned to their left)";
-    a.y_label = "estimated angle (deg)";
-    a.x_min = -50, a.x_max = 50, a.y_min = -60, a.y_max = 60, a.x_step = 10, a.y_step = 10;
-    a.identity_line = true;
-    bool any_point = false;   // an ab run records errors, not the estimated angles: no scatter then
-    for (const plot::Series& sc : scatter) any_point = any_point || !sc.x.empty();
-    if (any_point) plot::line_plot(images / (prefix + "fig5_" + fname + tag + ".png"), a, scatter);
     plot::Axes b;
     b.title = "Fig. 5: heads detected per focal point (" + fname + " forest, " + fmt(distance) + " m)";
     b.x_label = "focal point (horizontal head angle)";
@@ -318,9 +231,9 @@ std::string report_scene(const std::vector<Method*>& methods, std::map<std::stri
     std::string p_text;
     for (const Method* other : {n, s}) {
       if (!o || !other) continue;
-      const Fig8Test t = fig8_test(records[o->name], records[other->name]);
-      md << "| " << fname << " | original vs " << other->variant << " | " << t.frames << " | " << t.units << " | "
-         << t.subjects << " | " << fmt(t.ci.estimate) << " [" << fmt(t.ci.ci_low) << ", " << fmt(t.ci.ci_high)
+      const ab::UnitComparison t = fig8_test(records[o->name], records[other->name]);
+      md << "| " << fname << " | original vs " << other->variant << " | " << t.observations << " | " << t.units << " | "
+         << t.clusters << " | " << fmt(t.ci.estimate) << " [" << fmt(t.ci.ci_low) << ", " << fmt(t.ci.ci_high)
          << "] | " << fmt(t.ci.effect) << " [" << fmt(t.ci.effect_low) << ", " << fmt(t.ci.effect_high) << "] | "
          << pfmt(t.wilcoxon.p) << " | " << pfmt(t.t_test.p) << " | " << pfmt(t.permutation.p) << " ("
          << pfmt(t.permutation.p_floor) << ") |\n";
@@ -450,41 +363,62 @@ std::string biwi_experiment(const std::vector<std::pair<std::string, std::string
   return md.str();
 }
 
-// Records of a `perspecta ab configs/experiments/fig8_distance_release.yaml` run: per variant
-// (original, normalised, normalised_skeleton) and evaluator eval_<d> (d = 1m0 for 1.0 m) the
-// per-frame detection, yaw / pitch / centre and Fig. 8 horizontal errors; the scene's frame k
-// is subject k / 10 looking at focal point (k % 10) / 2. Latency of heads_<d> into the methods.
+// The subjects' distance of a sweep value: the scene file's name ends in _<d>m.yaml
+// (configs/experiments/scenes/fig8_focal_points_<d>m.yaml).
+double distance_of(const ab::SweepRun& run, const fs::path& dir) {
+  const std::string v = run.value;
+  const auto m = v.rfind("m.yaml");
+  const auto u = v.rfind('_', m);
+  double d = NAN;
+  if (m != std::string::npos && u != std::string::npos && m + 6 == v.size()) {
+    try {
+      std::size_t used = 0;
+      d = std::stod(v.substr(u + 1, m - u - 1), &used);
+      if (used != m - u - 1) d = NAN;
+    } catch (const std::exception&) {
+      d = NAN;
+    }
+  }
+  if (!std::isfinite(d) || d <= 0)
+    throw InvalidInput("--from-ab " + dir.string() + ": sweep value '" + run.name +
+                       "' is not a scene named ..._<distance>m.yaml (expected the sweep of "
+                       "configs/experiments/fig8_distance_*.yaml)");
+  return d;
+}
+
+// Records of a `perspecta ab configs/experiments/fig8_distance_release.yaml` run (a sweep over
+// the camera's scene, DIR/sweep.json): per distance and variant (original, normalised,
+// normalised_skeleton) the evaluator's per-frame detection, yaw / pitch / centre and Fig. 8
+// horizontal errors; frame k is subject k / 10 looking at focal point (k % 10) / 2. ms / frame:
+// the heads node's latency.
 std::map<double, std::map<std::string, std::vector<Record>>> records_from_ab(const fs::path& dir,
                                                                               const std::string& forest_name,
                                                                               std::vector<Method>& methods) {
-  std::vector<std::pair<std::string, std::string>> dirs;
-  for (const char* v : {"original", "normalised", "normalised_skeleton"})
-    if (fs::is_directory(dir / "variants" / v)) dirs.emplace_back(v, (dir / "variants" / v).string());
-  if (dirs.empty())
-    throw InvalidInput("--from-ab " + dir.string() +
-                       ": no variants/original, variants/normalised or variants/normalised_skeleton run folder");
-  const ab::RunMetrics rm = ab::load_run_directories(dirs);
-  std::map<double, std::string> tags;   // distance -> evaluator suffix
-  for (const std::string& name : rm.metric_names()) {
-    if (name.rfind("eval_", 0) != 0) continue;
-    const std::string t = name.substr(5, name.find('.') - 5);   // "1m0"
-    std::string number = t;
-    const auto m = number.find('m');
-    if (m == std::string::npos || m == 0) continue;
-    number[m] = '.';
-    tags[std::stod(number)] = t;
-  }
-  if (tags.empty()) throw InvalidInput("--from-ab " + dir.string() + ": no eval_<distance>.* metrics in the runs");
+  if (!ab::has_sweep_index(dir.string()))
+    throw InvalidInput("--from-ab " + dir.string() + ": no " + ab::kSweepFile +
+                       " (expected the folder of `perspecta ab configs/experiments/fig8_distance_*.yaml --out DIR`, "
+                       "a sweep over the camera's scene with variants/original, normalised, normalised_skeleton)");
+  const ab::SweepIndex index = ab::read_sweep_index(dir.string());
   std::map<double, std::map<std::string, std::vector<Record>>> out;
-  for (const auto& [variant, _] : dirs) {
-    methods.push_back(Method{forest_name + " " + variant, forest_name, variant, nullptr, 0, 0});
-    const ab::VariantData& vd = rm.variant(variant);
-    double ms = 0;
-    int calls = 0;
-    for (const auto& [d, t] : tags) {
+  std::map<std::string, std::pair<double, int>> latency;   // variant -> (ms, calls)
+  std::vector<std::string> variants;
+  for (const ab::SweepRun& run : index.runs) {
+    const double d = distance_of(run, dir);
+    const fs::path vdir = dir / run.folder / "variants";
+    std::vector<std::pair<std::string, std::string>> dirs;
+    for (const char* v : {"original", "normalised", "normalised_skeleton"})
+      if (fs::is_directory(vdir / v)) dirs.emplace_back(v, (vdir / v).string());
+    if (dirs.empty())
+      throw InvalidInput("--from-ab " + dir.string() + ": no " + (vdir / "original").string() +
+                         ", normalised or normalised_skeleton run folder");
+    if (variants.empty())
+      for (const auto& [v, _] : dirs) variants.push_back(v);
+    const ab::RunMetrics rm = ab::load_run_directories(dirs);
+    for (const auto& [variant, _] : dirs) {
+      const ab::VariantData& vd = rm.variant(variant);
       const auto series = [&](const std::string& metric) -> const ab::FrameSeries& {
         static const ab::FrameSeries none;
-        const auto it = vd.metrics.find("eval_" + t + "." + metric);
+        const auto it = vd.metrics.find("eval." + metric);
         return it == vd.metrics.end() ? none : it->second;
       };
       const auto at = [](const ab::FrameSeries& s, std::int64_t k) {
@@ -492,7 +426,10 @@ std::map<double, std::map<std::string, std::vector<Record>>> records_from_ab(con
         return it == s.end() ? NAN : it->second;
       };
       const ab::FrameSeries& det = series("detection");
-      std::vector<Record>& rs = out[d][methods.back().name];
+      if (det.empty())
+        throw InvalidInput("--from-ab " + dir.string() + ": " + run.name + ", variant " + variant +
+                           ": no eval.detection metric");
+      std::vector<Record>& rs = out[d][forest_name + " " + variant];
       for (const auto& [k, detected] : det) {
         Record r;
         r.subject = int(k / 10);
@@ -506,13 +443,15 @@ std::map<double, std::map<std::string, std::vector<Record>>> records_from_ab(con
         }
         rs.push_back(r);
       }
-      if (const auto it = vd.latency.find("heads_" + t); it != vd.latency.end()) {
+      if (const auto it = vd.latency.find("heads"); it != vd.latency.end()) {
         const ab::LatencySummary l = ab::summarize_latency(it->second);
-        ms += 1000.0 * l.mean_s * double(l.count), calls += int(l.count);
+        latency[variant].first += 1000.0 * l.mean_s * double(l.count);
+        latency[variant].second += int(l.count);
       }
     }
-    methods.back().total_ms = ms, methods.back().calls = calls;
   }
+  for (const std::string& v : variants)
+    methods.push_back(Method{forest_name + " " + v, forest_name, v, nullptr, latency[v].first, latency[v].second});
   return out;
 }
 
@@ -536,27 +475,16 @@ void replace_section(const fs::path& doc, const std::string& content, const std:
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Paper A head-pose experiments (Fig. 5, Fig. 8, Biwi frames from a robot camera)"};
-  std::string docs = "docs", scene = std::string(PERSPECTA_SOURCE_DIR) + "/configs/scenes/fig8_focal_points.yaml";
+  CLI::App app{"Paper A head-pose experiments: tabulates the Fig. 5 / Fig. 8 distance sweep of a `perspecta ab` "
+               "run (--from-ab); without it, runs the Biwi frames seen by a virtual robot camera"};
+  std::string docs = "docs";
   std::string own = std::string(PERSPECTA_SOURCE_DIR) + "/models/heads.forest";
-  std::uint64_t seed = 1;
-  double skeleton_noise = 0.02;
-  std::vector<double> distances = {1.0, 1.3, 1.6, 2.0, 2.4};
   std::vector<double> main_distances = {1.0, 1.6};
-  app.add_option("--distances", distances, "subject distances from the robot root (m)");
-  app.add_option("--main-distances", main_distances, "distances with detailed Fig. 5 / Fig. 8 tables and plots");
+  app.add_option("--main-distances", main_distances, "with --from-ab: distances with detailed Fig. 5 / Fig. 8 tables and plots");
   app.add_option("--docs", docs, "docs folder: head_pose.md and images/ are written there");
-  app.add_option("--scene", scene, "scene file of the Fig. 5 / Fig. 8 experiment");
-  app.add_option("--forest", own, "the project's forest");
-  app.add_option("--seed", seed, "noise seed of the synthetic world");
-  app.add_option("--skeleton-noise", skeleton_noise,
-                 "std (m) per coordinate of the skeleton head joint (Kinect v1: 2-5 cm off; 0.02 = 3.2 cm mean)");
-  std::vector<std::string> variants{"original", "normalised", "normalised_skeleton"};
+  app.add_option("--forest", own, "the project's forest (Biwi experiment)");
   std::string forest_set = "both";
-  bool biwi = true;
-  app.add_option("--variants", variants, "methods (original, normalised, normalised_skeleton)")->delimiter(',');
-  app.add_option("--forests", forest_set, "forests to run")->check(CLI::IsMember({"both", "release", "own"}));
-  app.add_flag("!--no-biwi", biwi, "skip the Biwi-from-a-robot-camera experiment");
+  app.add_option("--forests", forest_set, "forests of the Biwi experiment")->check(CLI::IsMember({"both", "release", "own"}));
   std::string from_ab, ab_forest = "release";
   app.add_option("--forest-name", ab_forest,
                  "with --from-ab: the forest of that run (release: fig8_distance_release.yaml, own: "
@@ -603,34 +531,10 @@ int main(int argc, char** argv) {
     if (fs::exists(release) && forest_set != "own") forests.emplace_back("release", release.string());
     if (forest_set != "release") forests.emplace_back("own", own);
     if (forests.empty()) throw InvalidInput("--forests release: no release trees at " + release.string());
-    std::vector<Method> methods;
-    for (const auto& [fname, fpath] : forests)
-      for (const std::string& v : variants) {
-        if (v != "original" && v != "normalised" && v != "normalised_skeleton")
-          throw InvalidInput("--variants: '" + v + "', expected original, normalised or normalised_skeleton");
-        methods.push_back(make_method(fname, fpath, v, 3.0));
-      }
-    std::vector<Method*> ptrs;
-    for (Method& m : methods) ptrs.push_back(&m);
     std::ostringstream md;
-    md << "Generated by `perspecta-head-pose-experiments` (tools/head_pose_experiments). Original = "
-          "head_pose.forest on the camera's depth (depth cut raised from 1.3 m to 3.0 m so that the subjects are "
-          "not cut); normalised = head_pose.normalise (robot_frame: head_tops anchors; normalised_skeleton: P* on the "
-          "synthetic skeleton's head with " + fmt(100 * skeleton_noise, 0) + " cm Gaussian noise per coordinate, a Kinect v1 "
-          "skeleton's 2-5 cm) around the same forest with its defaults. `release` = the DAGM 2011 trees, `own` = "
-          "models/heads.forest.\n\n";
-    std::map<double, std::map<std::string, std::vector<Record>>> by_distance;
-    for (double d : distances) {
-      for (Method& m : methods) m.total_ms = 0, m.calls = 0;
-      scene_experiment(scene, d, skeleton_noise, ptrs, seed, by_distance[d]);
-      if (std::find(main_distances.begin(), main_distances.end(), d) != main_distances.end())
-        md << report_scene(ptrs, by_distance[d], d,
-                           "Scene `configs/scenes/fig8_focal_points.yaml` (synthetic world, Kinect-like noise, seed " +
-                               std::to_string(seed) + ") moved",
-                           fs::path(docs) / "images", "head_pose_") << "\n";
-    }
-    md << distance_summary(ptrs, by_distance, fs::path(docs) / "images", "head_pose_") << "\n";
-    if (biwi) md << biwi_experiment(forests) << "\n";
+    md << "Generated by `perspecta-head-pose-experiments --docs docs` (tools/head_pose_experiments). `release` = "
+          "the DAGM 2011 trees, `own` = models/heads.forest.\n\n"
+       << biwi_experiment(forests) << "\n";
     replace_section(fs::path(docs) / "head_pose.md", md.str());
     std::cout << md.str();
   } catch (const Error& e) {

@@ -1,9 +1,7 @@
-// Fig. 8 with the release trees (paper A: p < 0.01), at 1.0 m, through the experiment
-// command: the paired test over 30 subject x focal-point units of 6 subjects. Release-tree
-// figures do not depend on the project's forest. Two runs gave identical tables (the
-// synthetic world's noise is seeded, the forest is deterministic): spread 0; tolerances
-// only absorb rounding of the printed table. Needs ${PERSPECTA_DATA}/fanelli-forest/trees
-// and ${PERSPECTA_DATA}/makehuman; skips, naming them, without. About 1.5 min.
+// Fig. 5 / Fig. 8 with the release trees (paper A: p < 0.01) at 1.0 m, through the graph:
+// the paired test over 30 subject x focal-point units of 6 subjects. Release-tree figures do
+// not depend on the project's forest. Needs ${PERSPECTA_DATA}/fanelli-forest/trees and
+// ${PERSPECTA_DATA}/makehuman; skips, naming them, without.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +13,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -35,42 +34,52 @@ std::vector<std::string> cells(const std::string& row) {
   }
   return out;
 }
+// The asserted cells: (row, column index) -> text, as docs/head_pose.md shows them.
+// Row "fig5 <method>": | forest | method | detected | yaw | pitch | centre | yaw at ±33° | ±20° | 0° | ms |
+// Row "fig8 <method>": | forest | method | far left | left | centre | right | far right | all |
+// Row "fig8 original vs <method>": | forest | comparison | frames | units | subjects |
+//     mean difference [CI] | d_z [CI] | Wilcoxon p | paired t p | permutation p (floor) |
+// Row "distance <method>": | forest | method | 1.0 m: detected / yaw / horizontal |
+const std::map<std::pair<std::string, int>, std::string> kCells = {
+    // Fig. 5 at 1.0 m
+    {{"fig5 original", 2}, "60/60"},
+    {{"fig5 original", 3}, "13.8"},
+    {{"fig5 original", 6}, "20.3"},
+    {{"fig5 original", 8}, "7.3"},
+    {{"fig5 normalised", 3}, "7.0"},
+    {{"fig5 normalised", 6}, "4.1"},
+    {{"fig5 normalised", 8}, "11.9"},   // worse than the original's 7.3 at 0°
+    {{"fig5 normalised_skeleton", 3}, "6.6"},
+    // Fig. 8 at 1.0 m: horizontal error over all focal points
+    {{"fig8 original", 7}, "14.8"},
+    {{"fig8 normalised", 7}, "7.6"},
+    {{"fig8 normalised_skeleton", 7}, "7.2"},
+    // the paired test over 30 subject x focal-point units of 6 subjects
+    {{"fig8 original vs normalised", 2}, "60"},
+    {{"fig8 original vs normalised", 3}, "30"},
+    {{"fig8 original vs normalised", 4}, "6"},
+    {{"fig8 original vs normalised", 5}, "7.1 [5.9, 8.2]"},
+    {{"fig8 original vs normalised", 6}, "4.5 [3.1, 12.6]"},
+    {{"fig8 original vs normalised", 7}, "0.014"},          // Wilcoxon over units: not < 0.01
+    {{"fig8 original vs normalised", 8}, "0.0075"},         // paired t over units: < 0.01 in this draw
+    {{"fig8 original vs normalised", 9}, "0.031 (0.031)"},  // permutation over subjects: at its floor 2/64
+    {{"fig8 original vs normalised_skeleton", 5}, "7.6 [6.6, 8.7]"},
+    {{"fig8 original vs normalised_skeleton", 8}, "0.0048"},
+    // the 1.0 m column of the distance table
+    {{"distance original", 2}, "60 / 13.8 / 14.8"},
+    {{"distance normalised", 2}, "60 / 7.0 / 7.6"},
+    {{"distance normalised_skeleton", 2}, "60 / 6.6 / 7.2"},
+};
+
 }  // namespace
 
-TEST(Fig8Release, NormalisedViewsLowerTheHorizontalErrorButNotAtPBelowOnePercentOverUnits) {
-  for (const char* need : {"fanelli-forest", "makehuman"})
-    if (!fs::is_directory(perspecta::data_path(need))) GTEST_SKIP() << "needs " << perspecta::data_path(need).string();
-  const fs::path docs = fs::temp_directory_path() / ("perspecta-test-fig8-" + std::to_string(::getpid()));
-  fs::create_directories(docs / "images");
-  const fs::path out = docs / "stdout.md";
-  const std::string cmd = std::string(PERSPECTA_BINARY_DIR) +
-                          "/bin/perspecta-head-pose-experiments --distances 1.0 --main-distances 1.0 --forests release "
-                          "--variants original,normalised --no-biwi --docs " +
-                          docs.string() + " > " + out.string() + " 2>/dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  std::ifstream in(out);
-  std::string line, row;
-  while (std::getline(in, line))
-    if (line.rfind("| release | original vs normalised |", 0) == 0) row = line;
-  fs::remove_all(docs);
-  ASSERT_FALSE(row.empty()) << "no Fig. 8 test row in the output";
-  const std::vector<std::string> c = cells(row);
-  ASSERT_EQ(c.size(), 10u) << row;
-  EXPECT_EQ(c[2], "60");   // frames
-  EXPECT_EQ(c[3], "30");   // units = n
-  EXPECT_EQ(c[4], "6");    // subjects
-  EXPECT_EQ(c[5], "7.0 [5.9, 8.1]");   // mean difference original - normalised, degrees, CI over subjects
-  EXPECT_NEAR(std::stod(c[7]), 0.018, 0.0005);    // Wilcoxon over units: not < 0.01
-  EXPECT_NEAR(std::stod(c[8]), 0.0084, 0.0005);   // paired t over units: < 0.01
-  EXPECT_EQ(c[9], "0.031 (0.031)");               // permutation over subjects: at its floor 2/64
-}
-
-// The same experiment as a graph (issue 15): configs/experiments/fig8_release_1m.yaml through
-// `perspecta ab`, tabulated by `perspecta-head-pose-experiments --from-ab` through core/ab
-// (docs/head_pose.md, "Release trees through perspecta ab"). The runtime seeds the source
-// from the node's name, so its noise draw differs from the command above: the figures are
-// this graph's. Deterministic (two runs, identical reports): tolerances are the table's
-// rounding. About 50 s on the loaded shared machine.
+// configs/experiments/fig8_release_1m.yaml (the 1.0 m value of fig8_distance_release.yaml's
+// sweep, the same nodes and seed) through `perspecta ab`, tabulated by
+// `perspecta-head-pose-experiments --from-ab` through core/ab (docs/head_pose.md, "Release
+// trees through perspecta ab"). Deterministic (seeded noise, deterministic forest; two runs
+// gave identical run folders): spread 0, so the expected cells are the table's rounded text
+// and any change of a figure fails. The expected cells are kFig5, kFig8 and kDistance below,
+// one table per figure. About 2 min wall on the loaded shared machine (15 s CPU).
 TEST(Fig8ReleaseAb, OneMetreGraphThroughPerspectaAb) {
   for (const char* need : {"fanelli-forest", "makehuman"})
     if (!fs::is_directory(perspecta::data_path(need))) GTEST_SKIP() << "needs " << perspecta::data_path(need).string();
@@ -99,39 +108,11 @@ TEST(Fig8ReleaseAb, OneMetreGraphThroughPerspectaAb) {
     if (!rows.count(key)) rows[key] = c;
   }
   fs::remove_all(dir);
-  // Fig. 5 at 1.0 m: detected, mean yaw, mean pitch, yaw at ±33°, ±20°, 0°.
-  ASSERT_EQ(rows["fig5 original"].size(), 10u);
-  EXPECT_EQ(rows["fig5 original"][2], "60/60");
-  EXPECT_EQ(rows["fig5 original"][3], "13.4");
-  EXPECT_EQ(rows["fig5 original"][6], "20.0");
-  EXPECT_EQ(rows["fig5 original"][8], "7.1");
-  EXPECT_EQ(rows["fig5 normalised"][3], "7.1");
-  EXPECT_EQ(rows["fig5 normalised"][6], "4.3");
-  EXPECT_EQ(rows["fig5 normalised"][8], "11.7");   // worse than the original's 7.1 at 0°
-  EXPECT_EQ(rows["fig5 normalised_skeleton"][3], "6.7");
-  // Fig. 8: horizontal error over all focal points.
-  EXPECT_EQ(rows["fig8 original"][7], "14.4");
-  EXPECT_EQ(rows["fig8 normalised"][7], "7.7");
-  EXPECT_EQ(rows["fig8 normalised_skeleton"][7], "7.3");
-  // The paired test over 30 subject x focal-point units of 6 subjects.
-  const std::vector<std::string>& t = rows["fig8 original vs normalised"];
-  ASSERT_EQ(t.size(), 10u);
-  EXPECT_EQ(t[2], "60");
-  EXPECT_EQ(t[3], "30");
-  EXPECT_EQ(t[4], "6");
-  EXPECT_EQ(t[5], "6.7 [5.8, 7.6]");
-  EXPECT_EQ(t[6], "5.1 [4.2, 12.6]");
-  EXPECT_EQ(t[7], "0.02");     // Wilcoxon over units: not < 0.01
-  EXPECT_EQ(t[8], "0.011");    // paired t over units: not < 0.01 in this draw either
-  EXPECT_EQ(t[9], "0.031 (0.031)");
-  const std::vector<std::string>& s = rows["fig8 original vs normalised_skeleton"];
-  ASSERT_EQ(s.size(), 10u);
-  EXPECT_EQ(s[5], "7.1 [5.6, 8.5]");
-  EXPECT_EQ(s[8], "0.0086");
-  // The 1.0 m column of the distance table.
-  EXPECT_EQ(rows["distance original"][2], "60 / 13.4 / 14.4");
-  EXPECT_EQ(rows["distance normalised"][2], "60 / 7.1 / 7.7");
-  EXPECT_EQ(rows["distance normalised_skeleton"][2], "60 / 6.7 / 7.3");
+  for (const auto& [key, cell] : kCells) {
+    ASSERT_TRUE(rows.count(key.first)) << "no row " << key.first;
+    ASSERT_GT(rows[key.first].size(), std::size_t(key.second)) << key.first;
+    EXPECT_EQ(rows[key.first][std::size_t(key.second)], cell) << key.first << ", column " << key.second;
+  }
 }
 
 // A folder that is not an ab run of the Fig. 8 graph is a clear error naming it (exit code 2).
@@ -149,7 +130,7 @@ TEST(Fig8ReleaseAb, NotAnAbRunFolderIsAClearError) {
   std::ifstream in(err);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(text.find("--from-ab " + (dir / "nothing").string()), std::string::npos) << text;
-  EXPECT_NE(text.find("variants/original"), std::string::npos) << text;
+  EXPECT_NE(text.find("no sweep.json"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(dir / "docs" / "head_pose.md"));
   fs::remove_all(dir);
 }

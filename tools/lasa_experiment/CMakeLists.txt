@@ -8,5 +8,10 @@ if(TARGET hmm_keypoints_algo AND TARGET lasa_reader_algo AND TARGET trajectory_s
   target_compile_definitions(lasa_experiment PRIVATE PERSPECTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 if(TARGET lasa_evaluation AND PERSPECTA_BUILD_TESTS AND COMMAND perspecta_add_test)
-  perspecta_add_test(test_lasa_table SOURCES test_lasa_table.cpp LIBRARIES lasa_evaluation)
+  perspecta_add_test(test_lasa_table SOURCES test_lasa_table.cpp
+                     LIBRARIES lasa_evaluation perspecta_ab nlohmann_json::nlohmann_json)
+  if(TARGET perspecta)
+    # LasaTable.FourShapesThroughPerspectaAbGiveTheTable runs configs/experiments/lasa_learning.yaml.
+    add_dependencies(test_lasa_table perspecta perspecta_all_plugins)
+  endif()
 endif()

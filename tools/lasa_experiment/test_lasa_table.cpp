@@ -1,14 +1,26 @@
 // The LASA table of docs/learning.md at its measured level, on four of its 20 shapes (CI
-// time; `lasa_experiment` makes the full table). The learners are deterministic (fixed
+// time; `lasa_experiment` makes the full table, `perspecta ab
+// configs/experiments/lasa_learning.yaml` all but its dtw_mean_from_start column and the mode
+// count for all 20). The expected table is kTable, one place for both tests. The learners are deterministic (fixed
 // initialisation, no random numbers): run-to-run spread 0, so the tolerance (1 % or
 // 0.01 mm) only absorbs floating-point differences between builds. Needs
 // ${PERSPECTA_DATA}/lasa-handwriting; skips, naming it, without.
+#include <sys/types.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
 #include "lasa_evaluation.hpp"
+#include "perspecta/ab/run_directory.hpp"
 #include "perspecta/data.hpp"
 
 namespace fs = std::filesystem;
@@ -49,4 +61,51 @@ TEST(LasaTable, FourShapesAtTheirMeasuredLevel) {
       EXPECT_NEAR(1000 * r.rmse[v], want, std::max(0.006, 0.01 * want)) << shape << " " << names[v];
     }
   }
+}
+
+// The same four rows through the graph: configs/experiments/lasa_learning.yaml with its sweep
+// cut to these four shapes (the same seed; every other line as committed), run by
+// `perspecta ab`; each shape's final evaluate.rmse_aligned per variant from its report.json.
+TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
+  const fs::path data = perspecta::data_path("lasa-handwriting");
+  if (!fs::is_directory(data)) GTEST_SKIP() << "needs " << data.string() << " (set PERSPECTA_DATA)";
+  const fs::path dir = fs::temp_directory_path() / ("perspecta-test-lasa-ab-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(fs::path(PERSPECTA_SOURCE_DIR) / "configs" / "experiments" / "lasa_learning.yaml");
+  ASSERT_TRUE(in);
+  std::ostringstream cut;
+  std::string line;
+  int kept = 0;
+  while (std::getline(in, line)) {
+    const bool value = line.rfind("    - \"${PERSPECTA_DATA}/lasa-handwriting/", 0) == 0;
+    bool wanted = false;
+    for (const auto& [shape, _] : kTable) wanted = wanted || line.find("/" + shape + ".mat\"") != std::string::npos;
+    if (value && !wanted) continue;
+    kept += value;
+    cut << line << "\n";
+  }
+  ASSERT_EQ(kept, int(kTable.size())) << "the sweep of lasa_learning.yaml no longer lists the four shapes";
+  std::ofstream(dir / "lasa_four.yaml") << cut.str();
+  const std::string cmd = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta ab " + (dir / "lasa_four.yaml").string() +
+                          " --quiet --out " + (dir / "ab").string() + " > " + (dir / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const perspecta::ab::SweepIndex index = perspecta::ab::read_sweep_index((dir / "ab").string());
+  ASSERT_EQ(index.runs.size(), kTable.size());
+  for (const perspecta::ab::SweepRun& run : index.runs) {
+    const std::string shape = fs::path(run.value).stem().string();
+    ASSERT_TRUE(kTable.count(shape)) << run.value;
+    std::ifstream rj(dir / "ab" / run.folder / "report" / "report.json");
+    const nlohmann::json report = nlohmann::json::parse(rj);
+    const auto& values = report["final_metrics"]["evaluate.rmse_aligned"]["values"];
+    int variants = 0;
+    for (const auto& [variant, want] : kTable.at(shape)) {
+      if (variant == "dtw_mean_from_start") continue;   // not a node: only in lasa_experiment
+      ASSERT_TRUE(values.contains(variant)) << shape << " " << variant;
+      EXPECT_NEAR(1000 * values[variant].get<double>(), want, std::max(0.006, 0.01 * want)) << shape << " " << variant;
+      ++variants;
+    }
+    EXPECT_EQ(variants, 7) << shape;
+  }
+  fs::remove_all(dir);
 }

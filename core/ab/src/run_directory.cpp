@@ -359,4 +359,56 @@ void write_run_directory(const RunMetrics& runs, const std::string& variant, con
   w.flush();
 }
 
+void write_sweep_index(const std::string& ab_dir, const SweepIndex& index) {
+  json runs = json::array();
+  for (const SweepRun& r : index.runs) runs.push_back({{"name", r.name}, {"value", r.value}, {"folder", r.folder}});
+  const json doc = {{"format", "perspecta.ab_sweep"}, {"version", 1}, {"node", index.node}, {"param", index.param},
+                    {"runs", runs}};
+  const fs::path path = fs::path(ab_dir) / kSweepFile;
+  std::ofstream out(path, std::ios::binary);
+  out << doc.dump(2) << "\n";
+  out.flush();
+  if (!out) throw InvalidInput("cannot write '" + path.string() + "'");
+}
+
+bool has_sweep_index(const std::string& ab_dir) {
+  std::error_code ec;
+  return fs::is_regular_file(fs::path(ab_dir) / kSweepFile, ec);
+}
+
+SweepIndex read_sweep_index(const std::string& ab_dir) {
+  const fs::path path = fs::path(ab_dir) / kSweepFile;
+  const std::string where = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(where, "cannot be read (an ab run over a sweep of a source parameter writes it)");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    fail(where, std::string("not valid JSON: ") + e.what());
+  }
+  if (!doc.is_object()) fail(where, "expected a JSON object, got " + type_of(doc));
+  if (require_string(doc, "format", where) != "perspecta.ab_sweep")
+    fail(where, "'format' must be \"perspecta.ab_sweep\", got " + doc["format"].dump());
+  const json& version = require(doc, "version", where);
+  if (!version.is_number_integer() || version.get<std::int64_t>() != 1)
+    fail(where, "'version' must be 1 (this perspecta reads version 1), got " + version.dump());
+  SweepIndex index;
+  index.node = require_string(doc, "node", where);
+  index.param = require_string(doc, "param", where);
+  const json& runs = require(doc, "runs", where);
+  if (!runs.is_array() || runs.empty()) fail(where, "'runs' must be a non-empty array, got " + runs.dump());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string at = where + ": runs[" + std::to_string(i) + "]";
+    if (!runs[i].is_object()) fail(at, "expected an object, got " + type_of(runs[i]));
+    SweepRun r{require_string(runs[i], "name", at), require_string(runs[i], "value", at, true),
+               require_string(runs[i], "folder", at)};
+    std::error_code ec;
+    if (!fs::is_directory(fs::path(ab_dir) / r.folder, ec))
+      fail(at, "'folder' " + r.folder + " is not a folder under " + ab_dir);
+    index.runs.push_back(std::move(r));
+  }
+  return index;
+}
+
 }  // namespace perspecta::ab

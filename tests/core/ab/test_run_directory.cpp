@@ -190,3 +190,48 @@ TEST(RunDirectory, HashHexParsing) {
   EXPECT_THROW(ab::parse_hash_hex("0x", "x"), perspecta::InvalidInput);
   EXPECT_THROW(ab::parse_hash_hex("-1", "x"), perspecta::InvalidInput);
 }
+
+TEST(SweepIndex, RoundTripsAndNamesTheFileAndKeyOfBadInput) {
+  const fs::path d = fresh_dir("sweep_index");
+  fs::create_directories(d / "sweep" / "scene=a.yaml");
+  fs::create_directories(d / "sweep" / "scene=b.yaml");
+  EXPECT_FALSE(ab::has_sweep_index(d.string()));
+  ab::write_sweep_index(d.string(), {"camera", "scene",
+                                     {{"scene=a.yaml", "a.yaml", "sweep/scene=a.yaml"},
+                                      {"scene=b.yaml", "b.yaml", "sweep/scene=b.yaml"}}});
+  ASSERT_TRUE(ab::has_sweep_index(d.string()));
+  const ab::SweepIndex i = ab::read_sweep_index(d.string());
+  EXPECT_EQ(i.node, "camera");
+  EXPECT_EQ(i.param, "scene");
+  ASSERT_EQ(i.runs.size(), 2u);
+  EXPECT_EQ(i.runs[1].name, "scene=b.yaml");
+  EXPECT_EQ(i.runs[1].value, "b.yaml");
+  EXPECT_EQ(i.runs[1].folder, "sweep/scene=b.yaml");
+  const auto expect = [&](const std::string& text, const std::string& needle) {
+    write(d / ab::kSweepFile, text);
+    try {
+      ab::read_sweep_index(d.string());
+      FAIL() << "expected InvalidInput containing: " << needle;
+    } catch (const perspecta::InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find((d / ab::kSweepFile).string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect("{", "not valid JSON");
+  expect(R"({"format": "other", "version": 1})", "'format' must be \"perspecta.ab_sweep\"");
+  expect(R"({"format": "perspecta.ab_sweep", "version": 2})", "'version' must be 1");
+  expect(R"({"format": "perspecta.ab_sweep", "version": 1, "node": "c", "param": "p", "runs": []})",
+         "'runs' must be a non-empty array");
+  expect(R"({"format": "perspecta.ab_sweep", "version": 1, "node": "c", "param": "p",
+             "runs": [{"name": "p=1", "value": "1", "folder": "sweep/missing"}]})",
+         "runs[0]: 'folder' sweep/missing is not a folder");
+  expect(R"({"format": "perspecta.ab_sweep", "version": 1, "param": "p", "runs": []})", "missing key 'node'");
+  fs::remove(d / ab::kSweepFile);
+  expect_error(d / "nothing", "nothing");   // a plain run folder reader is unaffected
+  try {
+    ab::read_sweep_index(d.string());
+    FAIL();
+  } catch (const perspecta::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be read"), std::string::npos) << e.what();
+  }
+}

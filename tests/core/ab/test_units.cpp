@@ -6,6 +6,7 @@
 
 #include "perspecta/ab/bootstrap.hpp"
 #include "perspecta/ab/permutation_test.hpp"
+#include "perspecta/ab/unit_comparison.hpp"
 #include "perspecta/ab/units.hpp"
 #include "perspecta/errors.hpp"
 
@@ -111,4 +112,54 @@ TEST(ClusterBootstrap, ConstantDataAndBadInput) {
   o.confidence = 1.0;
   EXPECT_THROW(cluster_bootstrap_mean({1, 2}, {"a", "b"}, o), perspecta::InvalidInput);
   EXPECT_FALSE(cluster_bootstrap_mean({1, 2}, {"a", "a"}).valid());
+}
+
+namespace {
+// 6 subjects x 5 focal points x 2 frames (the Fig. 8 design); b better by 2-4.5 everywhere,
+// one frame of b undefined.
+std::vector<PairedObservation> fig8_like() {
+  std::vector<PairedObservation> obs;
+  for (int s = 0; s < 6; ++s)
+    for (int f = 0; f < 5; ++f)
+      for (int k = 0; k < 2; ++k) {
+        const std::string subject = "subject " + std::to_string(s);
+        const double b = (s == 0 && f == 0 && k == 0) ? NAN : 8.0 - 0.5 * f + 0.1 * k;
+        obs.push_back({subject, subject + " / focal " + std::to_string(f), 10.0 + f + 0.5 * s + 0.1 * k, b});
+      }
+  return obs;
+}
+}  // namespace
+
+TEST(UnitComparison, SixSubjectsCannotGiveAPermutationPBelowOneInThirtyTwo) {
+  const UnitComparison c = compare_units(fig8_like());
+  EXPECT_EQ(c.observations, 59);   // the undefined frame enters neither mean
+  EXPECT_EQ(c.units, 30);
+  EXPECT_EQ(c.clusters, 6);
+  EXPECT_EQ(c.wilcoxon.n, 30u);
+  EXPECT_LT(c.wilcoxon.p, 1e-5);
+  EXPECT_EQ(c.t_test.n, 30u);
+  EXPECT_LT(c.t_test.p, 1e-5);
+  EXPECT_DOUBLE_EQ(c.permutation.p, 2.0 / 64);   // every subject favours b: at the floor
+  EXPECT_DOUBLE_EQ(c.permutation.p_floor, 2.0 / 64);
+  EXPECT_EQ(c.ci.n_clusters, 6u);
+  EXPECT_GT(c.ci.ci_low, 2.0);
+  EXPECT_LT(c.ci.ci_high, 7.5);
+}
+
+TEST(UnitComparison, TheTestsUseTheUnitMeansNotTheFrames) {
+  // Unit means by hand: the t statistic over the 30 unit differences.
+  const std::vector<PairedObservation> obs = fig8_like();
+  const UnitComparison c = compare_units(obs);
+  std::vector<double> d = unit_differences(aggregate_units(obs));
+  ASSERT_EQ(d.size(), 30u);
+  EXPECT_DOUBLE_EQ(c.t_test.t, paired_t_test(d).t);
+  EXPECT_DOUBLE_EQ(c.ci.estimate, c.permutation.mean_difference);
+}
+
+TEST(UnitComparison, NoFinitePairsIsUndefinedNotACrash) {
+  const UnitComparison c = compare_units({{"s", "s/u", NAN, 1.0}});
+  EXPECT_EQ(c.units, 0);
+  EXPECT_FALSE(c.permutation.valid());
+  EXPECT_FALSE(c.ci.valid());
+  EXPECT_TRUE(std::isnan(c.t_test.p));
 }

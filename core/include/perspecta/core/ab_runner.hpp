@@ -25,12 +25,17 @@ struct AbOptions {
 struct AbResult {
   std::filesystem::path report_markdown;
   std::vector<std::string> variants;
-  std::int64_t frames = 0;
-  bool inputs_identical = false;
+  std::int64_t frames = 0;              // recorded frames (summed over the sweep's runs)
+  bool inputs_identical = false;        // in every run
+  std::vector<std::string> sweep;       // the sweep's values when the sweep changes a source
 };
 
 // Throws ConfigErrors for an invalid config or variant, InvalidInput when a variant
 // patches a source node, RuntimeFailure naming the variant and node when a run fails.
+// A `sweep:` over a source's parameter (sweep_changes_source) runs the graph once per value:
+// <out>/sweep/<value>/ is an ab run of its own (recording, variants, report) comparing the
+// config's `variants:` on that value's recording; <out>/sweep.json indexes them
+// (ab::read_sweep_index) and <out>/report/report.md links their reports.
 AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& options);
 
 // The pieces of run_ab that `ab --jobs` (core/src/ab_jobs.cpp) shares:

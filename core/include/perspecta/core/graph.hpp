@@ -90,6 +90,16 @@ GraphConfig load_graph_file(const std::filesystem::path& file);
 GraphConfig apply_variant(const GraphConfig& g, const std::string& variant);
 // Variant names (from `variants:` and `sweep:`), in file order.
 std::vector<std::string> variant_names(const GraphConfig& g);
+// The sweep's value names ("param=value"), in file order; empty without `sweep:`.
+std::vector<std::string> sweep_names(const GraphConfig& g);
+// True when `sweep:` changes a parameter of a source node (one without inputs). Sources are
+// recorded once per `perspecta ab` run, so such a sweep is an outer loop: each value is its
+// own run of the graph (the source re-created with that value), with `variants:` compared
+// inside it (docs/ab_report.md, "Sweeping a source").
+bool sweep_changes_source(const GraphConfig& g);
+// The config with sweep value `name` (one of sweep_names) applied to its node and `sweep:`
+// removed; `variants:` are kept. Throws ConfigErrors for an unknown name.
+GraphConfig apply_sweep_value(const GraphConfig& g, const std::string& name);
 
 // Validates every rule of DESIGN.md §3 in passes and builds the runnable graph.
 // Throws ConfigErrors listing every problem found.

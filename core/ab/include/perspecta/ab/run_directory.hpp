@@ -72,4 +72,30 @@ class RunFilesWriter {
 // '.' into node and metric). Used by tests and tools; round-trips through load_run_directory.
 void write_run_directory(const RunMetrics& runs, const std::string& variant, const std::string& dir);
 
+// `perspecta ab` over a sweep of a source's parameter (each value its own recording and ab
+// run) writes <out>/sweep.json:
+//   {"format": "perspecta.ab_sweep", "version": 1, "node": "camera", "param": "scene",
+//    "runs": [{"name": "scene=a.yaml", "value": "a.yaml", "folder": "sweep/scene=a.yaml"}, ...]}
+// each folder (relative to <out>) an ab run of its own: recording/, variants/<v>/, report/.
+inline constexpr const char* kSweepFile = "sweep.json";
+
+struct SweepRun {
+  std::string name;     // "param=value", as `perspecta ab` names it
+  std::string value;    // the value's text
+  std::string folder;   // relative to the ab output folder
+};
+
+struct SweepIndex {
+  std::string node, param;
+  std::vector<SweepRun> runs;   // in the sweep's order
+};
+
+// Throws perspecta::InvalidInput if the file cannot be written.
+void write_sweep_index(const std::string& ab_dir, const SweepIndex& index);
+// Whether <ab_dir>/sweep.json exists.
+bool has_sweep_index(const std::string& ab_dir);
+// Reads <ab_dir>/sweep.json; throws perspecta::InvalidInput naming the file, the key and what
+// was expected (also when a run's folder is missing).
+SweepIndex read_sweep_index(const std::string& ab_dir);
+
 }  // namespace perspecta::ab
