@@ -16,7 +16,7 @@
 # All use the committed models/heads.forest. For the release's trees (needs
 # ../shared/data), replace `../models/heads.forest` with
 # `${PERSPECTA_DATA}/fanelli-forest/trees`; for the six MakeHuman subjects of Fig. 5 / 8,
-# use scene `scenes/fig8_focal_points.yaml` (tools/head_pose_experiments does both).
+# use scene `scenes/fig8_focal_points.yaml` (configs/experiments/fig8_distance_*.yaml do both).
 #
 # Metrics per frame (eval.head_pose): detection, false_positives, position_error_mm,
 # nose_error_mm, yaw_error_deg, pitch_error_deg, roll_error_deg, yaw_signed_error_deg,

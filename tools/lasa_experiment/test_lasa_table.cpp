@@ -66,6 +66,8 @@ TEST(LasaTable, FourShapesAtTheirMeasuredLevel) {
 // The same four rows through the graph: configs/experiments/lasa_learning.yaml with its sweep
 // cut to these four shapes (the same seed; every other line as committed), run by
 // `perspecta ab`; each shape's final evaluate.rmse_aligned per variant from its report.json.
+// Deterministic; the graph equals the tool at the table's rounding except Multi_Models_2
+// multimodal_promp_from_start (1.139 mm against 1.15: 0.9 %, inside the 1 % tolerance).
 TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
   const fs::path data = perspecta::data_path("lasa-handwriting");
   if (!fs::is_directory(data)) GTEST_SKIP() << "needs " << data.string() << " (set PERSPECTA_DATA)";
