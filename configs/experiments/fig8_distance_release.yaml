@@ -8,7 +8,8 @@
 # a source, so `perspecta ab` runs the graph once per value (the source re-created, its
 # frames recorded once and replayed into the three variants; DIR/sweep/scene=..._<d>m.yaml/).
 # The runtime seeds a node from the run's seed and its name, so every distance gets the same
-# noise draw; the 1.0 m value is fig8_release_1m.yaml's run exactly.
+# noise draw. One value alone: --variants scene=scenes/fig8_focal_points_1.0m.yaml (the
+# same run as in the whole sweep; Fig8ReleaseAb runs it).
 #
 #   perspecta ab configs/experiments/fig8_distance_release.yaml --out DIR
 #   perspecta-head-pose-experiments --from-ab DIR --docs docs    # the tables of docs/head_pose.md

@@ -1,6 +1,7 @@
 #include "perspecta/core/ab_runner.hpp"
 #include "perspecta/core/config_check.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -70,14 +71,22 @@ AbResult run_source_sweep(const GraphConfig& cfg, PluginRegistry& registry, cons
                                    "the sweep changes source node '" + node +
                                        "', so each value is its own recording: add 'variants:' to compare on each "
                                        "value's recording (a source sweep alone has nothing to pair)"}});
-  const std::vector<std::string> names = sweep_names(cfg);
+  // --variants names sweep values (the values to run) and variants (the variants to run in
+  // each); either kind left out means all of that kind.
+  const std::vector<std::string> all_values = sweep_names(cfg);
+  std::vector<std::string> names, chosen_variants;
+  for (const std::string& v : o.variants)
+    (std::find(all_values.begin(), all_values.end(), v) != all_values.end() ? names : chosen_variants).push_back(v);
+  if (names.empty()) names = all_values;
+  AbOptions sub_options = o;
+  sub_options.variants = chosen_variants;
   // Validate every value with every variant before running anything; report them all.
   std::vector<GraphConfig> configs;
   std::vector<Diagnostic> errors;
   for (const std::string& name : names) {
     try {
       GraphConfig sub = apply_sweep_value(cfg, name);
-      check_variants(sub, registry, o.variants.empty() ? variant_names(sub) : o.variants);
+      check_variants(sub, registry, chosen_variants.empty() ? variant_names(sub) : chosen_variants);
       configs.push_back(std::move(sub));
     } catch (const ConfigErrors& e) {
       // A problem of the base graph comes once per value: report it once, for no value in
@@ -107,7 +116,7 @@ AbResult run_source_sweep(const GraphConfig& cfg, PluginRegistry& registry, cons
      << "| value | frames | input identity | report |\n|---|---|---|---|\n";
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string folder = "sweep/" + variant_folder(names[i]);
-    AbOptions so = o;
+    AbOptions so = sub_options;
     so.out_dir = o.out_dir / folder;
     if (o.progress) std::cerr << "[perspecta ab] sweep " << names[i] << "\n";
     AbResult r = run_recorded_ab(configs[i], registry, so);

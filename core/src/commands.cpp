@@ -108,7 +108,10 @@ int run_cli(int argc, char** argv) {
   ab->add_option("config", config, "graph config with variants: or sweep:")->required();
   std::vector<std::string> ab_variants;
   std::string baseline;
-  ab->add_option("--variants", ab_variants, "variants to run (comma-separated; default all)")->delimiter(',');
+  ab->add_option("--variants", ab_variants,
+                 "variants to run (comma-separated; default all); with a sweep over a source also the sweep values "
+                 "to run (param=value; default all)")
+      ->delimiter(',');
   ab->add_option("--baseline", baseline, "variant the others are compared with (default the first)");
   ab->add_option("--out", out_dir, "output folder (default runs/<config>-ab-<time>)");
   ab->add_option("--frames", frames, "record at most this many ticks")->check(CLI::NonNegativeNumber);

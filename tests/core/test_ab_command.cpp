@@ -118,6 +118,22 @@ TEST(AbCommand, ASweepOverASourceRunsTheGraphOncePerValueWithTheVariantsInside) 
   EXPECT_NE(md.find("../sweep/frames=3/report/report.md"), std::string::npos) << md;
 }
 
+TEST(AbCommand, VariantsSelectsTheValuesOfASourceSweepAndTheVariantsInThem) {
+  const auto dir = perspecta_test::temp_dir("ab-source-sweep-select");
+  std::ofstream(dir / "g.yaml") << kSourceSweep;
+  const auto r = run_perspecta("ab " + (dir / "g.yaml").string() + " --variants frames=5,b --out " +
+                               (dir / "ab").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 variants x 1 values of a source sweep on 5 recorded frames"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "ab" / "sweep" / "frames=5" / "variants" / "b" / "metrics.jsonl"));
+  EXPECT_FALSE(fs::exists(dir / "ab" / "sweep" / "frames=5" / "variants" / "a"));
+  EXPECT_FALSE(fs::exists(dir / "ab" / "sweep" / "frames=3"));
+  const auto bad = run_perspecta("ab " + (dir / "g.yaml").string() + " --variants frames=5,c --out " +
+                                 (dir / "bad").string() + " --quiet");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("unknown variant 'c'"), std::string::npos) << bad.err;
+}
+
 TEST(AbCommand, ASourceSweepWithoutVariantsOrWithJobsIsAClearError) {
   const auto dir = perspecta_test::temp_dir("ab-source-sweep-bad");
   std::ofstream(dir / "alone.yaml") << "perspecta: 1\nnodes:\n  count: { plugin: test.counter }\n"

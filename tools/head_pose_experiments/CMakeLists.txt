@@ -11,7 +11,7 @@ if(TARGET perspecta-head-pose-experiments AND PERSPECTA_BUILD_TESTS AND COMMAND 
   perspecta_add_test(test_fig8_release SOURCES test_fig8_release.cpp)
   add_dependencies(test_fig8_release perspecta-head-pose-experiments)
   if(TARGET perspecta)
-    # Fig8ReleaseAb runs configs/experiments/fig8_release_1m.yaml through `perspecta ab`.
+    # Fig8ReleaseAb runs configs/experiments/fig8_distance_release.yaml (its 1.0 m value) through `perspecta ab`.
     add_dependencies(test_fig8_release perspecta perspecta_all_plugins)
   endif()
 endif()

@@ -73,8 +73,9 @@ const std::map<std::pair<std::string, int>, std::string> kCells = {
 
 }  // namespace
 
-// configs/experiments/fig8_release_1m.yaml (the 1.0 m value of fig8_distance_release.yaml's
-// sweep, the same nodes and seed) through `perspecta ab`, tabulated by
+// configs/experiments/fig8_distance_release.yaml's 1.0 m value (`--variants
+// scene=scenes/fig8_focal_points_1.0m.yaml`: the same run as in the whole sweep) through
+// `perspecta ab`, tabulated by
 // `perspecta-head-pose-experiments --from-ab` through core/ab (docs/head_pose.md, "Release
 // trees through perspecta ab"). Deterministic (seeded noise, deterministic forest; two runs
 // gave identical run folders): spread 0, so the expected cells are the table's rounded text
@@ -88,7 +89,8 @@ TEST(Fig8ReleaseAb, OneMetreGraphThroughPerspectaAb) {
   fs::create_directories(dir / "docs" / "images");
   const std::string bin = std::string(PERSPECTA_BINARY_DIR) + "/bin/";
   const std::string ab = bin + "perspecta ab " + std::string(PERSPECTA_SOURCE_DIR) +
-                         "/configs/experiments/fig8_release_1m.yaml --quiet --out " + (dir / "ab").string() +
+                         "/configs/experiments/fig8_distance_release.yaml --variants scene=scenes/fig8_focal_points_1.0m.yaml "
+                         "--quiet --out " + (dir / "ab").string() +
                          " > /dev/null 2>&1";
   ASSERT_EQ(std::system(ab.c_str()), 0) << ab;
   const fs::path out = dir / "tables.md";

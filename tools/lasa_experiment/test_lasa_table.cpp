@@ -5,14 +5,12 @@
 // initialisation, no random numbers): run-to-run spread 0, so the tolerance (1 % or
 // 0.01 mm) only absorbs floating-point differences between builds. Needs
 // ${PERSPECTA_DATA}/lasa-handwriting; skips, naming it, without.
-#include <sys/types.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -63,34 +61,24 @@ TEST(LasaTable, FourShapesAtTheirMeasuredLevel) {
   }
 }
 
-// The same four rows through the graph: configs/experiments/lasa_learning.yaml with its sweep
-// cut to these four shapes (the same seed; every other line as committed), run by
-// `perspecta ab`; each shape's final evaluate.rmse_aligned per variant from its report.json.
-// Deterministic; the graph equals the tool at the table's rounding except Multi_Models_2
-// multimodal_promp_from_start (1.139 mm against 1.15: 0.9 %, inside the 1 % tolerance).
+// The same four rows through the graph: configs/experiments/lasa_learning.yaml with
+// `--variants` naming these four of its sweep's values (the same runs as in the whole sweep),
+// run by `perspecta ab`; each shape's final evaluate.rmse_aligned per variant from its
+// report.json. Deterministic; the graph equals the tool at the table's rounding except
+// Multi_Models_2 multimodal_promp_from_start (1.139 mm against 1.15: 0.9 %, inside the 1 %
+// tolerance).
 TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
   const fs::path data = perspecta::data_path("lasa-handwriting");
   if (!fs::is_directory(data)) GTEST_SKIP() << "needs " << data.string() << " (set PERSPECTA_DATA)";
   const fs::path dir = fs::temp_directory_path() / ("perspecta-test-lasa-ab-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ifstream in(fs::path(PERSPECTA_SOURCE_DIR) / "configs" / "experiments" / "lasa_learning.yaml");
-  ASSERT_TRUE(in);
-  std::ostringstream cut;
-  std::string line;
-  int kept = 0;
-  while (std::getline(in, line)) {
-    const bool value = line.rfind("    - \"${PERSPECTA_DATA}/lasa-handwriting/", 0) == 0;
-    bool wanted = false;
-    for (const auto& [shape, _] : kTable) wanted = wanted || line.find("/" + shape + ".mat\"") != std::string::npos;
-    if (value && !wanted) continue;
-    kept += value;
-    cut << line << "\n";
-  }
-  ASSERT_EQ(kept, int(kTable.size())) << "the sweep of lasa_learning.yaml no longer lists the four shapes";
-  std::ofstream(dir / "lasa_four.yaml") << cut.str();
-  const std::string cmd = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta ab " + (dir / "lasa_four.yaml").string() +
-                          " --quiet --out " + (dir / "ab").string() + " > " + (dir / "log.txt").string() + " 2>&1";
+  std::string values;   // the sweep's value names, as the config writes them (unexpanded)
+  for (const auto& [shape, _] : kTable)
+    values += (values.empty() ? "" : ",") + std::string("file=${PERSPECTA_DATA}/lasa-handwriting/") + shape + ".mat";
+  const std::string cmd = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta ab " + PERSPECTA_SOURCE_DIR +
+                          "/configs/experiments/lasa_learning.yaml --variants '" + values + "' --quiet --out " +
+                          (dir / "ab").string() + " > " + (dir / "log.txt").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const perspecta::ab::SweepIndex index = perspecta::ab::read_sweep_index((dir / "ab").string());
   ASSERT_EQ(index.runs.size(), kTable.size());
@@ -99,12 +87,12 @@ TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
     ASSERT_TRUE(kTable.count(shape)) << run.value;
     std::ifstream rj(dir / "ab" / run.folder / "report" / "report.json");
     const nlohmann::json report = nlohmann::json::parse(rj);
-    const auto& values = report["final_metrics"]["evaluate.rmse_aligned"]["values"];
+    const auto& rmse = report["final_metrics"]["evaluate.rmse_aligned"]["values"];
     int variants = 0;
     for (const auto& [variant, want] : kTable.at(shape)) {
       if (variant == "dtw_mean_from_start") continue;   // not a node: only in lasa_experiment
-      ASSERT_TRUE(values.contains(variant)) << shape << " " << variant;
-      EXPECT_NEAR(1000 * values[variant].get<double>(), want, std::max(0.006, 0.01 * want)) << shape << " " << variant;
+      ASSERT_TRUE(rmse.contains(variant)) << shape << " " << variant;
+      EXPECT_NEAR(1000 * rmse[variant].get<double>(), want, std::max(0.006, 0.01 * want)) << shape << " " << variant;
       ++variants;
     }
     EXPECT_EQ(variants, 7) << shape;

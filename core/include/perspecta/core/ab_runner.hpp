@@ -35,7 +35,9 @@ struct AbResult {
 // A `sweep:` over a source's parameter (sweep_changes_source) runs the graph once per value:
 // <out>/sweep/<value>/ is an ab run of its own (recording, variants, report) comparing the
 // config's `variants:` on that value's recording; <out>/sweep.json indexes them
-// (ab::read_sweep_index) and <out>/report/report.md links their reports.
+// (ab::read_sweep_index) and <out>/report/report.md links their reports. There,
+// AbOptions::variants may name sweep values (param=value) as well as variants: the values
+// named run (default all), with the variants named (default all).
 AbResult run_ab(const GraphConfig& cfg, PluginRegistry& registry, const AbOptions& options);
 
 // The pieces of run_ab that `ab --jobs` (core/src/ab_jobs.cpp) shares:
