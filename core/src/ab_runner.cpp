@@ -78,6 +78,15 @@ AbResult run_source_sweep(const GraphConfig& cfg, PluginRegistry& registry, cons
   for (const std::string& v : o.variants)
     (std::find(all_values.begin(), all_values.end(), v) != all_values.end() ? names : chosen_variants).push_back(v);
   if (names.empty()) names = all_values;
+  // Each value gets a folder; two values whose folder names coincide would overwrite each other.
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (variant_folder(names[i]) == variant_folder(names[j]))
+        throw ConfigErrors({Diagnostic{cfg.file.string(), sweep["values"].Mark().line + 1,
+                                       sweep["values"].Mark().column + 1, "sweep.values",
+                                       "values '" + names[j] + "' and '" + names[i] + "' would share the run folder sweep/" +
+                                           variant_folder(names[i]) + " (characters other than letters, digits and "
+                                           "'-_=.' become '_'); make them differ in those"}});
   AbOptions sub_options = o;
   sub_options.variants = chosen_variants;
   // Validate every value with every variant before running anything; report them all.

@@ -160,6 +160,15 @@ TEST(AbCommand, ASourceSweepWithoutVariantsOrWithJobsIsAClearError) {
       << r.err;
   EXPECT_NE(r.err.find("nothing was run"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "b"));
+  // Two values with the same folder name.
+  std::ofstream(dir / "same.yaml") << "perspecta: 1\nnodes:\n  cam: { plugin: test.counter }\n"
+                                      "  m: { plugin: test.metric, inputs: { in: cam.value } }\n"
+                                      "sweep: { node: cam, param: frames, values: [a/b, a_b] }\n"
+                                      "variants:\n  a: {}\n";
+  r = run_perspecta("ab " + (dir / "same.yaml").string() + " --out " + (dir / "s").string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("would share the run folder sweep/frames=a_b"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "s"));
 }
 
 TEST(CompareCommand, ComparesTwoExistingRunDirectories) {
