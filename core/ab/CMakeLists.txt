@@ -19,7 +19,8 @@ add_library(perspecta_ab STATIC
   src/plot_canvas.cpp
   src/plots.cpp
   src/report_writer.cpp
-  src/run_directory.cpp)
+  src/run_directory.cpp
+  src/sweep_report.cpp)
 target_include_directories(perspecta_ab PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   # perspecta/errors.hpp (header-only InvalidInput); no link dependency on the SDK.

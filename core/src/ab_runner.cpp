@@ -2,13 +2,12 @@
 #include "perspecta/core/config_check.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <tuple>
 
 #include "perspecta/ab/report_writer.hpp"
 #include "perspecta/ab/run_directory.hpp"
+#include "perspecta/ab/sweep_report.hpp"
 
 namespace perspecta::core {
 
@@ -117,12 +116,6 @@ AbResult run_source_sweep(const GraphConfig& cfg, PluginRegistry& registry, cons
   ab::SweepIndex index{node, param, {}};
   AbResult res;
   res.inputs_identical = true;
-  std::ostringstream md;
-  md << "# A/B sweep: " << (cfg.file.empty() ? std::string("config") : cfg.file.filename().string()) << "\n\n"
-     << "The sweep changes source node `" << node << "` (`" << param
-     << "`), so each value is its own recording of the sources, replayed into every variant; each value's "
-        "report pairs the variants by frame (docs/ab_report.md).\n\n"
-     << "| value | frames | input identity | report |\n|---|---|---|---|\n";
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string folder = "sweep/" + variant_folder(names[i]);
     AbOptions so = sub_options;
@@ -133,19 +126,15 @@ AbResult run_source_sweep(const GraphConfig& cfg, PluginRegistry& registry, cons
     res.inputs_identical = res.inputs_identical && r.inputs_identical;
     if (res.variants.empty()) res.variants = r.variants;
     res.sweep.push_back(names[i]);
-    const std::string prefix = param + "=";
-    index.runs.push_back({names[i], names[i].substr(prefix.size()), folder});
-    md << "| `" << names[i] << "` | " << r.frames << " | "
-       << (r.inputs_identical ? "OK: identical in every variant" : "**WARNING: input differed**") << " | [report](../"
-       << folder << "/report/report.md) |\n";
+    index.runs.push_back({names[i], names[i].substr(param.size() + 1), folder});
   }
   ab::write_sweep_index(o.out_dir.string(), index);
-  fs::create_directories(o.out_dir / "report");
-  res.report_markdown = o.out_dir / "report" / "report.md";
-  std::ofstream out(res.report_markdown, std::ios::binary);
-  out << md.str();
-  out.flush();
-  if (!out) throw InvalidInput("cannot write '" + res.report_markdown.string() + "'");
+  std::vector<std::pair<std::string, std::string>> folders;
+  for (const std::string& v : res.variants) folders.emplace_back(v, variant_folder(v));
+  res.report_markdown = ab::write_sweep_report(o.out_dir.string(), index, folders,
+                                               "A/B sweep: " + (cfg.file.empty() ? std::string("config")
+                                                                                 : cfg.file.filename().string()))
+                            .markdown;
   return res;
 }
 

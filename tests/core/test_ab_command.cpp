@@ -116,6 +116,15 @@ TEST(AbCommand, ASweepOverASourceRunsTheGraphOncePerValueWithTheVariantsInside) 
   EXPECT_EQ(index["runs"][1]["folder"], "sweep/frames=5");
   const auto md = slurp(dir / "ab" / "report" / "report.md");
   EXPECT_NE(md.find("../sweep/frames=3/report/report.md"), std::string::npos) << md;
+  EXPECT_NE(md.find("### `m.value`, mean over the frames (n)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `5` | 2 (5) | 3 (5) |"), std::string::npos) << md;   // a: 0..4, b: 1..5
+  const auto summary = nlohmann::json::parse(slurp(dir / "ab" / "report" / "report.json"));
+  EXPECT_EQ(summary["format"], "perspecta.ab_sweep_report");
+  ASSERT_EQ(summary["values"].size(), 2u);
+  EXPECT_EQ(summary["values"][0]["frames"], 3);
+  EXPECT_EQ(summary["values"][0]["inputs_identical"], true);
+  EXPECT_DOUBLE_EQ(summary["values"][1]["metrics"]["m.value"]["b"]["mean"].get<double>(), 3.0);
+  EXPECT_EQ(summary["values"][1]["metrics"]["m.value"]["b"]["n"], 5);
 }
 
 TEST(AbCommand, VariantsSelectsTheValuesOfASourceSweepAndTheVariantsInThem) {

@@ -6,6 +6,7 @@
 
 #include "perspecta/ab/comparison.hpp"
 #include "perspecta/ab/run_directory.hpp"
+#include "perspecta/ab/sweep_report.hpp"
 #include "perspecta/errors.hpp"
 #include "synthetic_runs.hpp"
 
@@ -233,5 +234,41 @@ TEST(SweepIndex, RoundTripsAndNamesTheFileAndKeyOfBadInput) {
     FAIL();
   } catch (const perspecta::InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("cannot be read"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepReport, TablesEveryValueAndVariantFromTheRunFolders) {
+  const fs::path d = fresh_dir("sweep_report");
+  for (const char* value : {"1", "2"})
+    for (const char* variant : {"a", "b"}) {
+      ab::RunMetrics r;
+      const double k = std::stod(value) * (std::string(variant) == "a" ? 1.0 : 10.0);
+      r.add_metric(variant, "eval.err_mm", 0, k);
+      r.add_metric(variant, "eval.err_mm", 1, 3 * k);
+      r.add_final_metric(variant, "eval.rmse_m", k / 1000);
+      r.add_input_hash(variant, 0, "cam.frame", 7);
+      r.add_input_hash(variant, 1, "cam.frame", 8);
+      ab::write_run_directory(r, variant, (d / "sweep" / ("p=" + std::string(value)) / "variants" / variant).string());
+    }
+  const ab::SweepIndex index{"cam", "p", {{"p=1", "1", "sweep/p=1"}, {"p=2", "2", "sweep/p=2"}}};
+  const ab::SweepReportFiles f = ab::write_sweep_report(d.string(), index, {{"a", "a"}, {"b", "b"}}, "sweep");
+  std::ifstream in(f.markdown);
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(md.find("| `p=2` | 2 | OK: identical in every variant | [report](../sweep/p=2/report/report.md) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("### `eval.rmse_m` (m), whole run"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `2` | 0.002 | 0.02 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `1` | 2 (2) | 20 (2) |"), std::string::npos) << md;   // means of 1, 3 and 10, 30
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(f.json));
+  EXPECT_DOUBLE_EQ(j["values"][1]["final_metrics"]["eval.rmse_m"]["b"].get<double>(), 0.02);
+  // A value whose run folder is missing is an error naming it.
+  const ab::SweepIndex missing{"cam", "p", {{"p=3", "3", "sweep/p=3"}}};
+  try {
+    ab::write_sweep_report(d.string(), missing, {{"a", "a"}}, "sweep");
+    FAIL() << "expected InvalidInput";
+  } catch (const perspecta::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find((d / "sweep" / "p=3" / "variants" / "a").string()), std::string::npos)
+        << e.what();
   }
 }
