@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -49,14 +50,15 @@ SweepReportFiles write_sweep_report(const std::string& ab_dir, const SweepIndex&
                                     const std::string& title) {
   if (variant_folders.empty()) throw InvalidInput("sweep report of " + ab_dir + ": no variants");
   std::vector<RunMetrics> runs;
-  std::set<std::string> final_names, frame_names;
+  std::set<std::string> final_names, frame_names;   // recorded by some value
+  std::map<std::string, std::size_t> final_count, frame_count;   // by how many values
   for (const SweepRun& run : index.runs) {
     std::vector<std::pair<std::string, std::string>> dirs;
     for (const auto& [variant, folder] : variant_folders)
       dirs.emplace_back(variant, (fs::path(ab_dir) / run.folder / "variants" / folder).string());
     runs.push_back(load_run_directories(dirs));
-    for (const auto& m : runs.back().final_metric_names()) final_names.insert(m);
-    for (const auto& m : runs.back().metric_names()) frame_names.insert(m);
+    for (const auto& m : runs.back().final_metric_names()) final_names.insert(m), ++final_count[m];
+    for (const auto& m : runs.back().metric_names()) frame_names.insert(m), ++frame_count[m];
   }
   std::ostringstream md;
   json values = json::array();
@@ -114,8 +116,18 @@ SweepReportFiles write_sweep_report(const std::string& ab_dir, const SweepIndex&
       md << "\n";
     }
   };
-  for (const auto& m : final_names) table(m, true);
-  for (const auto& m : frame_names) table(m, false);
+  // Tables of the metrics every value recorded; the others (e.g. per-reference metrics named
+  // after a value's data) are in report.json and in the values' own reports.
+  std::size_t partial = 0;
+  for (const auto& m : final_names)
+    if (final_count[m] == index.runs.size()) table(m, true);
+    else ++partial;
+  for (const auto& m : frame_names)
+    if (frame_count[m] == index.runs.size()) table(m, false);
+    else ++partial;
+  if (partial > 0)
+    md << "\n" << partial << " metric" << (partial == 1 ? " was" : "s were")
+       << " recorded by only some values: in report.json and in those values' reports.\n";
   json variants = json::array();
   for (const auto& [variant, _] : variant_folders) variants.push_back(variant);
   const json doc = {{"format", "perspecta.ab_sweep_report"}, {"version", 1},         {"title", title},

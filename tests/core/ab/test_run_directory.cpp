@@ -246,6 +246,7 @@ TEST(SweepReport, TablesEveryValueAndVariantFromTheRunFolders) {
       r.add_metric(variant, "eval.err_mm", 0, k);
       r.add_metric(variant, "eval.err_mm", 1, 3 * k);
       r.add_final_metric(variant, "eval.rmse_m", k / 1000);
+      r.add_final_metric(variant, "eval.rmse_m/only_" + std::string(value), k);   // named after the value
       r.add_input_hash(variant, 0, "cam.frame", 7);
       r.add_input_hash(variant, 1, "cam.frame", 8);
       ab::write_run_directory(r, variant, (d / "sweep" / ("p=" + std::string(value)) / "variants" / variant).string());
@@ -260,8 +261,11 @@ TEST(SweepReport, TablesEveryValueAndVariantFromTheRunFolders) {
   EXPECT_NE(md.find("### `eval.rmse_m` (m), whole run"), std::string::npos) << md;
   EXPECT_NE(md.find("| `2` | 0.002 | 0.02 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| `1` | 2 (2) | 20 (2) |"), std::string::npos) << md;   // means of 1, 3 and 10, 30
+  EXPECT_EQ(md.find("only_1"), std::string::npos) << md;   // recorded by one value: not a table
+  EXPECT_NE(md.find("2 metrics were recorded by only some values"), std::string::npos) << md;
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(f.json));
   EXPECT_DOUBLE_EQ(j["values"][1]["final_metrics"]["eval.rmse_m"]["b"].get<double>(), 0.02);
+  EXPECT_TRUE(j["values"][0]["final_metrics"]["eval.rmse_m/only_2"]["a"].is_null());
   // A value whose run folder is missing is an error naming it.
   const ab::SweepIndex missing{"cam", "p", {{"p=3", "3", "sweep/p=3"}}};
   try {

@@ -20,7 +20,8 @@ struct SweepReportFiles {
 // (`variant_folders`: variant name -> its folder name under variants/, in report order) and
 // writes the summary: per whole-run metric the value, per per-frame metric the mean and n,
 // per value the frames and whether every variant saw identical input; each value's own
-// report linked. Throws perspecta::InvalidInput (naming the file) for a missing or malformed
+// report linked. report.md tables the metrics every value recorded (and counts the others),
+// report.json has all. Throws perspecta::InvalidInput (naming the file) for a missing or malformed
 // run folder, or when the report cannot be written.
 SweepReportFiles write_sweep_report(const std::string& ab_dir, const SweepIndex& index,
                                     const std::vector<std::pair<std::string, std::string>>& variant_folders,
