@@ -134,5 +134,20 @@ TEST(Fig8ReleaseAb, NotAnAbRunFolderIsAClearError) {
   EXPECT_NE(text.find("--from-ab " + (dir / "nothing").string()), std::string::npos) << text;
   EXPECT_NE(text.find("no sweep.json"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(dir / "docs" / "head_pose.md"));
+  // A sweep whose values are not the distance scenes.
+  fs::create_directories(dir / "other" / "sweep" / "scene=x.yaml" / "variants" / "original");
+  std::ofstream(dir / "other" / "sweep.json")
+      << R"({"format": "perspecta.ab_sweep", "version": 1, "node": "camera", "param": "scene",
+             "runs": [{"name": "scene=x.yaml", "value": "x.yaml", "folder": "sweep/scene=x.yaml"}]})";
+  const std::string other = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta-head-pose-experiments --from-ab " +
+                            (dir / "other").string() + " --docs " + (dir / "docs").string() + " > /dev/null 2> " +
+                            err.string();
+  const int status2 = std::system(other.c_str());
+  ASSERT_TRUE(WIFEXITED(status2));
+  EXPECT_EQ(WEXITSTATUS(status2), 2);
+  std::ifstream in2(err);
+  const std::string text2((std::istreambuf_iterator<char>(in2)), {});
+  EXPECT_NE(text2.find("sweep value 'scene=x.yaml' is not a scene named ..._<distance>m.yaml"), std::string::npos)
+      << text2;
   fs::remove_all(dir);
 }
