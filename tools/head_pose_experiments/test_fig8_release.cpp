@@ -71,6 +71,34 @@ const std::map<std::pair<std::string, int>, std::string> kCells = {
     {{"distance normalised_skeleton", 2}, "60 / 6.6 / 7.2"},
 };
 
+// The same rows at 1.6 m (Fig. 5 / Fig. 8 tables) and the distance table's columns 1.3, 1.6,
+// 2.0, 2.4 m (cells 2 to 5).
+const std::map<std::pair<std::string, int>, std::string> kCellsFar = {
+    {{"fig5 original", 2}, "0/60"},
+    {{"fig5 normalised", 2}, "60/60"},
+    {{"fig5 normalised", 3}, "6.5"},
+    {{"fig5 normalised", 4}, "3.5"},
+    {{"fig5 normalised", 6}, "4.6"},
+    {{"fig5 normalised", 8}, "9.5"},
+    {{"fig5 normalised_skeleton", 3}, "6.9"},
+    {{"fig5 normalised_skeleton", 8}, "11.0"},   // worse than normalised's 9.5 at 0°
+    {{"fig8 normalised", 7}, "7.1"},
+    {{"fig8 normalised_skeleton", 7}, "7.5"},
+    {{"fig8 original vs normalised", 3}, "0"},   // no pair: the original finds no head
+    {{"distance original", 2}, "0 / – / –"},
+    {{"distance original", 3}, "0 / – / –"},
+    {{"distance original", 4}, "0 / – / –"},
+    {{"distance original", 5}, "0 / – / –"},
+    {{"distance normalised", 2}, "60 / 6.3 / 6.9"},
+    {{"distance normalised", 3}, "60 / 6.5 / 7.1"},
+    {{"distance normalised", 4}, "60 / 6.4 / 7.0"},
+    {{"distance normalised", 5}, "56 / 5.7 / 6.2"},
+    {{"distance normalised_skeleton", 2}, "60 / 6.8 / 7.4"},
+    {{"distance normalised_skeleton", 3}, "60 / 6.9 / 7.5"},
+    {{"distance normalised_skeleton", 4}, "60 / 7.3 / 8.0"},
+    {{"distance normalised_skeleton", 5}, "59 / 7.0 / 7.6"},
+};
+
 }  // namespace
 
 // configs/experiments/fig8_distance_release.yaml's 1.0 m value (`--variants
@@ -81,24 +109,31 @@ const std::map<std::pair<std::string, int>, std::string> kCells = {
 // gave identical run folders): spread 0, so the expected cells are the table's rounded text
 // and any change of a figure fails. The expected cells are kFig5, kFig8 and kDistance below,
 // one table per figure. About 2 min wall on the loaded shared machine (15 s CPU).
-TEST(Fig8ReleaseAb, OneMetreGraphThroughPerspectaAb) {
-  for (const char* need : {"fanelli-forest", "makehuman"})
-    if (!fs::is_directory(perspecta::data_path(need))) GTEST_SKIP() << "needs " << perspecta::data_path(need).string();
-  const fs::path dir = fs::temp_directory_path() / ("perspecta-test-fig8-ab-" + std::to_string(::getpid()));
+// Runs fig8_distance_release.yaml's `values` (comma-separated sweep value names) through
+// `perspecta ab` and tabulates them with --main-distances `main`: rows keyed as in kCells.
+std::map<std::string, std::vector<std::string>> release_rows(const std::string& values, const std::string& main,
+                                                             const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("perspecta-test-fig8-ab-" + tag + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "docs" / "images");
   const std::string bin = std::string(PERSPECTA_BINARY_DIR) + "/bin/";
   const std::string ab = bin + "perspecta ab " + std::string(PERSPECTA_SOURCE_DIR) +
-                         "/configs/experiments/fig8_distance_release.yaml --variants scene=scenes/fig8_focal_points_1.0m.yaml "
-                         "--quiet --out " + (dir / "ab").string() +
-                         " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(ab.c_str()), 0) << ab;
+                         "/configs/experiments/fig8_distance_release.yaml --variants " + values + " --quiet --out " +
+                         (dir / "ab").string() + " > /dev/null 2>&1";
+  std::map<std::string, std::vector<std::string>> rows;   // first cells -> cells
+  if (std::system(ab.c_str()) != 0) {
+    ADD_FAILURE() << ab;
+    return rows;
+  }
   const fs::path out = dir / "tables.md";
   const std::string tab = bin + "perspecta-head-pose-experiments --from-ab " + (dir / "ab").string() +
-                          " --main-distances 1.0 --docs " + (dir / "docs").string() + " > " + out.string() + " 2>&1";
-  ASSERT_EQ(std::system(tab.c_str()), 0) << tab;
+                          " --main-distances " + main + " --docs " + (dir / "docs").string() + " > " + out.string() +
+                          " 2>&1";
+  if (std::system(tab.c_str()) != 0) {
+    ADD_FAILURE() << tab;
+    return rows;
+  }
   std::ifstream in(out);
-  std::map<std::string, std::vector<std::string>> rows;   // first cells -> cells
   std::string line;
   bool fig8 = false, distance = false;
   while (std::getline(in, line)) {
@@ -110,11 +145,35 @@ TEST(Fig8ReleaseAb, OneMetreGraphThroughPerspectaAb) {
     if (!rows.count(key)) rows[key] = c;
   }
   fs::remove_all(dir);
-  for (const auto& [key, cell] : kCells) {
+  return rows;
+}
+
+void expect_cells(std::map<std::string, std::vector<std::string>>& rows,
+                  const std::map<std::pair<std::string, int>, std::string>& expected) {
+  for (const auto& [key, cell] : expected) {
     ASSERT_TRUE(rows.count(key.first)) << "no row " << key.first;
     ASSERT_GT(rows[key.first].size(), std::size_t(key.second)) << key.first;
     EXPECT_EQ(rows[key.first][std::size_t(key.second)], cell) << key.first << ", column " << key.second;
   }
+}
+
+TEST(Fig8ReleaseAb, OneMetreGraphThroughPerspectaAb) {
+  for (const char* need : {"fanelli-forest", "makehuman"})
+    if (!fs::is_directory(perspecta::data_path(need))) GTEST_SKIP() << "needs " << perspecta::data_path(need).string();
+  auto rows = release_rows("scene=scenes/fig8_focal_points_1.0m.yaml", "1.0", "1m");
+  expect_cells(rows, kCells);
+}
+
+// The 1.6 m tables and the 1.3-2.4 m columns of the distance table (docs/head_pose.md), the
+// same way: the original finds no head from 1.3 m on; the normalised methods keep 56-60 of 60.
+// About 3 s of CPU per value; 30-50 s wall on the loaded machine.
+TEST(Fig8ReleaseAb, FartherDistancesThroughPerspectaAb) {
+  for (const char* need : {"fanelli-forest", "makehuman"})
+    if (!fs::is_directory(perspecta::data_path(need))) GTEST_SKIP() << "needs " << perspecta::data_path(need).string();
+  auto rows = release_rows("scene=scenes/fig8_focal_points_1.3m.yaml,scene=scenes/fig8_focal_points_1.6m.yaml,"
+                           "scene=scenes/fig8_focal_points_2.0m.yaml,scene=scenes/fig8_focal_points_2.4m.yaml",
+                           "1.6", "far");
+  expect_cells(rows, kCellsFar);
 }
 
 // A folder that is not an ab run of the Fig. 8 graph is a clear error naming it (exit code 2).
