@@ -108,7 +108,10 @@ int run_cli(int argc, char** argv) {
   ab->add_option("config", config, "graph config with variants: or sweep:")->required();
   std::vector<std::string> ab_variants;
   std::string baseline;
-  ab->add_option("--variants", ab_variants, "variants to run (comma-separated; default all)")->delimiter(',');
+  ab->add_option("--variants", ab_variants,
+                 "variants to run (comma-separated; default all); with a sweep over a source also the sweep values "
+                 "to run (param=value; default all)")
+      ->delimiter(',');
   ab->add_option("--baseline", baseline, "variant the others are compared with (default the first)");
   ab->add_option("--out", out_dir, "output folder (default runs/<config>-ab-<time>)");
   ab->add_option("--frames", frames, "record at most this many ticks")->check(CLI::NonNegativeNumber);
@@ -227,7 +230,9 @@ int run_cli(int argc, char** argv) {
       AbResult res = !dist.merge.empty() ? merge_ab_runs(cfg, o)
                      : dist.jobs > 1     ? run_ab_jobs(config, cfg, reg, o, dist.jobs, plugin_paths)
                                          : run_ab(cfg, reg, o);
-      std::cout << "perspecta ab: " << res.variants.size() << " variants on " << res.frames << " recorded frames ("
+      std::cout << "perspecta ab: " << res.variants.size() << " variants";
+      if (!res.sweep.empty()) std::cout << " x " << res.sweep.size() << " values of a source sweep";
+      std::cout << " on " << res.frames << " recorded frames ("
                 << (res.inputs_identical ? "identical input in every variant" : "INPUT DIFFERED between variants")
                 << "); report " << res.report_markdown.string() << "\n";
       return kOk;

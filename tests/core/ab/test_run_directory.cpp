@@ -6,6 +6,7 @@
 
 #include "perspecta/ab/comparison.hpp"
 #include "perspecta/ab/run_directory.hpp"
+#include "perspecta/ab/sweep_report.hpp"
 #include "perspecta/errors.hpp"
 #include "synthetic_runs.hpp"
 
@@ -189,4 +190,89 @@ TEST(RunDirectory, HashHexParsing) {
   EXPECT_THROW(ab::parse_hash_hex("", "x"), perspecta::InvalidInput);
   EXPECT_THROW(ab::parse_hash_hex("0x", "x"), perspecta::InvalidInput);
   EXPECT_THROW(ab::parse_hash_hex("-1", "x"), perspecta::InvalidInput);
+}
+
+TEST(SweepIndex, RoundTripsAndNamesTheFileAndKeyOfBadInput) {
+  const fs::path d = fresh_dir("sweep_index");
+  fs::create_directories(d / "sweep" / "scene=a.yaml");
+  fs::create_directories(d / "sweep" / "scene=b.yaml");
+  EXPECT_FALSE(ab::has_sweep_index(d.string()));
+  ab::write_sweep_index(d.string(), {"camera", "scene",
+                                     {{"scene=a.yaml", "a.yaml", "sweep/scene=a.yaml"},
+                                      {"scene=b.yaml", "b.yaml", "sweep/scene=b.yaml"}}});
+  ASSERT_TRUE(ab::has_sweep_index(d.string()));
+  const ab::SweepIndex i = ab::read_sweep_index(d.string());
+  EXPECT_EQ(i.node, "camera");
+  EXPECT_EQ(i.param, "scene");
+  ASSERT_EQ(i.runs.size(), 2u);
+  EXPECT_EQ(i.runs[1].name, "scene=b.yaml");
+  EXPECT_EQ(i.runs[1].value, "b.yaml");
+  EXPECT_EQ(i.runs[1].folder, "sweep/scene=b.yaml");
+  const auto expect = [&](const std::string& text, const std::string& needle) {
+    write(d / ab::kSweepFile, text);
+    try {
+      ab::read_sweep_index(d.string());
+      FAIL() << "expected InvalidInput containing: " << needle;
+    } catch (const perspecta::InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find((d / ab::kSweepFile).string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect("{", "not valid JSON");
+  expect(R"({"format": "other", "version": 1})", "'format' must be \"perspecta.ab_sweep\"");
+  expect(R"({"format": "perspecta.ab_sweep", "version": 2})", "'version' must be 1");
+  expect(R"({"format": "perspecta.ab_sweep", "version": 1, "node": "c", "param": "p", "runs": []})",
+         "'runs' must be a non-empty array");
+  expect(R"({"format": "perspecta.ab_sweep", "version": 1, "node": "c", "param": "p",
+             "runs": [{"name": "p=1", "value": "1", "folder": "sweep/missing"}]})",
+         "runs[0]: 'folder' sweep/missing is not a folder");
+  expect(R"({"format": "perspecta.ab_sweep", "version": 1, "param": "p", "runs": []})", "missing key 'node'");
+  fs::remove(d / ab::kSweepFile);
+  expect_error(d / "nothing", "nothing");   // a plain run folder reader is unaffected
+  try {
+    ab::read_sweep_index(d.string());
+    FAIL();
+  } catch (const perspecta::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be read"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepReport, TablesEveryValueAndVariantFromTheRunFolders) {
+  const fs::path d = fresh_dir("sweep_report");
+  for (const char* value : {"1", "2"})
+    for (const char* variant : {"a", "b"}) {
+      ab::RunMetrics r;
+      const double k = std::stod(value) * (std::string(variant) == "a" ? 1.0 : 10.0);
+      r.add_metric(variant, "eval.err_mm", 0, k);
+      r.add_metric(variant, "eval.err_mm", 1, 3 * k);
+      r.add_final_metric(variant, "eval.rmse_m", k / 1000);
+      r.add_final_metric(variant, "eval.rmse_m/only_" + std::string(value), k);   // named after the value
+      r.add_input_hash(variant, 0, "cam.frame", 7);
+      r.add_input_hash(variant, 1, "cam.frame", 8);
+      ab::write_run_directory(r, variant, (d / "sweep" / ("p=" + std::string(value)) / "variants" / variant).string());
+    }
+  const ab::SweepIndex index{"cam", "p", {{"p=1", "1", "sweep/p=1"}, {"p=2", "2", "sweep/p=2"}}};
+  const ab::SweepReportFiles f = ab::write_sweep_report(d.string(), index, {{"a", "a"}, {"b", "b"}}, "sweep");
+  std::ifstream in(f.markdown);
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(md.find("| `p=2` | 2 | OK: identical in every variant | [report](../sweep/p=2/report/report.md) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("### `eval.rmse_m` (m), whole run"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `2` | 0.002 | 0.02 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `1` | 2 (2) | 20 (2) |"), std::string::npos) << md;   // means of 1, 3 and 10, 30
+  EXPECT_EQ(md.find("only_1"), std::string::npos) << md;   // recorded by one value: not a table
+  EXPECT_NE(md.find("2 metrics were recorded by only some values"), std::string::npos) << md;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(f.json));
+  EXPECT_DOUBLE_EQ(j["values"][1]["final_metrics"]["eval.rmse_m"]["b"].get<double>(), 0.02);
+  EXPECT_TRUE(j["values"][0]["final_metrics"]["eval.rmse_m/only_2"]["a"].is_null());
+  // A value whose run folder is missing is an error naming it.
+  const ab::SweepIndex missing{"cam", "p", {{"p=3", "3", "sweep/p=3"}}};
+  try {
+    ab::write_sweep_report(d.string(), missing, {{"a", "a"}}, "sweep");
+    FAIL() << "expected InvalidInput";
+  } catch (const perspecta::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find((d / "sweep" / "p=3" / "variants" / "a").string()), std::string::npos)
+        << e.what();
+  }
 }
