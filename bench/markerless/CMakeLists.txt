@@ -7,3 +7,8 @@ if(NOT TARGET tabletop_algo OR NOT TARGET cloud_map_algo OR NOT TARGET floor_ext
 endif()
 perspecta_add_benchmark(bench_markerless SOURCES bench_markerless.cpp
   LIBRARIES tabletop_algo cloud_map_algo floor_extrinsics_algo synthetic_world_algo)
+# The demo's whole perception subgraph through the executor, with the built plugins.
+if(TARGET perspecta_core)
+  perspecta_add_benchmark(bench_markerless_graph SOURCES bench_markerless_graph.cpp LIBRARIES perspecta_core)
+  add_dependencies(bench_markerless_graph perspecta_all_plugins)
+endif()

@@ -1,6 +1,7 @@
 #include "perspecta/core/executor.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,10 +10,11 @@
 #include <iostream>
 #include <sstream>
 
+#include <time.h>
+
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/version.hpp"
@@ -56,6 +58,12 @@ std::string git_revision() {
   pclose(p);
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out.empty() ? "unknown" : out;
+}
+
+double cpu_seconds(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 json summary(const std::vector<double>& s) {
@@ -120,8 +128,20 @@ Executor::Executor(Graph& graph, RunOptions options) : g_(graph), opt_(std::move
   for (std::size_t k = 0; k < N; ++k) max_level = std::max(max_level, level[k]);
   levels_.assign(N ? max_level + 1 : 0, {});
   for (std::size_t k : g_.order) levels_[level[k]].push_back(k);
+  rank_.assign(N, 0);
+  std::size_t r = 0;
+  for (const auto& l : levels_)
+    for (std::size_t k : l) rank_[k] = r++;
+  successors_.assign(N, {});
+  in_edges_.assign(N, 0);
+  for (std::size_t k = 0; k < N; ++k)
+    for (const auto& e : g_.nodes[k].inputs) {
+      successors_[e.from_node].push_back(k);
+      ++in_edges_[k];
+    }
   samples_.assign(N, {});
-  ended_.assign(N, false);
+  cpu_samples_.assign(N, {});
+  ended_.assign(N, 0);
   errors_.assign(N, {});
   error_kind_.assign(N, 0);
   active_.assign(N, true);
@@ -160,11 +180,16 @@ void Executor::run_node(std::size_t k, std::int64_t tick, bool finishing) {
     for (std::size_t s = 0; s < ins.size(); ++s)
       if (ins[s].required && !ctx.inputs()[s].message) ready = false;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+    const auto sample = [&] {
+      samples_[k].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      cpu_samples_[k].push_back(cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - c0);
+    };
     if (finishing) {
       // Only a process() call in the finish tick counts as a timing sample.
       if (any && ready) {
         node.instance->node().process(ctx);
-        samples_[k].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        sample();
       }
       node.instance->finish();
       return;
@@ -180,7 +205,7 @@ void Executor::run_node(std::size_t k, std::int64_t tick, bool finishing) {
     } else {
       return;
     }
-    samples_[k].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    sample();
   } catch (const InvalidInput& e) {
     errors_[k] = e.what();
     error_kind_[k] = 1;
@@ -193,21 +218,57 @@ void Executor::run_node(std::size_t k, std::int64_t tick, bool finishing) {
   }
 }
 
-void Executor::run_tick(std::int64_t tick, bool finishing, RunResult& r) {
-  for (const auto& level : levels_) {
-    if (opt_.parallel && level.size() > 1) {
-      tbb::parallel_for(std::size_t(0), level.size(), [&](std::size_t i) { run_node(level[i], tick, finishing); });
-    } else {
-      for (std::size_t k : level) run_node(k, tick, finishing);
-    }
-    for (std::size_t k : level)
-      if (error_kind_[k] && r.ok) {
-        r.ok = false;
-        r.failed_node = g_.nodes[k].name;
-        r.error = errors_[k];
-        r.invalid_input = error_kind_[k] == 1;
+// Every node of the tick is a task that starts when the last of its inputs' nodes is done,
+// so a long branch never waits for a short one at a level boundary (head poses and the map
+// of the markerless demo run side by side, the objects start when the heads are done while
+// the map is still being built). A node whose upstream node failed does not run (nor do its
+// descendants), the other nodes of the tick do, and the failure reported is the first in
+// level order: the serial run follows the same rule, so both give the same outputs.
+void Executor::run_tick_parallel(std::int64_t tick, bool finishing) {
+  const std::size_t N = g_.nodes.size();
+  std::vector<std::atomic<int>> waiting(N);
+  for (std::size_t k = 0; k < N; ++k) waiting[k].store(in_edges_[k], std::memory_order_relaxed);
+  std::vector<std::atomic<bool>> skipped(N);   // an upstream node failed this tick
+  for (auto& b : skipped) b.store(false, std::memory_order_relaxed);
+  tbb::task_group tasks;
+  std::function<void(std::size_t)> start = [&](std::size_t k) {
+    tasks.run([&, k] {
+      const bool skip = skipped[k].load(std::memory_order_relaxed);   // ordered by the acquire below
+      if (!skip) run_node(k, tick, finishing);
+      const bool stop = skip || error_kind_[k];
+      for (std::size_t s : successors_[k]) {
+        if (stop) skipped[s].store(true, std::memory_order_relaxed);   // published by the release below
+        if (waiting[s].fetch_sub(1, std::memory_order_acq_rel) == 1) start(s);
       }
-    if (!r.ok) return;
+    });
+  };
+  for (std::size_t k = 0; k < N; ++k)
+    if (in_edges_[k] == 0) start(k);
+  tasks.wait();
+}
+
+void Executor::run_tick(std::int64_t tick, bool finishing, RunResult& r) {
+  if (opt_.parallel) {
+    run_tick_parallel(tick, finishing);
+  } else {
+    // The same rule one node after another, in level order.
+    std::vector<char> skipped(g_.nodes.size(), 0);
+    for (const auto& level : levels_)
+      for (std::size_t k : level) {
+        if (!skipped[k]) run_node(k, tick, finishing);
+        if (skipped[k] || error_kind_[k])
+          for (std::size_t s : successors_[k]) skipped[s] = 1;
+      }
+  }
+  std::size_t first = g_.nodes.size();
+  for (std::size_t k = 0; k < g_.nodes.size(); ++k)
+    if (error_kind_[k] && (first == g_.nodes.size() || rank_[k] < rank_[first])) first = k;
+  if (first < g_.nodes.size()) {
+    r.ok = false;
+    r.failed_node = g_.nodes[first].name;
+    r.error = errors_[first];
+    r.invalid_input = error_kind_[first] == 1;
+    return;
   }
   // Metrics and source hashes of this tick, in node order (deterministic).
   for (std::size_t k = 0; k < g_.nodes.size(); ++k) {
@@ -300,6 +361,7 @@ RunResult Executor::run() {
   const bool tty = opt_.progress;
   if (r.ok) {
     const auto loop_start = std::chrono::steady_clock::now();
+    const double loop_cpu_start = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID);
     std::int64_t tick = 0;
     for (;; ++tick) {
       if (opt_.frames && tick >= *opt_.frames) break;
@@ -324,6 +386,7 @@ RunResult Executor::run() {
     if (r.ok && !opt_.sources_only) run_tick(r.ticks, true, r);
     flush_jsonl();
     r.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+    r.loop_cpu_seconds = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - loop_cpu_start;
   }
   // Close every opened node, even after a failure.
   for (std::size_t k : g_.order) {
@@ -339,7 +402,7 @@ RunResult Executor::run() {
       }
     }
   }
-  for (std::size_t k = 0; k < g_.nodes.size(); ++k) r.timing.push_back({g_.nodes[k].name, samples_[k]});
+  for (std::size_t k = 0; k < g_.nodes.size(); ++k) r.timing.push_back({g_.nodes[k].name, samples_[k], cpu_samples_[k]});
   write_run_files(r);
   return r;
 }

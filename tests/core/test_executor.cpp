@@ -1,6 +1,8 @@
 // The executor: lossless deterministic runs, serial == parallel, failures, run directory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -82,6 +84,57 @@ TEST(Executor, SerialAndParallelExecutorsGiveIdenticalOutputs) {
   EXPECT_EQ(outputs_of(a), outputs_of(b));
   EXPECT_EQ(nlohmann::json::parse(slurp(a / "run.json"))["executor"], "serial");
   EXPECT_EQ(nlohmann::json::parse(slurp(b / "run.json"))["executor"], "parallel");
+}
+
+// Branches of different lengths joining again: the parallel executor starts each node when
+// its inputs of the tick are done (no level barrier); the outputs are those of the serial run,
+// and the same on every parallel run.
+TEST(Executor, UnevenBranchesGiveTheSerialOutputsOnEveryParallelRun) {
+  const auto dir = perspecta_test::temp_dir("uneven");
+  std::ofstream(dir / "g.yaml") << "perspecta: 1\nseed: 3\nnodes:\n"
+                                   "  count: { plugin: test.counter, params: { frames: 40 } }\n"
+                                   "  a1: { plugin: test.noise, inputs: { in: count.value }, params: { sigma: 0.5 } }\n"
+                                   "  a2: { plugin: test.noise, inputs: { in: a1.out }, params: { sigma: 0.5 } }\n"
+                                   "  a3: { plugin: test.noise, inputs: { in: a2.out }, params: { sigma: 0.5 } }\n"
+                                   "  b1: { plugin: test.noise, inputs: { in: count.value }, params: { sigma: 2 } }\n"
+                                   "  add: { plugin: test.add, inputs: { a: a3.out, b: b1.out } }\n"
+                                   "  out: { plugin: test.writer, inputs: { in: add.sum } }\n"
+                                   "  out_other: { plugin: test.writer, inputs: { in: b1.out } }\n";
+  const auto serial = dir / "serial";
+  ASSERT_EQ(run_perspecta("run " + (dir / "g.yaml").string() + " --serial --out " + serial.string() + " --quiet").exit_code, 0);
+  const std::string want = outputs_of(serial);
+  EXPECT_EQ(std::count(want.begin(), want.end(), '\n'), 2 * 41) << want;
+  for (int i = 0; i < 3; ++i) {
+    const auto par = dir / ("parallel" + std::to_string(i));
+    ASSERT_EQ(run_perspecta("run " + (dir / "g.yaml").string() + " --threads 2 --out " + par.string() + " --quiet").exit_code, 0);
+    EXPECT_EQ(outputs_of(par), want) << "parallel run " << i;
+  }
+}
+
+// A failing node stops its descendants; the independent branch finishes the tick, in both
+// executors alike, and the run reports the failing node.
+TEST(Executor, AFailureStopsItsDescendantsTheSameInSerialAndParallelRuns) {
+  const auto dir = perspecta_test::temp_dir("fail-branch");
+  std::ofstream(dir / "g.yaml") << "perspecta: 1\nnodes:\n"
+                                   "  count: { plugin: test.counter, params: { frames: 10 } }\n"
+                                   "  bad: { plugin: test.fail, inputs: { in: count.value }, params: { at_tick: 3, message: boom } }\n"
+                                   "  out: { plugin: test.writer, inputs: { in: bad.out } }\n"
+                                   "  other: { plugin: test.noise, inputs: { in: count.value } }\n"
+                                   "  out_other: { plugin: test.writer, inputs: { in: other.out } }\n";
+  std::string outputs[2];
+  for (int parallel = 0; parallel < 2; ++parallel) {
+    const auto run = dir / (parallel ? "parallel" : "serial");
+    const auto r = run_perspecta("run " + (dir / "g.yaml").string() + (parallel ? " --threads 2" : " --serial") +
+                                 " --out " + run.string() + " --quiet");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    const auto j = nlohmann::json::parse(slurp(run / "run.json"));
+    EXPECT_EQ(j["error"]["node"], "bad");
+    EXPECT_EQ(slurp(run / "out" / "values.txt"), "0 0\n1 1\n2 2\n");
+    const std::string other = slurp(run / "out_other" / "values.txt");
+    EXPECT_EQ(std::count(other.begin(), other.end(), '\n'), 4) << other;   // ticks 0-3
+    outputs[parallel] = outputs_of(run);
+  }
+  EXPECT_EQ(outputs[0], outputs[1]);
 }
 
 TEST(Executor, FramesOptionLimitsTheTicks) {

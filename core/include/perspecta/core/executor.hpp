@@ -24,7 +24,8 @@ struct RunOptions {
   std::filesystem::path out_dir;            // run directory (created)
   std::optional<std::int64_t> frames;       // at most this many ticks
   std::uint64_t seed = 0;
-  bool parallel = true;                     // independent nodes of a tick run on a thread pool
+  bool parallel = true;                     // independent nodes of a tick run on a thread pool (each as
+                                            // soon as its inputs of the tick are done, not level by level)
   int threads = 0;                          // 0 = hardware concurrency
   bool progress = false;                    // progress line on stderr
   bool hash_inputs = true;                  // write the sources' content hashes to inputs.jsonl
@@ -37,7 +38,10 @@ struct RunOptions {
 
 struct NodeTiming {
   std::string name;
-  std::vector<double> samples_s;   // one per process() / finish() call
+  std::vector<double> samples_s;   // one per process() / finish() call (wall time)
+  // CPU time of the thread that made the same calls: all of a node's CPU when it does not
+  // spread its work over other threads (a serial run with threads = 1 counts every node whole).
+  std::vector<double> cpu_samples_s;
 };
 
 struct RunResult {
@@ -48,6 +52,7 @@ struct RunResult {
   bool invalid_input = false;     // the failure was bad input (exit code 2)
   std::vector<NodeTiming> timing;
   double loop_seconds = 0;        // wall time of the ticks (open, close and files excluded)
+  double loop_cpu_seconds = 0;    // CPU time of the whole process (every thread) over the same ticks
   std::filesystem::path out_dir;
 };
 
@@ -66,9 +71,14 @@ class Executor {
 
   Graph& g_;
   RunOptions opt_;
+  void run_tick_parallel(std::int64_t tick, bool finishing);
+
   std::vector<std::vector<std::size_t>> levels_;   // nodes per topological level
-  std::vector<std::vector<double>> samples_;
-  std::vector<bool> ended_;
+  std::vector<std::size_t> rank_;                  // position in the level-by-level order
+  std::vector<std::vector<std::size_t>> successors_;   // one entry per edge
+  std::vector<int> in_edges_;                      // edges into each node
+  std::vector<std::vector<double>> samples_, cpu_samples_;
+  std::vector<char> ended_;                        // char, not bool: nodes on other threads write their own
   std::vector<std::string> errors_;                // per node, first error
   std::vector<int> error_kind_;                    // 1 invalid input, 2 runtime
   std::vector<bool> active_;                       // nodes that run (sources_only)

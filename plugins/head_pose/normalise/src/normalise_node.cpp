@@ -1,5 +1,9 @@
 #include "perspecta/head_pose/normalise_node.hpp"
 
+#include <algorithm>
+
+#include <tbb/task_arena.h>
+
 #include "perspecta/errors.hpp"
 
 namespace perspecta::head_pose {
@@ -48,9 +52,16 @@ void NormaliseNode::configure(Spec& s) {
 }
 
 void NormaliseNode::open(Context& c) {
-  inner_ = c.host().create_node(inner_kind_, inner_params_, c.node_name() + ".inner");
-  if (!inner_) throw InvalidInput("inner: creating '" + inner_kind_ + "' failed");
-  const Spec& is = inner_->spec();
+  // As many copies as the run has threads (and no more than anchors): every copy is named as
+  // the single one was, so each gets the seed the single one got.
+  const int copies = std::clamp(tbb::this_task_arena::max_concurrency(), 1, max_anchors_);
+  inners_.clear();
+  for (int i = 0; i < copies; ++i) {
+    auto inner = c.host().create_node(inner_kind_, inner_params_, c.node_name() + ".inner");
+    if (!inner) throw InvalidInput("inner: creating '" + inner_kind_ + "' failed");
+    inners_.push_back(std::move(inner));
+  }
+  const Spec& is = inners_.front()->spec();
   const PortSpec* in = is.find_input("frame");
   const PortSpec* out = is.find_output("heads");
   if (!in || in->type != RgbdFrame::kType || !out || out->type != HeadPoses::kType)
@@ -71,15 +82,17 @@ void NormaliseNode::open(Context& c) {
   const int w = int(virtual_size_[0]), h = int(virtual_size_[1]);
   p.virtual_K = Intrinsics{virtual_focal_px_, virtual_focal_px_, (w - 1) * 0.5 + 0.5, (h - 1) * 0.5 + 0.5, w, h};
   p.splat.fill_holes_px = fill_holes_px_;
-  EmbeddedNode* inner = inner_.get();
-  normaliser_ = std::make_unique<ViewpointNormaliser>(
-      [inner](std::shared_ptr<const RgbdFrame> f) {
-        inner->set_input("frame", std::move(f));
-        inner->process();
-        auto heads = inner->output_as<HeadPoses>("heads");
-        return heads ? *heads : HeadPoses{};
-      },
-      p);
+  std::vector<ViewpointNormaliser::Estimator> estimators;
+  for (const auto& copy : inners_) {
+    EmbeddedNode* inner = copy.get();
+    estimators.push_back([inner](std::shared_ptr<const RgbdFrame> f) {
+      inner->set_input("frame", std::move(f));
+      inner->process();
+      auto heads = inner->output_as<HeadPoses>("heads");
+      return heads ? *heads : HeadPoses{};
+    });
+  }
+  normaliser_ = std::make_unique<ViewpointNormaliser>(std::move(estimators), p);
 }
 
 HeadPoses NormaliseNode::estimate(const RgbdFrame& frame, const HeadPositions* skeleton) {

@@ -6,13 +6,20 @@
 #include <tuple>
 #include <utility>
 
+#include <tbb/parallel_for.h>
+
 #include "perspecta/errors.hpp"
 
 namespace perspecta::head_pose {
 
 ViewpointNormaliser::ViewpointNormaliser(Estimator inner, NormaliserParams params)
-    : inner_(std::move(inner)), params_(std::move(params)) {
-  if (!inner_) throw InvalidInput("viewpoint normaliser: no inner estimator");
+    : ViewpointNormaliser(std::vector<Estimator>{std::move(inner)}, std::move(params)) {}
+
+ViewpointNormaliser::ViewpointNormaliser(std::vector<Estimator> inners, NormaliserParams params)
+    : inners_(std::move(inners)), params_(std::move(params)) {
+  if (inners_.empty()) throw InvalidInput("viewpoint normaliser: no inner estimator");
+  for (const Estimator& e : inners_)
+    if (!e) throw InvalidInput("viewpoint normaliser: no inner estimator");
   if (!(params_.distance_m > 0)) throw InvalidInput("viewpoint normaliser: distance_m must be positive");
   if (params_.virtual_K.width < 1 || params_.virtual_K.height < 1)
     throw InvalidInput("viewpoint normaliser: virtual camera has no pixels");
@@ -123,7 +130,7 @@ std::vector<Eigen::Vector3d> ViewpointNormaliser::anchors(const RgbdFrame& frame
       out.push_back(params_.origin_R + Eigen::Vector3d(params_.distance_m, 0, 0));
       break;
     case AnchorMode::coarse: {
-      const HeadPoses coarse = inner_(std::make_shared<const RgbdFrame>(frame));
+      const HeadPoses coarse = inners_.front()(std::make_shared<const RgbdFrame>(frame));
       for (const HeadPose& h : coarse.heads) out.push_back(frame.T_R_K * h.centre_K);
       if (out.empty()) out = head_tops(frame);
       break;
@@ -226,16 +233,32 @@ HeadPoses ViewpointNormaliser::estimate(const RgbdFrame& frame, const HeadPositi
   out.T_R_K = frame.T_R_K;
   if (frame.depth.empty()) return out;
   const Eigen::Isometry3d T_K_R = frame.T_R_K.inverse();
-  for (const Eigen::Vector3d& anchor_R : anchors(frame, skeleton)) {
-    const Eigen::Isometry3d T_P_K = T_R_P(anchor_R).inverse() * frame.T_R_K;   // Eq. 1
-    const Eigen::Isometry3d T_K_P = T_P_K.inverse();
-    const Eigen::Vector3d anchor_K = T_K_R * anchor_R;
-    auto virtual_frame = std::make_shared<const RgbdFrame>(render_from(frame, T_P_K, anchor_K));
-    const HeadPoses heads_P = inner_(virtual_frame);
-    for (const HeadPose& hP : heads_P.heads) {
+  const std::vector<Eigen::Vector3d> anchor_list = anchors(frame, skeleton);
+  // One pass per anchor (Eq. 1, the render, the inner estimate), on the inner copies in
+  // parallel; the heads are merged below in anchor order, as one copy would give them.
+  std::vector<NormalisedView> passes(anchor_list.size());
+  const auto pass = [&](std::size_t i, const Estimator& inner) {
+    NormalisedView& v = passes[i];
+    v.anchor_R = anchor_list[i];
+    const Eigen::Isometry3d T_P_K = T_R_P(v.anchor_R).inverse() * frame.T_R_K;   // Eq. 1
+    v.T_K_P = T_P_K.inverse();
+    v.frame = std::make_shared<const RgbdFrame>(render_from(frame, T_P_K, T_K_R * v.anchor_R));
+    v.heads_P = inner(v.frame);
+  };
+  const std::size_t copies = std::min(inners_.size(), anchor_list.size());
+  if (copies > 1) {
+    tbb::parallel_for(std::size_t(0), copies, [&](std::size_t c) {
+      for (std::size_t i = c; i < anchor_list.size(); i += copies) pass(i, inners_[c]);
+    });
+  } else {
+    for (std::size_t i = 0; i < anchor_list.size(); ++i) pass(i, inners_.front());
+  }
+  for (NormalisedView& v : passes) {
+    const Eigen::Vector3d anchor_K = T_K_R * v.anchor_R;
+    for (const HeadPose& hP : v.heads_P.heads) {
       HeadPose hK = hP;                                 // Eq. 2 / Eq. 4
-      hK.centre_K = T_K_P * hP.centre_K;
-      hK.T_K_H = T_K_P * hP.T_K_H;
+      hK.centre_K = v.T_K_P * hP.centre_K;
+      hK.T_K_H = v.T_K_P * hP.T_K_H;
       if ((hK.centre_K - anchor_K).norm() > params_.accept_radius_m) continue;
       bool merged = false;
       for (HeadPose& k : out.heads)
@@ -245,7 +268,7 @@ HeadPoses ViewpointNormaliser::estimate(const RgbdFrame& frame, const HeadPositi
         }
       if (!merged) out.heads.push_back(hK);
     }
-    if (views) views->push_back({anchor_R, T_K_P, std::move(virtual_frame), heads_P});
+    if (views) views->push_back(std::move(v));
   }
   for (std::size_t i = 0; i < out.heads.size(); ++i) out.heads[i].id = int(i);
   return out;

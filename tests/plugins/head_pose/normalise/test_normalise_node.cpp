@@ -17,6 +17,8 @@
 #include "perspecta/testing/conformance/head_pose_estimator.hpp"
 #include "perspecta/testing/data.hpp"
 #include "perspecta/testing/harness.hpp"
+#include <tbb/global_control.h>
+
 #include "scene.hpp"
 
 using namespace perspecta;
@@ -169,4 +171,47 @@ TEST(NormaliseNode, BiwiFramesFromTheRobotCamera) {
         ++found_norm;
     }
   EXPECT_GE(found_norm, 7);
+}
+
+// The anchors' passes run in parallel on copies of the inner node (one per thread the run
+// allows): three people, so one copy takes two anchors when there are two threads. The heads
+// are exactly those of the one-thread run, on every run.
+TEST(NormaliseNode, ParallelAnchorsGiveTheHeadsOfTheOneThreadRun) {
+  const Eigen::Isometry3d mount = camera_mount(0.575, deg2rad(26.0));
+  const Eigen::Isometry3d T_K_R = mount.inverse();
+  std::vector<test::Ellipsoid> parts;
+  for (double y : {0.8, 0.0, -0.8}) {
+    const Eigen::Vector3d head(2.0, y, 0.05);
+    parts.push_back({T_K_R * head, {0.10, 0.078, 0.115}});
+    parts.push_back({T_K_R * (head + Eigen::Vector3d(0.03, 0, -0.45)), {0.12, 0.21, 0.28}});
+  }
+  const std::shared_ptr<const RgbdFrame> frame = test::render(parts, mount);
+  const auto heads_with = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    Harness h(make_normalise());
+    h.param("inner_params", ParamValue(ParamTable{{"forest", tiny_forest_file().string()}, {"head_threshold", "1"}}))
+        .provide("head_pose.forest", make_forest)
+        .open();
+    std::vector<HeadPoses> out;
+    for (int i = 0; i < 3; ++i) {
+      h.push("frame", frame);
+      h.tick();
+      out.push_back(*h.output<HeadPoses>("heads"));
+    }
+    return out;
+  };
+  const auto same = [](const HeadPoses& a, const HeadPoses& b) {
+    if (a.heads.size() != b.heads.size()) return false;
+    for (std::size_t i = 0; i < a.heads.size(); ++i)
+      if (a.heads[i].centre_K != b.heads[i].centre_K || !a.heads[i].T_K_H.isApprox(b.heads[i].T_K_H, 0) ||
+          a.heads[i].confidence != b.heads[i].confidence || a.heads[i].id != b.heads[i].id)
+        return false;
+    return true;
+  };
+  const std::vector<HeadPoses> one = heads_with(1);
+  ASSERT_GE(one[0].heads.size(), 2u);
+  for (int threads : {2, 3})
+    for (const HeadPoses& heads : heads_with(threads))
+      EXPECT_TRUE(same(heads, one[0])) << threads << " threads: " << heads.heads.size() << " heads, one thread "
+                                       << one[0].heads.size();
 }

@@ -31,7 +31,9 @@ class NormaliseNode final : public HeadPoseEstimator {
   double virtual_focal_px_ = 575.816;
   std::vector<double> virtual_size_;
   int fill_holes_px_ = 2;
-  std::unique_ptr<EmbeddedNode> inner_;
+  // Copies of the inner estimator (one per thread the run may use, at most one per anchor):
+  // the anchors' passes run in parallel, each copy on one thread at a time.
+  std::vector<std::unique_ptr<EmbeddedNode>> inners_;
   std::unique_ptr<ViewpointNormaliser> normaliser_;
 };
 

@@ -80,6 +80,11 @@ class ViewpointNormaliser {
   using Estimator = std::function<HeadPoses(std::shared_ptr<const RgbdFrame>)>;
 
   ViewpointNormaliser(Estimator inner, NormaliserParams params);
+  // Several copies of the inner estimator: the anchors' passes run in parallel (oneTBB),
+  // anchor i on copy i mod n, each copy's anchors in order, so a copy is never called from two
+  // threads at once. With copies that give the same heads for the same frame (as the forest
+  // node does), the result is the one of the single-copy run, whatever the threads.
+  ViewpointNormaliser(std::vector<Estimator> inners, NormaliserParams params);
 
   // Heads in K. `skeleton` may be null. `views` (optional) receives every pass.
   HeadPoses estimate(const RgbdFrame& frame, const HeadPositions* skeleton,
@@ -96,7 +101,7 @@ class ViewpointNormaliser {
   const NormaliserParams& params() const { return params_; }
 
  private:
-  Estimator inner_;
+  std::vector<Estimator> inners_;
   NormaliserParams params_;
 };
 
