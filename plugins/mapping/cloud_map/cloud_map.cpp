@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
@@ -35,6 +36,50 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr thinned(const std::vector<Eigen::Vector3f>& 
 }
 }  // namespace
 
+void CloudMap::VoxelIndex::grow(std::size_t capacity) {
+  std::size_t cap = 16;
+  while (cap < capacity) cap *= 2;
+  if (cap <= slots_.size()) return;
+  std::vector<Slot> old(cap);
+  old.swap(slots_);
+  int bits = 0;
+  while ((std::size_t(1) << bits) < cap) ++bits;
+  shift_ = 64 - bits;
+  const std::size_t mask = cap - 1;
+  for (const Slot& o : old) {
+    if (o.cell == kEmpty) continue;
+    std::size_t j = slot(o.key);
+    while (slots_[j].cell != kEmpty) j = (j + 1) & mask;
+    slots_[j] = o;
+  }
+}
+
+void CloudMap::VoxelIndex::reserve(std::size_t n) { grow(2 * n); }
+
+void CloudMap::VoxelIndex::clear() {
+  std::fill(slots_.begin(), slots_.end(), Slot{});
+  size_ = 0;
+}
+
+std::uint32_t CloudMap::VoxelIndex::find_or_insert(std::int64_t key, std::uint32_t fresh, bool& inserted) {
+  if (2 * (size_ + 1) > slots_.size()) grow(2 * (size_ + 1));   // at most half full
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t j = slot(key);; j = (j + 1) & mask) {
+    Slot& s = slots_[j];
+    if (s.cell == kEmpty) {
+      s.key = key;
+      s.cell = fresh;
+      ++size_;
+      inserted = true;
+      return fresh;
+    }
+    if (s.key == key) {
+      inserted = false;
+      return s.cell;
+    }
+  }
+}
+
 CloudMap::CloudMap(CloudMapParams p) : p_(p) {
   if (!(p_.leaf_m > 0)) throw InvalidInput("mapping.cloud_map: leaf_m must be > 0");
   if (p_.max_points == 0) throw InvalidInput("mapping.cloud_map: max_points must be > 0");
@@ -42,10 +87,20 @@ CloudMap::CloudMap(CloudMapParams p) : p_(p) {
 }
 CloudMap::~CloudMap() = default;
 
-std::int64_t CloudMap::key(const Eigen::Vector3f& p) const {
-  const auto k = [this](float v) { return std::int64_t(std::floor(double(v) * inv_leaf_)) + kOffset; };
+namespace {
+// The voxel of a point: floor(v / leaf) per axis without the libm call (the same integer for
+// every finite value in range), packed into 21 bits each. Inline: it runs once per point.
+inline std::int64_t voxel_key(const Eigen::Vector3f& p, double inv_leaf) {
+  const auto k = [inv_leaf](float v) {
+    const double x = double(v) * inv_leaf;
+    const std::int64_t t = std::int64_t(x);
+    return t - std::int64_t(x < double(t)) + kOffset;
+  };
   return (k(p.x()) << 42) | (k(p.y()) << 21) | k(p.z());
 }
+}  // namespace
+
+std::int64_t CloudMap::key(const Eigen::Vector3f& p) const { return voxel_key(p, inv_leaf_); }
 
 Eigen::Isometry3d CloudMap::refine(const std::vector<Eigen::Vector3f>& points_K, const Eigen::Isometry3d& guess) const {
   // The source: the frame's points within the ICP range (depth noise grows with the square
@@ -96,18 +151,33 @@ Eigen::Isometry3d CloudMap::add(const std::vector<Eigen::Vector3f>& points_K, co
   const Eigen::Isometry3f T = T_W_K.cast<float>();
   if (index_.empty()) index_.reserve(points_K.size() / 4);
   // Neighbouring pixels mostly fall into the same voxel: the previous point's cell is
-  // reused without a hash lookup (most of the map's time per frame before).
+  // reused without a lookup, and the voxels of the last rows are found in a small
+  // direct-mapped cache that stays in L1 (a voxel of 2 cm spans several image rows) before
+  // the index, whose probes miss the cache.
+  constexpr int kRecentBits = 10;
+  struct Recent {
+    std::int64_t key = std::numeric_limits<std::int64_t>::min();
+    std::uint32_t cell = 0;
+  };
+  std::array<Recent, std::size_t(1) << kRecentBits> recent{};
   std::int64_t last_key = -1;
   std::uint32_t last_cell = 0;
   for (std::size_t i = 0; i < points_K.size(); ++i) {
     const Eigen::Vector3f& p = points_K[i];
     if (!p.allFinite() || double(p.squaredNorm()) > r2) continue;
     const Eigen::Vector3f q = T * p;
-    const std::int64_t k = key(q);
+    const std::int64_t k = voxel_key(q, inv_leaf_);
     if (k != last_key) {
-      const auto [it, fresh] = index_.try_emplace(k, std::uint32_t(cells_.size()));
-      if (fresh) cells_.emplace_back();
-      last_key = k, last_cell = it->second;
+      Recent& r = recent[std::size_t((std::uint64_t(k) * 0x9E3779B97F4A7C15ULL) >> (64 - kRecentBits))];
+      if (r.key == k) {
+        last_cell = r.cell;
+      } else {
+        bool fresh = false;
+        last_cell = index_.find_or_insert(k, std::uint32_t(cells_.size()), fresh);
+        if (fresh) cells_.emplace_back();
+        r.key = k, r.cell = last_cell;
+      }
+      last_key = k;
     }
     Cell& c = cells_[last_cell];
     c.sum += q;
@@ -144,7 +214,9 @@ void CloudMap::evict() {
   cells_.swap(kept);
   index_.clear();
   index_.reserve(cells_.size());
-  for (std::size_t i = 0; i < cells_.size(); ++i) index_.emplace(key(cells_[i].sum / float(cells_[i].count)), std::uint32_t(i));
+  bool fresh = false;
+  for (std::size_t i = 0; i < cells_.size(); ++i)
+    index_.find_or_insert(key(cells_[i].sum / float(cells_[i].count)), std::uint32_t(i), fresh);
 }
 
 void CloudMap::export_points(const Eigen::Isometry3d& T_X_W, std::vector<Eigen::Vector3f>& points,

@@ -21,14 +21,19 @@ bool fit_plane(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3d& p
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   n = 0;
+  // The sums of u u^T and u z for u = (x, y, 1), element by element in point order (the
+  // symmetric half and the products with 1 are not computed twice).
+  double xx = 0, xy = 0, x1 = 0, yy = 0, y1 = 0, xz = 0, yz = 0, z1 = 0;
   for (const auto& p : pts) {
     const double r = p.z() - (plane.x() * p.x() + plane.y() * p.y() + plane.z());
     if (std::abs(r) > d) continue;
-    const Eigen::Vector3d u(p.x(), p.y(), 1.0);
-    A += u * u.transpose();
-    b += u * double(p.z());
+    const double x = p.x(), y = p.y(), z = p.z();
+    xx += x * x, xy += x * y, x1 += x, yy += y * y, y1 += y;
+    xz += x * z, yz += y * z, z1 += z;
     ++n;
   }
+  A << xx, xy, x1, xy, yy, y1, x1, y1, double(n);
+  b << xz, yz, z1;
   if (n < 3) return false;
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
   if (ldlt.info() != Eigen::Success) return false;
@@ -39,10 +44,12 @@ bool fit_plane(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3d& p
 
 bool TablePlane::inside(const Eigen::Vector2d& xy, double margin) const {
   if (hull.size() < 3) return false;
+  const bool lengths = edge_length.size() == hull.size();
   for (std::size_t k = 0; k < hull.size(); ++k) {
     const Eigen::Vector2d& a = hull[k];
-    const Eigen::Vector2d& b = hull[(k + 1) % hull.size()];
-    if (cross(a, b, xy) < -margin * (b - a).norm()) return false;   // farther than margin outside this edge
+    const Eigen::Vector2d& b = hull[k + 1 < hull.size() ? k + 1 : 0];
+    const double len = lengths ? edge_length[k] : (b - a).norm();
+    if (cross(a, b, xy) < -margin * len) return false;   // farther than margin outside this edge
   }
   return true;
 }
@@ -154,9 +161,19 @@ TablePlane find_table_plane(const std::vector<Eigen::Vector3f>& pts, const Table
     ++labels;
   }
   if (best_points < o.min_points) return t;
+  // The hull of the cells' corners: a cell whose 8 neighbours all belong to the part adds no
+  // corner the neighbours do not add, so only the part's border cells are taken.
+  const auto in_part = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < gx && y < gy && label[std::size_t(y) * gx + std::size_t(x)] == best_label;
+  };
   std::vector<Eigen::Vector2d> corners;
   for (std::size_t c = 0; c < label.size(); ++c) {
     if (label[c] != best_label) continue;
+    const int cx = int(c % std::size_t(gx)), cy = int(c / std::size_t(gx));
+    bool border = false;
+    for (int dy = -1; dy <= 1 && !border; ++dy)
+      for (int dx = -1; dx <= 1 && !border; ++dx) border = !in_part(cx + dx, cy + dy);
+    if (!border) continue;
     const Eigen::Vector2d p0 = lo + o.cell_m * Eigen::Vector2d(double(c % std::size_t(gx)), double(c / std::size_t(gx)));
     corners.push_back(p0);
     corners.push_back(p0 + Eigen::Vector2d(o.cell_m, 0));
@@ -169,6 +186,9 @@ TablePlane find_table_plane(const std::vector<Eigen::Vector3f>& pts, const Table
   // band's height, as dense as a table when the camera faces a wall) is not one.
   if (hull_width(t.hull) < o.min_width_m) return t;
   t.found = true;
+  t.edge_length.resize(t.hull.size());
+  for (std::size_t k = 0; k < t.hull.size(); ++k)
+    t.edge_length[k] = (t.hull[k + 1 < t.hull.size() ? k + 1 : 0] - t.hull[k]).norm();
   t.coeff = plane;
   t.points = std::size_t(best_points);
   return t;

@@ -6,44 +6,32 @@
 
 namespace perspecta::head_pose {
 
-namespace {
+DepthSplatter::DepthSplatter(const Intrinsics& K, const SplatParams& sp)
+    : depth_(K.width, K.height, std::numeric_limits<float>::infinity()),
+      params_(sp),
+      W_(K.width),
+      H_(K.height),
+      fx_(float(K.fx)),
+      fy_(float(K.fy)),
+      cx_(float(K.cx)),
+      cy_(float(K.cy)),
+      near_(float(sp.near_m)),
+      max_px_(float(sp.max_splat_px)),
+      footprint_(float(sp.footprint)) {}
 
-// std::lround for the pixel range (half away from zero), without the libm call.
-inline int round_px(float x) { return x >= 0.f ? int(x + 0.5f) : -int(0.5f - x); }
-
-}  // namespace
+DepthImage DepthSplatter::finish() {
+  for (float& z : depth_.data)
+    if (!std::isfinite(z)) z = 0.f;
+  if (params_.fill_holes_px > 0) fill_small_holes(depth_, params_.fill_holes_px);
+  return std::move(depth_);
+}
 
 DepthImage splat_depth(const std::vector<Eigen::Vector3f>& p, const std::vector<float>& range_src, const Intrinsics& K,
                        const SplatParams& sp) {
-  const int W = K.width, H = K.height;
-  const float inf = std::numeric_limits<float>::infinity();
-  DepthImage depth(W, H, inf);
+  DepthSplatter splatter(K, sp);
   const bool has_range = range_src.size() == p.size();
-  const float fx = float(K.fx), fy = float(K.fy), cx = float(K.cx), cy = float(K.cy);
-  const float near = float(sp.near_m);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const float z = p[i].z();
-    if (!(z > near) || !std::isfinite(p[i].x()) || !std::isfinite(p[i].y())) continue;
-    const float u = fx * p[i].x() / z + cx, v = fy * p[i].y() / z + cy;
-    if (u < -float(sp.max_splat_px) || v < -float(sp.max_splat_px) || u > float(W + sp.max_splat_px) ||
-        v > float(H + sp.max_splat_px))
-      continue;
-    // Side of the square in pixels: the surface patch the source pixel stood for, seen from here.
-    const float range = has_range ? range_src[i] : z;
-    const float side = std::clamp(float(sp.footprint) * range * fx / z, 1.f, float(sp.max_splat_px));
-    const float half = 0.5f * (side - 1.f);
-    const int u0 = std::max(0, round_px(u - half)), u1 = std::min(W - 1, round_px(u + half));
-    const int v0 = std::max(0, round_px(v - half)), v1 = std::min(H - 1, round_px(v + half));
-    for (int y = v0; y <= v1; ++y) {
-      float* row = depth.row(y);
-      for (int x = u0; x <= u1; ++x)
-        if (z < row[x]) row[x] = z;
-    }
-  }
-  for (float& z : depth.data)
-    if (!std::isfinite(z)) z = 0.f;
-  if (sp.fill_holes_px > 0) fill_small_holes(depth, sp.fill_holes_px);
-  return depth;
+  for (std::size_t i = 0; i < p.size(); ++i) splatter.add(p[i], has_range ? range_src[i] : p[i].z());
+  return splatter.finish();
 }
 
 DepthImage reproject_depth(const DepthImage& depth, const Intrinsics& K_src, const Eigen::Isometry3d& T_dst_src,

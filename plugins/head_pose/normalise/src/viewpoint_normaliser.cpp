@@ -192,10 +192,9 @@ RgbdFrame ViewpointNormaliser::render_from(const RgbdFrame& frame, const Eigen::
     out.depth = DepthImage(params_.virtual_K.width, params_.virtual_K.height, 0.f);
     return out;
   }
-  std::vector<Eigen::Vector3f> pts;
-  std::vector<float> ranges;
-  pts.reserve(D.pixels() / 4);
-  ranges.reserve(D.pixels() / 4);
+  SplatParams sp = params_.splat;
+  sp.footprint = 1.0 / frame.intrinsics.fx;
+  DepthSplatter splatter(params_.virtual_K, sp);
   const float crop2 = float(params_.crop_radius_m * params_.crop_radius_m);
   const Eigen::Matrix3f R = T_P_K.linear().cast<float>();
   const Eigen::Vector3f t = T_P_K.translation().cast<float>();
@@ -216,13 +215,10 @@ RgbdFrame ViewpointNormaliser::render_from(const RgbdFrame& frame, const Eigen::
       const Eigen::Vector3f pK(d, d * ray_y[std::size_t(u - box.u0)], d * rz);
       if (crop2 > 0 && (pK - a).squaredNorm() > crop2) continue;
       const Eigen::Vector3f pP = R * pK + t;
-      pts.emplace_back(-pP.y(), -pP.z(), pP.x());   // body -> optical of the virtual camera
-      ranges.push_back(d);
+      splatter.add(Eigen::Vector3f(-pP.y(), -pP.z(), pP.x()), d);   // body -> optical of the virtual camera
     }
   }
-  SplatParams sp = params_.splat;
-  sp.footprint = 1.0 / frame.intrinsics.fx;
-  out.depth = splat_depth(pts, ranges, params_.virtual_K, sp);
+  out.depth = splatter.finish();
   return out;
 }
 

@@ -9,7 +9,6 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -68,7 +67,32 @@ class CloudMap {
 
   CloudMapParams p_;
   double inv_leaf_;
-  std::unordered_map<std::int64_t, std::uint32_t> index_;   // voxel key -> cell
+  // Voxel key -> cell: open addressing with linear probing in a power-of-two table, a
+  // multiplicative hash (one multiply and a shift instead of std::unordered_map's division and
+  // bucket chains: the hash lookups were 60% of the map's time per frame).
+  class VoxelIndex {
+   public:
+    // The cell of `key`, inserting `fresh` when the key is new (then `inserted` is true).
+    std::uint32_t find_or_insert(std::int64_t key, std::uint32_t fresh, bool& inserted);
+    void reserve(std::size_t n);
+    void clear();
+    bool empty() const { return size_ == 0; }
+
+   private:
+    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+    std::size_t slot(std::int64_t key) const {
+      return std::size_t((std::uint64_t(key) * 0x9E3779B97F4A7C15ULL) >> shift_);
+    }
+    void grow(std::size_t capacity);
+    struct Slot {
+      std::int64_t key = 0;
+      std::uint32_t cell = kEmpty;   // kEmpty: a free slot
+    };
+    std::vector<Slot> slots_;   // key and cell side by side: one cache miss per probe
+    std::size_t size_ = 0;
+    int shift_ = 64;
+  };
+  VoxelIndex index_;
   std::vector<Cell> cells_;
   std::int64_t frames_ = 0;
   std::size_t evicted_ = 0;

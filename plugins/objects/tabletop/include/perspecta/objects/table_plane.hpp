@@ -26,6 +26,9 @@ struct TablePlane {
   Eigen::Vector3d coeff = Eigen::Vector3d::Zero();   // z = a x + b y + c in R
   std::size_t points = 0;                            // inliers in the connected part
   std::vector<Eigen::Vector2d> hull;                 // counter-clockwise outline in R's xy
+  // |hull[k + 1] - hull[k]| per edge, set by find_table_plane (inside() computes them when
+  // this is not the hull's size): inside() runs for every point over the table.
+  std::vector<double> edge_length;
 
   double height_at(const Eigen::Vector2d& xy) const { return coeff.x() * xy.x() + coeff.y() * xy.y() + coeff.z(); }
   double table_z() const { return coeff.z(); }
