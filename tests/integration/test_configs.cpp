@@ -128,9 +128,15 @@ TEST(Demo, IsDeterministic) {
   ASSERT_TRUE(fs::exists(cfg)) << cfg;
   const auto a = perspecta_test::temp_dir("demo-a"), b = perspecta_test::temp_dir("demo-b");
   ASSERT_EQ(run_perspecta("run " + cfg.string() + " --frames 2 --quiet --out " + a.string(), false).exit_code, 0);
-  ASSERT_EQ(run_perspecta("run " + cfg.string() + " --frames 2 --quiet --serial --out " + b.string(), false).exit_code, 0);
+  // One thread: the serial executor, and head_pose.normalise's anchors one after another.
+  ASSERT_EQ(run_perspecta("run " + cfg.string() + " --frames 2 --quiet --serial --threads 1 --out " + b.string(), false)
+                .exit_code,
+            0);
   EXPECT_EQ(slurp(a / "metrics.jsonl"), slurp(b / "metrics.jsonl"));
   EXPECT_EQ(slurp(a / "inputs.jsonl"), slurp(b / "inputs.jsonl"));
+  const std::string P = slurp(a / "perception" / "perception.jsonl");
+  EXPECT_FALSE(P.empty());
+  EXPECT_EQ(P, slurp(b / "perception" / "perception.jsonl"));
 }
 
 // Issue 6 acceptance 1 and 3: the head-pose A/B report, its numbers equal to each
