@@ -63,16 +63,64 @@ double least_squares_slope(const std::vector<double>& x, const std::vector<doubl
   return sxx > 0 ? sxy / sxx : 0;
 }
 
+// Held-out renders: the validation's (seed * 7919 + 13) and the calibration's (seed * 7919 + 29)
+// are two streams the training images (seed) never share.
+std::vector<ValidationImage> held_out_renders(TrainingDataOptions d, int count, std::uint64_t stream) {
+  d.seed = d.seed * 7919 + stream;
+  d.normalised.decoy_fraction = 0;   // every held-out view holds its head
+  return render_validation_images(d, count);
+}
+constexpr std::uint64_t kCalibrationStream = 29;
+std::uint64_t validation_stream = 13;   // --validation-stream (29 = the calibration's renders, for choosing settings)
+
+// Step 8 of forest_estimator.hpp: least squares of the true on the estimated yaw and pitch
+// relative to a frame facing the camera (facing_ypr_deg; corrected = offset + gain * estimated)
+// over the renders where a head was found, with the estimator's own settings and without any
+// calibration the forest may already hold.
+AngleCalibration fit_calibration(const Forest& forest, EstimatorParams params, const std::vector<ValidationImage>& images,
+                                 int* used, AngleEstimation* estimation) {
+  auto copy = std::make_shared<Forest>(forest);
+  copy->calibration = AngleCalibration{};
+  params.calibrate = false;
+  const ForestEstimator est(copy, params);
+  *estimation = {est.params().angle_weight_floor_deg, est.params().max_angle_spread_deg,
+                 est.params().angle_mode_radius_deg};
+  std::vector<double> tp, ep, ty, ey;
+  for (const auto& v : images) {
+    const auto heads = est.estimate(v.depth, v.K);
+    if (heads.empty()) continue;
+    const Eigen::Vector3d t = facing_ypr_deg(v.truth), e = facing_ypr_deg(heads[0].pose);
+    ty.push_back(t[0]), ey.push_back(e[0]);
+    tp.push_back(t[1]), ep.push_back(e[1]);
+  }
+  if (tp.size() < 10)
+    throw InvalidInput("calibration: the forest found a head in only " + std::to_string(tp.size()) + " of " +
+                       std::to_string(images.size()) + " held-out renders (at least 10 needed)");
+  const auto fit = [](const std::vector<double>& est_v, const std::vector<double>& true_v, double& offset, double& gain) {
+    gain = least_squares_slope(est_v, true_v);
+    double me = 0, mt = 0;
+    for (std::size_t i = 0; i < est_v.size(); ++i) me += est_v[i], mt += true_v[i];
+    me /= double(est_v.size()), mt /= double(est_v.size());
+    offset = mt - gain * me;
+  };
+  AngleCalibration c;
+  c.present = true;
+  fit(ep, tp, c.pitch_offset_deg, c.pitch_gain);
+  fit(ey, ty, c.yaw_offset_deg, c.yaw_gain);
+  *used = int(tp.size());
+  return c;
+}
+
 // Detection rate and errors of a forest on held-out renders and on the real Biwi frames.
-void run_validation(const std::string& file, TrainingDataOptions d, int count) {
+void run_validation(const std::string& file, const TrainingDataOptions& d, int count, const EstimatorParams& params) {
   auto forest = std::make_shared<const Forest>(load_forest(file));
-  ForestEstimator est(forest);
-  d.seed = d.seed * 7919 + 13;   // images the forest has not seen
-  d.normalised.decoy_fraction = 0;   // every validation view holds its head
-  const auto images = render_validation_images(d, count);
+  ForestEstimator est(forest, params);
+  const auto images = held_out_renders(d, count, validation_stream);   // images the forest has not seen
   int found = 0;
-  double pos = 0, ang = 0, yaw = 0, pitch = 0;
+  double pos = 0, ang = 0, yaw = 0, pitch = 0, roll = 0;
   std::vector<double> true_yaw, est_yaw, true_pitch, est_pitch;
+  std::vector<double> facing_true_yaw, facing_est_yaw, facing_true_pitch, facing_est_pitch;
+  double facing_yaw = 0, facing_pitch = 0;
   for (const auto& v : images) {
     const auto heads = est.estimate(v.depth, v.K);
     if (heads.empty()) continue;
@@ -82,16 +130,27 @@ void run_validation(const std::string& file, TrainingDataOptions d, int count) {
     ang += rad2deg(Eigen::AngleAxisd(rotation_K_H(e).transpose() * rotation_K_H(v.truth)).angle());
     yaw += std::abs(e.yaw_deg - v.truth.yaw_deg);
     pitch += std::abs(e.pitch_deg - v.truth.pitch_deg);
+    roll += std::abs(e.roll_deg - v.truth.roll_deg);
     true_yaw.push_back(v.truth.yaw_deg), est_yaw.push_back(e.yaw_deg);
     true_pitch.push_back(v.truth.pitch_deg), est_pitch.push_back(e.pitch_deg);
+    const Eigen::Vector3d ft = facing_ypr_deg(v.truth), fe = facing_ypr_deg(e);
+    facing_true_yaw.push_back(ft[0]), facing_est_yaw.push_back(fe[0]);
+    facing_true_pitch.push_back(ft[1]), facing_est_pitch.push_back(fe[1]);
+    facing_yaw += std::abs(fe[0] - ft[0]), facing_pitch += std::abs(fe[1] - ft[1]);
   }
-  std::fprintf(stderr, "[validate] renders: %d/%d detected; mean position %.1f mm, angle %.1f deg, |yaw| %.1f, |pitch| %.1f\n",
+  std::fprintf(stderr, "[validate] renders: %d/%d detected; mean position %.1f mm, angle %.1f deg, |yaw| %.1f, |pitch| %.1f, |roll| %.1f\n",
                found, count, pos / std::max(1, found), ang / std::max(1, found), yaw / std::max(1, found),
-               pitch / std::max(1, found));
+               pitch / std::max(1, found), roll / std::max(1, found));
   // Centre bias: the least-squares slope of the estimated against the true angle (1 = none,
   // 0 = the estimate does not follow the truth at all).
   std::fprintf(stderr, "[validate] renders: slope of estimated on true angle: yaw %.2f, pitch %.2f\n",
                least_squares_slope(true_yaw, est_yaw), least_squares_slope(true_pitch, est_pitch));
+  // The same relative to a frame facing the camera (Eq. 10 yaw and pitch; the calibration's angles).
+  std::fprintf(stderr,
+               "[validate] renders, facing the camera: |yaw| %.1f, |pitch| %.1f; slope yaw %.2f, pitch %.2f\n",
+               facing_yaw / std::max(1, found), facing_pitch / std::max(1, found),
+               least_squares_slope(facing_true_yaw, facing_est_yaw),
+               least_squares_slope(facing_true_pitch, facing_est_pitch));
   const auto biwi = data_path("fanelli-forest") / "biwi-frames";
   if (!std::filesystem::exists(biwi)) return;
   const Intrinsics K = read_biwi_calibration(biwi / "depth.cal");
@@ -113,7 +172,7 @@ void run_validation(const std::string& file, TrainingDataOptions d, int count) {
 
 // The forest behind head_pose.normalise on the demo scene (parametric heads) and the Fig. 8
 // scene (MakeHuman heads, skipped without the data), every band of 1-2.5 m.
-void run_scene_evaluation(const std::string& forest, int frame_step, bool smooth) {
+void run_scene_evaluation(const std::string& forest, int frame_step, bool smooth, const ParamTable& forest_params) {
   const std::filesystem::path configs = std::filesystem::path(PERSPECTA_SOURCE_DIR) / "configs" / "scenes";
   for (const char* name : {"two_people_table", "fig8_focal_points"}) {
     if (std::string(name) == "fig8_focal_points" && !std::filesystem::exists(data_path("makehuman") / "base.obj")) {
@@ -123,6 +182,7 @@ void run_scene_evaluation(const std::string& forest, int frame_step, bool smooth
     SceneEvaluationOptions o;
     o.scene = configs / (std::string(name) + ".yaml");
     o.forest = forest;
+    o.forest_params = forest_params;
     o.frame_step = frame_step;
     o.smooth = smooth;
     const auto t0 = std::chrono::steady_clock::now();
@@ -182,12 +242,33 @@ int main(int argc, char** argv) {
   app.add_option("--view-distance", view_distance, "normalised views: head distance range from R (min max, metres)")
       ->expected(2);
   app.add_flag("--smooth", smooth, "--evaluate-scenes: score head_pose.smooth's output (defaults)");
+  EstimatorParams estimator;
+  bool no_calibrate = false;
+  int calibrate = 0;
+  app.add_option("--angle-weight-floor", estimator.angle_weight_floor_deg,
+                 "estimation: votes' angles weigh 1 / (leaf spread^2 + floor^2); 0 = unweighted; -1 = the forest's");
+  app.add_option("--max-angle-spread", estimator.max_angle_spread_deg,
+                 "estimation: leaves with a larger angle spread do not vote on the angles; 0 = all vote; -1 = the "
+                 "forest's");
+  app.add_option("--angle-mode-radius", estimator.angle_mode_radius_deg,
+                 "estimation: angles = mode of the votes (mean shift radius, degrees); 0 = mean; -1 = the forest's");
+  app.add_flag("--no-calibrate", no_calibrate, "estimation: ignore the calibration the forest file holds");
+  app.add_option("--calibrate", calibrate,
+                 "fit the pitch / yaw calibration on this many held-out renders (after training, or of the "
+                 "--evaluate forest, written to --out) with the estimation options given");
+  app.add_option("--validation-stream", validation_stream,
+                 "--validate renders seed * 7919 + this (13; 29 = the calibration's renders, to choose settings on)");
   CLI11_PARSE(app, argc, argv);
+  estimator.calibrate = !no_calibrate;
+  ParamTable forest_params = {{"angle_weight_floor_deg", std::to_string(estimator.angle_weight_floor_deg)},
+                              {"max_angle_spread_deg", std::to_string(estimator.max_angle_spread_deg)},
+                              {"angle_mode_radius_deg", std::to_string(estimator.angle_mode_radius_deg)},
+                              {"calibrate", estimator.calibrate ? "true" : "false"}};
 
   try {
     const Preset p = kPresets.at(preset);
     if (!evaluate_scenes.empty()) {
-      run_scene_evaluation(evaluate_scenes, frame_step, smooth);
+      run_scene_evaluation(evaluate_scenes, frame_step, smooth, forest_params);
       return 0;
     }
     if (out.empty() && evaluate.empty()) throw InvalidInput("--out is required (the .forest file to write)");
@@ -236,8 +317,44 @@ int main(int argc, char** argv) {
     t.threads = threads;
     t.seed = seed;
 
+    // The calibration, stored in the forest file and its description (what it was fitted on).
+    const auto add_calibration = [&](Forest& forest, nlohmann::json& desc) {
+      int used = 0;
+      forest.calibration = fit_calibration(forest, estimator, held_out_renders(d, calibrate, kCalibrationStream),
+                                           &used, &forest.estimation);
+      const AngleCalibration& c = forest.calibration;
+      const AngleEstimation& e = forest.estimation;
+      desc["calibration"] = {
+          {"fitted_on", "held-out training renders (seed * 7919 + 29), no evaluation scene"},
+          {"renders", calibrate},
+          {"heads_found", used},
+          {"pitch", {{"offset_deg", c.pitch_offset_deg}, {"gain", c.pitch_gain}}},
+          {"yaw", {{"offset_deg", c.yaw_offset_deg}, {"gain", c.yaw_gain}}},
+          {"estimator",
+           {{"angle_weight_floor_deg", e.weight_floor_deg},
+            {"max_angle_spread_deg", e.max_spread_deg},
+            {"angle_mode_radius_deg", e.mode_radius_deg}}}};
+      std::fprintf(stderr, "[calibrate] %d/%d renders: pitch = %.3f + %.3f * estimated, yaw = %.3f + %.3f * estimated\n",
+                   used, calibrate, c.pitch_offset_deg, c.pitch_gain, c.yaw_offset_deg, c.yaw_gain);
+    };
     if (!evaluate.empty()) {
-      run_validation(evaluate, d, std::max(1, validate));
+      if (calibrate > 0) {
+        if (out.empty()) throw InvalidInput("--calibrate with --evaluate needs --out (the calibrated .forest to write)");
+        Forest forest = load_forest(evaluate);
+        nlohmann::json desc = nlohmann::json::object();
+        if (!forest.description.empty()) {
+          desc = nlohmann::json::parse(forest.description, nullptr, false);
+          if (desc.is_discarded() || !desc.is_object())
+            desc = nlohmann::json{{"original_description", forest.description}};
+        }
+        add_calibration(forest, desc);
+        forest.description = desc.dump();
+        write_forest(forest, out);
+        std::fprintf(stderr, "[calibrate] wrote %s\n", out.c_str());
+        if (validate > 0) run_validation(out, d, validate, estimator);
+        return 0;
+      }
+      run_validation(evaluate, d, std::max(1, validate), estimator);
       return 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -300,6 +417,7 @@ int main(int argc, char** argv) {
         {"render_seconds", render_s},
         {"train_seconds", train_s},
         {"patches_per_second", double(data.set.samples.size()) * t.trees / std::max(1e-9, train_s)}};
+    if (calibrate > 0) add_calibration(forest, desc);
     forest.description = desc.dump();
     write_forest(forest, out);
     std::size_t leaves = 0;
@@ -307,7 +425,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "\n[train-forest] wrote %s: %d trees, %zu leaves; render %.0f s, train %.0f s (%.0f patches/s)\n",
                  out.c_str(), t.trees, leaves, render_s, train_s,
                  double(data.set.samples.size()) * t.trees / std::max(1e-9, train_s));
-    if (validate > 0) run_validation(out, d, validate);
+    if (validate > 0) run_validation(out, d, validate, estimator);
   } catch (const InvalidInput& e) {
     std::cerr << "perspecta-train-forest: " << e.what() << "\n";
     return 2;

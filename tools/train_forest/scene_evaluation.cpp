@@ -27,7 +27,7 @@ std::vector<DistanceBand> evaluate_on_scene(const SceneEvaluationOptions& o) {
   if (base.people.empty()) throw InvalidInput(o.scene.string() + ": the evaluation needs people in the scene");
 
   testing::Harness h(std::make_unique<NormaliseNode>(), "heads");
-  ParamTable inner;
+  ParamTable inner = o.forest_params;
   if (!o.forest.empty()) inner["forest"] = o.forest.string();
   h.param("inner_params", ParamValue(inner))
       .param("mode", o.mode.c_str())

@@ -9,12 +9,14 @@
 #include <vector>
 
 #include "perspecta/ab/descriptive.hpp"
+#include "perspecta/params.hpp"
 
 namespace perspecta::head_pose {
 
 struct SceneEvaluationOptions {
   std::filesystem::path scene;                   // a synthetic_world scene file
   std::filesystem::path forest;                  // empty = the committed models/heads.forest
+  ParamTable forest_params;                      // further parameters of the inner head_pose.forest
   std::vector<double> distances_m = {1.0, 1.5, 2.0, 2.5};   // first person's x in R
   int frame_step = 1;                            // every n-th frame of the scene
   std::uint64_t seed = 1;                        // sensor noise and skeleton noise

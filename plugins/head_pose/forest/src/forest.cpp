@@ -41,8 +41,8 @@ void validate_tree(const Tree& tree, int patch_width, int patch_height, const st
   for (std::size_t l = 0; l < tree.leaves.size(); ++l) {
     const Leaf& leaf = tree.leaves[l];
     if (!std::isfinite(leaf.p_head) || !leaf.offset_mm.allFinite() || !leaf.angles_deg.allFinite() ||
-        !std::isfinite(leaf.trace))
-      fail("leaf " + std::to_string(l) + " holds a non-finite value");
+        !std::isfinite(leaf.trace) || !leaf.angle_sd_deg.allFinite() || (leaf.angle_sd_deg.array() < 0).any())
+      fail("leaf " + std::to_string(l) + " holds a non-finite value or a negative angle spread");
   }
 }
 

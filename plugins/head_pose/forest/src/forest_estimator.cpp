@@ -9,12 +9,28 @@
 
 namespace perspecta::head_pose {
 
+ReleasePose calibrated(const ReleasePose& pose, const AngleCalibration& c) {
+  if (!c.present) return pose;
+  Eigen::Vector3d ypr = facing_ypr_deg(pose);
+  ypr[0] = c.yaw_offset_deg + c.yaw_gain * ypr[0];
+  ypr[1] = std::clamp(c.pitch_offset_deg + c.pitch_gain * ypr[1], -89.0, 89.0);
+  return with_facing_ypr_deg(pose, ypr);
+}
+
 ForestEstimator::ForestEstimator(std::shared_ptr<const Forest> forest, EstimatorParams params)
     : forest_(std::move(forest)), params_(params) {
   if (!forest_ || forest_->empty()) throw InvalidInput("head-pose forest has no trees");
   if (params_.stride < 1) throw InvalidInput("stride must be >= 1, got " + std::to_string(params_.stride));
   if (params_.larger_radius_ratio <= 0 || params_.smaller_radius_ratio <= 0)
     throw InvalidInput("radius ratios must be positive");
+  // Negative angle settings: the forest's own (what its calibration was fitted with).
+  const AngleEstimation& own = forest_->estimation;
+  if (params_.angle_weight_floor_deg < 0) params_.angle_weight_floor_deg = own.weight_floor_deg;
+  if (params_.max_angle_spread_deg < 0) params_.max_angle_spread_deg = own.max_spread_deg;
+  if (params_.angle_mode_radius_deg < 0) params_.angle_mode_radius_deg = own.mode_radius_deg;
+  if (!std::isfinite(params_.angle_weight_floor_deg) || !std::isfinite(params_.max_angle_spread_deg) ||
+      !std::isfinite(params_.angle_mode_radius_deg))
+    throw InvalidInput("angle_weight_floor_deg, max_angle_spread_deg and angle_mode_radius_deg must be finite");
 }
 
 double ForestEstimator::vote_threshold() const {
@@ -73,11 +89,53 @@ std::vector<Vote> ForestEstimator::cast_votes(const std::vector<float>& depth_mm
       for (const Tree& tree : forest_->trees) {
         const Leaf& leaf = descend(tree, integral, px, py);
         if (leaf.p_head < min_p || leaf.trace > max_var) continue;
-        votes.push_back({p + leaf.offset_mm, leaf.angles_deg});
+        votes.push_back({p + leaf.offset_mm, leaf.angles_deg,
+                         std::sqrt(leaf.angle_sd_deg[0] * leaf.angle_sd_deg[0] +
+                                   leaf.angle_sd_deg[1] * leaf.angle_sd_deg[1])});
       }
     }
   }
   return votes;
+}
+
+Eigen::Vector3d ForestEstimator::head_angles(const std::vector<Vote>& votes, const std::vector<int>& members) const {
+  // Step 6: weights from the leaves' angle spreads (inverse variance plus a floor).
+  const bool spread = forest_->has_angle_spread;
+  const double floor2 = params_.angle_weight_floor_deg * params_.angle_weight_floor_deg;
+  std::vector<int> used;
+  if (spread && params_.max_angle_spread_deg > 0)
+    for (int i : members)
+      if (votes[i].angle_spread_deg <= params_.max_angle_spread_deg) used.push_back(i);
+  if (used.empty()) used = members;
+  std::vector<double> w(used.size(), 1.0);
+  if (spread && params_.angle_weight_floor_deg > 0)
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const double s = votes[used[k]].angle_spread_deg;
+      w[k] = 1.0 / (s * s + floor2);
+    }
+  const auto weighted_mean = [&](const Eigen::Vector3d* centre, double r2) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double total = 0;
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const Eigen::Vector3d a = votes[used[k]].angles_deg.cast<double>();
+      if (centre && (a - *centre).squaredNorm() >= r2) continue;
+      sum += w[k] * a;
+      total += w[k];
+    }
+    return total > 0 ? Eigen::Vector3d(sum / total) : Eigen::Vector3d(centre ? *centre : Eigen::Vector3d::Zero());
+  };
+  Eigen::Vector3d ang = weighted_mean(nullptr, 0);
+  // Step 7: the mode of the angle votes by mean shift.
+  if (params_.angle_mode_radius_deg > 0) {
+    const double r2 = params_.angle_mode_radius_deg * params_.angle_mode_radius_deg;
+    for (int it = 0; it < params_.mean_shift_iterations; ++it) {
+      const Eigen::Vector3d next = weighted_mean(&ang, r2);
+      const double moved2 = (next - ang).squaredNorm();
+      ang = next;
+      if (moved2 < 0.01) break;
+    }
+  }
+  return ang;
 }
 
 std::vector<ForestHead> ForestEstimator::cluster_votes(const std::vector<Vote>& votes) const {
@@ -133,17 +191,16 @@ std::vector<ForestHead> ForestEstimator::cluster_votes(const std::vector<Vote>& 
       if (moved2 < 1.f) break;
     }
     if (double(inside.size()) < th || inside.empty()) continue;
-    Eigen::Vector3d pos = Eigen::Vector3d::Zero(), ang = Eigen::Vector3d::Zero();
-    for (int i : inside) {
-      pos += votes[i].centre_mm.cast<double>();
-      ang += votes[i].angles_deg.cast<double>();
-    }
+    Eigen::Vector3d pos = Eigen::Vector3d::Zero();
+    for (int i : inside) pos += votes[i].centre_mm.cast<double>();
+    const Eigen::Vector3d ang = head_angles(votes, inside);
     ForestHead h;
     h.votes = int(inside.size());
     h.pose.centre_mm = pos / double(inside.size());
-    h.pose.pitch_deg = ang[0] / double(inside.size());
-    h.pose.yaw_deg = ang[1] / double(inside.size());
-    h.pose.roll_deg = ang[2] / double(inside.size());
+    h.pose.pitch_deg = ang[0];
+    h.pose.yaw_deg = ang[1];
+    h.pose.roll_deg = ang[2];
+    if (params_.calibrate) h.pose = calibrated(h.pose, forest_->calibration);
     heads.push_back(h);
   }
   std::stable_sort(heads.begin(), heads.end(), [](const ForestHead& a, const ForestHead& b) { return a.votes > b.votes; });

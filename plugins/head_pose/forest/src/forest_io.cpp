@@ -1,5 +1,6 @@
 #include "perspecta/head_pose/forest_io.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -211,9 +212,8 @@ Forest read_forest(const fs::path& file) {
   Reader r(data, what);
   r.skip(8);
   const std::uint32_t version = r.get<std::uint32_t>("version");
-  if (version != kForestVersion)
-    malformed(what, "version " + std::to_string(version) + " is not supported (this build reads version " +
-                        std::to_string(kForestVersion) + ")");
+  if (version != 1 && version != 2)
+    malformed(what, "version " + std::to_string(version) + " is not supported (this build reads versions 1 and 2)");
   if (fnv1a(data.data(), body) != stored)
     malformed(what, "checksum mismatch (the file is truncated or corrupted; " + std::to_string(data.size()) + " bytes)");
 
@@ -229,13 +229,34 @@ Forest read_forest(const fs::path& file) {
   r.need(desc_len, "the description");
   forest.description.assign(r.at(r.pos()), desc_len);
   r.skip(desc_len);
+  if (version >= 2) {
+    const std::uint32_t flags = r.get<std::uint32_t>("flags");
+    if (flags > 3) malformed(what, "flags " + std::to_string(flags) + " (expected bits 0 and 1 only)");
+    forest.has_angle_spread = (flags & 2u) != 0;
+    AngleCalibration& c = forest.calibration;
+    c.present = (flags & 1u) != 0;
+    c.pitch_offset_deg = r.get<float>("calibration pitch offset");
+    c.pitch_gain = r.get<float>("calibration pitch gain");
+    c.yaw_offset_deg = r.get<float>("calibration yaw offset");
+    c.yaw_gain = r.get<float>("calibration yaw gain");
+    for (double v : {c.pitch_offset_deg, c.pitch_gain, c.yaw_offset_deg, c.yaw_gain})
+      if (!std::isfinite(v)) malformed(what, "calibration holds a non-finite value");
+    AngleEstimation& e = forest.estimation;
+    e.weight_floor_deg = r.get<float>("angle weight floor");
+    e.max_spread_deg = r.get<float>("maximum angle spread");
+    e.mode_radius_deg = r.get<float>("angle mode radius");
+    for (double v : {e.weight_floor_deg, e.max_spread_deg, e.mode_radius_deg})
+      if (!(v >= 0 && v <= 180))
+        malformed(what, "angle estimation setting " + std::to_string(v) + " outside [0, 180] degrees");
+  }
+  const std::size_t leaf_bytes = version >= 2 ? 44 : 32;
 
   for (std::uint32_t t = 0; t < n_trees; ++t) {
     Tree tree;
     tree.max_depth = int(r.get<std::uint32_t>("tree depth"));
     const std::uint32_t n_nodes = r.get<std::uint32_t>("number of nodes");
     const std::uint32_t n_leaves = r.get<std::uint32_t>("number of leaves");
-    r.need(std::size_t(n_nodes) * 28 + std::size_t(n_leaves) * 32,
+    r.need(std::size_t(n_nodes) * 28 + std::size_t(n_leaves) * leaf_bytes,
            "tree " + std::to_string(t) + " (" + std::to_string(n_nodes) + " nodes, " + std::to_string(n_leaves) +
                " leaves)");
     tree.nodes.resize(n_nodes);
@@ -259,6 +280,8 @@ Forest read_forest(const fs::path& file) {
       for (int k = 0; k < 3; ++k) l.offset_mm[k] = r.get<float>("offset");
       for (int k = 0; k < 3; ++k) l.angles_deg[k] = r.get<float>("angles");
       l.trace = r.get<float>("trace");
+      if (version >= 2)
+        for (int k = 0; k < 3; ++k) l.angle_sd_deg[k] = r.get<float>("angle spread");
     }
     validate_tree(tree, forest.patch_width, forest.patch_height, what + " (tree " + std::to_string(t) + ")");
     forest.trees.push_back(std::move(tree));
@@ -267,16 +290,31 @@ Forest read_forest(const fs::path& file) {
   return forest;
 }
 
-void write_forest(const Forest& forest, const fs::path& file) {
+void write_forest(const Forest& forest, const fs::path& file, std::uint32_t version) {
   if (forest.trees.empty()) throw InvalidInput(file.string() + ": refusing to write a forest without trees");
+  if (version != 1 && version != 2)
+    throw InvalidInput(file.string() + ": cannot write forest file version " + std::to_string(version) +
+                       " (versions 1 and 2 exist)");
+  const AngleEstimation& est = forest.estimation;
+  if (version == 1 && (forest.calibration.present || est.weight_floor_deg != 0 || est.max_spread_deg != 0 ||
+                       est.mode_radius_deg != 0))
+    throw InvalidInput(file.string() +
+                       ": version 1 cannot hold the angle calibration or estimation settings (write version 2)");
   std::string out;
   out.append(kForestMagic, 8);
-  put<std::uint32_t>(out, kForestVersion);
+  put<std::uint32_t>(out, version);
   put<std::uint32_t>(out, std::uint32_t(forest.patch_width));
   put<std::uint32_t>(out, std::uint32_t(forest.patch_height));
   put<std::uint32_t>(out, std::uint32_t(forest.trees.size()));
   put<std::uint32_t>(out, std::uint32_t(forest.description.size()));
   out += forest.description;
+  if (version >= 2) {
+    const AngleCalibration& c = forest.calibration;
+    put<std::uint32_t>(out, (c.present ? 1u : 0u) | (forest.has_angle_spread ? 2u : 0u));
+    for (double v : {c.pitch_offset_deg, c.pitch_gain, c.yaw_offset_deg, c.yaw_gain}) put<float>(out, float(v));
+    const AngleEstimation& e = forest.estimation;
+    for (double v : {e.weight_floor_deg, e.max_spread_deg, e.mode_radius_deg}) put<float>(out, float(v));
+  }
   for (std::size_t t = 0; t < forest.trees.size(); ++t) {
     const Tree& tree = forest.trees[t];
     validate_tree(tree, forest.patch_width, forest.patch_height, file.string() + " (tree " + std::to_string(t) + ")");
@@ -295,6 +333,8 @@ void write_forest(const Forest& forest, const fs::path& file) {
       for (int k = 0; k < 3; ++k) put<float>(out, l.offset_mm[k]);
       for (int k = 0; k < 3; ++k) put<float>(out, l.angles_deg[k]);
       put<float>(out, l.trace);
+      if (version >= 2)
+        for (int k = 0; k < 3; ++k) put<float>(out, l.angle_sd_deg[k]);
     }
   }
   put<std::uint64_t>(out, fnv1a(out.data(), out.size()));

@@ -36,6 +36,24 @@ void ForestHeadPoseNode::configure(Spec& s) {
       .range(0.1, 20);
   s.param(params_.suppress_duplicates, "suppress_duplicates",
           "drop a head closer than the grouping radius to one with more votes", true);
+  s.param(params_.angle_weight_floor_deg, "angle_weight_floor_deg",
+          "a vote's angles weigh 1 / (s^2 + floor^2), s = its leaf's pitch-yaw spread (forests that store "
+          "spreads, file version 2); 0 = every vote weighs 1; -1 = the forest file's setting",
+          -1.0)
+      .range(-1, 180);
+  s.param(params_.max_angle_spread_deg, "max_angle_spread_deg",
+          "votes of leaves with a larger pitch-yaw spread (deg) do not vote on the angles (forests that store "
+          "spreads); 0 = none left out; -1 = the forest file's setting",
+          -1.0)
+      .range(-1, 180);
+  s.param(params_.angle_mode_radius_deg, "angle_mode_radius_deg",
+          "head angles = the mode of the votes' angles (mean shift, this radius in degrees); 0 = their mean (the "
+          "release); -1 = the forest file's setting (the release's trees and version 1 files: 0)",
+          -1.0)
+      .range(-1, 180);
+  s.param(params_.calibrate, "calibrate",
+          "apply the pitch / yaw calibration the forest file holds (fitted by the trainer on its held-out renders)",
+          true);
   s.param(nose_offset_, "nose_offset_m",
           "nose tip relative to the head centre in head axes (forward, left, up), metres; empty = the offset the "
           "forest file records (trained forests: their heads' mean), else the one measured on the Biwi frames "

@@ -156,6 +156,14 @@ class TreeBuilder {
         if (s.head) var += (s.offset_mm.cast<double>() - mv).squaredNorm();
       }
       leaf.trace = float(var / pos);
+      // Spread of the angles: leaves whose patches disagree on the pose vote less (estimator).
+      const Eigen::Vector3d ma = sa / pos;
+      Eigen::Vector3d va = Eigen::Vector3d::Zero();
+      for (int i : samples) {
+        const TrainingSample& s = set_.samples[std::size_t(i)];
+        if (s.head) va += (s.angles_deg.cast<double>() - ma).cwiseAbs2();
+      }
+      leaf.angle_sd_deg = (va / pos).cwiseSqrt().cast<float>();
     } else {
       leaf.trace = 1e9f;
     }
@@ -310,6 +318,7 @@ Forest ForestTrainer::train(const TrainingSet& set, const std::function<void(con
     integrals[i].compute(set.images[i].depth_mm.data(), set.images[i].width, set.images[i].height);
 
   Forest forest;
+  forest.has_angle_spread = true;
   forest.patch_width = set.patch_width;
   forest.patch_height = set.patch_height;
   forest.trees.resize(std::size_t(params_.trees));

@@ -164,6 +164,64 @@ TEST(ForestFile, RoundTrip) {
   EXPECT_EQ(load_forest(f, 1).trees.size(), 1u);
 }
 
+TEST(ForestFile, VersionTwoKeepsAngleSpreadsCalibrationAndEstimation) {
+  const fs::path f = temp_dir() / "v2.forest";
+  Forest a = small_forest();
+  a.has_angle_spread = true;
+  a.trees[1].leaves[1].angle_sd_deg = {3.5f, 7.25f, 1.5f};
+  a.calibration = {true, -11.5, 2.5, 1.0, 1.25};
+  a.estimation = {4.0, 30.0, 20.0};
+  write_forest(a, f);
+  EXPECT_EQ(slurp(f)[8], 2);   // version 2
+  const Forest b = read_forest(f);
+  EXPECT_TRUE(b.has_angle_spread);
+  EXPECT_TRUE(b.trees[1].leaves[1].angle_sd_deg.isApprox(Eigen::Vector3f(3.5f, 7.25f, 1.5f)));
+  EXPECT_TRUE(b.calibration.present);
+  EXPECT_DOUBLE_EQ(b.calibration.pitch_offset_deg, -11.5);
+  EXPECT_DOUBLE_EQ(b.calibration.pitch_gain, 2.5);
+  EXPECT_DOUBLE_EQ(b.calibration.yaw_offset_deg, 1.0);
+  EXPECT_DOUBLE_EQ(b.calibration.yaw_gain, 1.25);
+  EXPECT_DOUBLE_EQ(b.estimation.weight_floor_deg, 4.0);
+  EXPECT_DOUBLE_EQ(b.estimation.max_spread_deg, 30.0);
+  EXPECT_DOUBLE_EQ(b.estimation.mode_radius_deg, 20.0);
+  // Without spreads or calibration the flags say so.
+  write_forest(small_forest(), f);
+  const Forest c = read_forest(f);
+  EXPECT_FALSE(c.has_angle_spread);
+  EXPECT_FALSE(c.calibration.present);
+}
+
+TEST(ForestFile, VersionOneFilesAreStillRead) {
+  const fs::path f = temp_dir() / "v1.forest";
+  write_forest(small_forest(), f, 1);
+  const std::vector<char> bytes = slurp(f);
+  EXPECT_EQ(bytes[8], 1);
+  const Forest b = read_forest(f);
+  EXPECT_FALSE(b.has_angle_spread);
+  EXPECT_FALSE(b.calibration.present);
+  EXPECT_DOUBLE_EQ(b.estimation.mode_radius_deg, 0.0);
+  EXPECT_EQ(b.trees[1].leaves[1].trace, 77.f);
+  EXPECT_TRUE(b.trees[1].leaves[1].angles_deg.isApprox(Eigen::Vector3f(4, 5, 6)));
+  EXPECT_TRUE(b.trees[1].leaves[1].angle_sd_deg.isZero());
+  // Version 1 has no room for a calibration: the writer says so instead of dropping it.
+  Forest calibrated = small_forest();
+  calibrated.calibration.present = true;
+  expect_invalid([&] { write_forest(calibrated, f, 1); }, "version 1 cannot hold");
+  expect_invalid([&] { write_forest(small_forest(), f, 3); }, "version 3");
+}
+
+TEST(ForestFile, BadVersionTwoHeaderValuesAreNamed) {
+  const fs::path dir = temp_dir();
+  Forest a = small_forest();
+  a.estimation.mode_radius_deg = 500;   // outside [0, 180]
+  write_forest(a, dir / "radius.forest");
+  expect_invalid([&] { read_forest(dir / "radius.forest"); }, "angle estimation setting 500");
+  Forest n = small_forest();
+  n.has_angle_spread = true;
+  n.trees[0].leaves[0].angle_sd_deg = {-1, 0, 0};
+  expect_invalid([&] { write_forest(n, dir / "negative.forest"); }, "negative angle spread");
+}
+
 TEST(ForestFile, TruncatedCorruptOrForeignFilesGiveClearErrors) {
   const fs::path dir = temp_dir();
   const fs::path f = dir / "small.forest";

@@ -169,6 +169,35 @@ TEST(ForestTrainer, DeterministicForASeedWhateverTheThreads) {
   EXPECT_NE(c.trees[0].nodes[0].test.threshold, a.trees[0].nodes[0].test.threshold);
 }
 
+TEST(ForestTrainer, LeavesStoreTheSpreadOfTheirAngles) {
+  // One leaf (too few patches to split): its angle spread is the standard deviation of the
+  // head patches' angles around their mean; non-head patches do not count.
+  TrainingSet set;
+  set.images.push_back({80, 80, std::vector<float>(80 * 80, 1000.f)});
+  for (int i = 0; i < 4; ++i) {
+    TrainingSample s;
+    s.head = true;
+    s.angles_deg = {float(10 + 2 * i), float(-20 + 6 * i), 5.f};   // pitch 10..16, yaw -20..-2
+    set.samples.push_back(s);
+  }
+  TrainingSample negative;
+  negative.angles_deg = {90.f, 90.f, 90.f};
+  set.samples.push_back(negative);
+  TrainerParams p;
+  p.trees = 1;
+  p.min_samples = 10;
+  p.threads = 1;
+  const Forest f = ForestTrainer(p).train(set);
+  EXPECT_TRUE(f.has_angle_spread);
+  ASSERT_EQ(f.trees[0].leaves.size(), 1u);
+  const Leaf& leaf = f.trees[0].leaves[0];
+  // Population sd of {0, 2, 4, 6} offsets: sqrt(5); of {0, 6, 12, 18}: sqrt(45).
+  EXPECT_NEAR(leaf.angle_sd_deg[0], std::sqrt(5.0), 1e-5);
+  EXPECT_NEAR(leaf.angle_sd_deg[1], std::sqrt(45.0), 1e-5);
+  EXPECT_NEAR(leaf.angle_sd_deg[2], 0.0, 1e-6);
+  EXPECT_NEAR(leaf.p_head, 0.8f, 1e-6);
+}
+
 TEST(ForestTrainer, RejectsBadParametersAndSets) {
   TrainerParams p;
   p.trees = 0;

@@ -36,6 +36,9 @@ struct Leaf {
   Eigen::Vector3f offset_mm = Eigen::Vector3f::Zero();  // patch point -> head centre, optical mm
   Eigen::Vector3f angles_deg = Eigen::Vector3f::Zero(); // pitch, yaw, roll (release convention)
   float trace = 0.f;                                  // trace of the offsets' covariance, mm^2
+  // Standard deviation of the head patches' angles (pitch, yaw, roll, deg) around angles_deg;
+  // stored since forest file version 2 (Forest::has_angle_spread), zero otherwise.
+  Eigen::Vector3f angle_sd_deg = Eigen::Vector3f::Zero();
 };
 
 struct Tree {
@@ -44,12 +47,32 @@ struct Tree {
   int max_depth = 0;
 };
 
+// A linear correction of the estimated yaw and pitch, corrected = offset + gain * estimated,
+// in degrees of the head's Eq. 10 yaw and pitch relative to a frame facing the camera
+// (release_convention.hpp, facing_ypr_deg; roll is kept), fitted by the trainer on its own
+// held-out renders (least squares of the true on the estimated angle; docs/head_pose.md).
+struct AngleCalibration {
+  bool present = false;
+  double pitch_offset_deg = 0, pitch_gain = 1;
+  double yaw_offset_deg = 0, yaw_gain = 1;
+};
+
+// How the forest's votes are turned into angles by default (forest_estimator.hpp, steps 6-7):
+// the settings its calibration was fitted with. Zero = the release's procedure (mean of all
+// votes), which is what version 1 files and the release's trees get.
+struct AngleEstimation {
+  double weight_floor_deg = 0, max_spread_deg = 0, mode_radius_deg = 0;
+};
+
 struct Forest {
   int patch_width = 80;
   int patch_height = 80;
   std::vector<Tree> trees;
   std::string source;        // file or folder it was read from
   std::string description;   // provenance (training configuration) for the project's format
+  bool has_angle_spread = false;   // leaves hold angle_sd_deg (forest file version >= 2)
+  AngleCalibration calibration;    // forest file version >= 2
+  AngleEstimation estimation;      // forest file version >= 2
 
   bool empty() const { return trees.empty(); }
 };

@@ -14,6 +14,20 @@
 // One addition (documented deviation, on by default, `suppress_duplicates`): when two
 // heads end closer than the grouping radius the one with fewer votes is dropped (the
 // greedy grouping can split one head's votes into two groups).
+//
+// Against the forest's centre bias (docs/head_pose.md, "The centre bias"), for the angles
+// only (detection and the head centre stay the release's):
+//  6. a vote's angles count with weight 1 / (s^2 + angle_weight_floor_deg^2), s^2 the sum of
+//     its leaf's pitch and yaw variances (forest file version 2), and votes of leaves with
+//     s > max_angle_spread_deg are left out (all of them are kept when none is left);
+//     off (weight 1) for forests without leaf spreads (version 1, the release's trees);
+//  7. with angle_mode_radius_deg > 0, the angles are the mode of the votes' angles found by
+//     weighted mean shift (flat kernel of that radius in (pitch, yaw, roll), from the
+//     weighted mean, at most mean_shift_iterations, until it moves less than 0.1 deg)
+//     instead of their weighted mean;
+//  8. the forest's calibration (a linear map of the yaw and pitch relative to a frame facing
+//     the camera, fitted by the trainer on its own held-out renders) is applied when the
+//     file holds one and `calibrate` is on.
 #pragma once
 
 #include <memory>
@@ -41,12 +55,22 @@ struct EstimatorParams {
   int max_clusters = 20;
   int mean_shift_iterations = 10;
   bool suppress_duplicates = true;
+  // Steps 6-7; negative = the forest's own setting (Forest::estimation: what its calibration
+  // was fitted with; the release's mean for version 1 files and the release's trees).
+  double angle_weight_floor_deg = -1.0;   // 0 = unweighted (every vote weight 1)
+  double max_angle_spread_deg = -1.0;     // 0 = no vote left out
+  double angle_mode_radius_deg = -1.0;    // 0 = the (weighted) mean of the votes' angles
+  bool calibrate = true;                  // step 8
 };
 
 struct Vote {
   Eigen::Vector3f centre_mm;    // optical frame
   Eigen::Vector3f angles_deg;   // pitch, yaw, roll
+  float angle_spread_deg = 0.f; // sqrt(var pitch + var yaw) of the leaf, 0 when not stored
 };
+
+// Step 8 on one head (no change when the calibration is absent).
+ReleasePose calibrated(const ReleasePose& pose, const AngleCalibration& c);
 
 struct ForestHead {
   ReleasePose pose;
@@ -64,8 +88,10 @@ class ForestEstimator {
 
   // Step 1-3 on an image already in millimetres (row-major, 0 = invalid).
   std::vector<Vote> cast_votes(const std::vector<float>& depth_mm, const Intrinsics& K) const;
-  // Step 4-5.
+  // Step 4-8.
   std::vector<ForestHead> cluster_votes(const std::vector<Vote>& votes) const;
+  // Steps 6-7: pitch, yaw, roll of a head from the votes `members`.
+  Eigen::Vector3d head_angles(const std::vector<Vote>& votes, const std::vector<int>& members) const;
 
   // Minimum number of votes of a head for the current forest and stride.
   double vote_threshold() const;

@@ -14,8 +14,9 @@
 //   deeper it also reduces the pose variance (IJCV 2013, Eq. 4).
 // A node becomes a leaf at max_depth, with fewer than 2 * min_samples patches, without
 // head patches, or when no split leaves min_samples on both sides. Leaves store the head
-// fraction, the head patches' mean offset and angles, and the trace of the offsets'
-// covariance (the release's leaf format).
+// fraction, the head patches' mean offset and angles, the trace of the offsets'
+// covariance (the release's leaf format) and the standard deviation of each angle (the
+// project's forest format version 2).
 //
 // Trees are independent: each has its own random stream derived from (seed, tree index)
 // and its own subsample of the patches, and trees are trained on `threads` threads, so

@@ -95,4 +95,26 @@ inline ReleasePose release_from_head_pose(const HeadPose& h) {
   return p;
 }
 
+// The head's yaw, pitch and roll (Eq. 10, degrees) relative to a frame F facing the camera
+// (x_F towards the camera, z_F up: F = K turned by 180 deg about z), so that a head facing
+// the camera has yaw 0 and a head looking down a positive pitch. The calibration of the
+// forest's angles (forest.hpp, AngleCalibration) is expressed in these angles.
+inline Eigen::Vector3d facing_ypr_deg(const ReleasePose& p) {
+  const Eigen::Matrix3d R_K_F = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d a = ypr_from_rotation(R_K_F.transpose() * rotation_K_H(p));
+  return {rad2deg(a[0]), rad2deg(a[1]), rad2deg(a[2])};
+}
+
+// `p` with its orientation replaced by the one of facing yaw, pitch, roll (degrees).
+inline ReleasePose with_facing_ypr_deg(ReleasePose p, const Eigen::Vector3d& ypr_deg) {
+  const Eigen::Matrix3d R_K_F = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R_K_H =
+      R_K_F * rotation_from_ypr(deg2rad(ypr_deg[0]), deg2rad(ypr_deg[1]), deg2rad(ypr_deg[2]));
+  const Eigen::Vector3d a = release_angles(R_body_optical().transpose() * R_K_H * R_M_H().transpose());
+  p.pitch_deg = a[0];
+  p.yaw_deg = a[1];
+  p.roll_deg = a[2];
+  return p;
+}
+
 }  // namespace perspecta::head_pose
