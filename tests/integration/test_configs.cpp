@@ -59,14 +59,15 @@ INSTANTIATE_TEST_SUITE_P(Configs, UserConfig, ::testing::ValuesIn(user_configs()
 // each; re-measure with
 //   build/bin/perspecta run configs/perspective_taking.yaml --frames 10 --out runs/demo
 // (node `evaluate`'s final lines in runs/demo/metrics.jsonl). The head figures depend on
-// models/heads.forest (measured with run E of 2026-12-22): re-measure after a new forest.
+// models/heads.forest (measured with session 4's: run E's trees, mode of the angle votes and
+// the trainer's calibration, 2026-12-22): re-measure after a new forest.
 constexpr double kDemoHeadDetection = 1.0;        // measured 20/20
-constexpr double kDemoMaxHeadAngleDeg = 9.0;      // measured 8.5 deg (forest run E of 2026-12-22; 14.5 with cfbfa9f's)
+constexpr double kDemoMaxHeadAngleDeg = 4.5;      // measured 4.06 deg, yaw 1.99 (run E's mean: 8.5; cfbfa9f's: 14.5)
 constexpr double kDemoObjectRecall = 1.0;         // measured 60/60
 constexpr double kDemoLabelAccuracy = 1.0;        // measured 60/60
 constexpr double kDemoS = 0.98;                   // measured 120/120
-constexpr double kDemoL = 0.72;                   // measured 0.725 (87/120): the head's yaw error limits it
-constexpr double kDemoP = 0.72;                   // measured 0.725
+constexpr double kDemoL = 0.90;                   // measured 0.908 (109/120; run E's mean: 0.725); margin 1 entry
+constexpr double kDemoP = 0.90;                   // measured 0.908 (issue 11's demo target 0.90)
 constexpr double kDemoTruthP = 1.0;               // variant truth: measured 120/120
 
 using perspecta_test::final_metrics;
@@ -106,8 +107,9 @@ TEST(Demo, MarkerlessPerspectiveTakingScoresEveryStageAgainstTheTruth) {
 }
 
 // The figures of `scripts/demo` (all 30 frames) quoted in docs/perspective_taking.md and the
-// README's demo: measured 2026-12-22 with forest run E: heads 60/60 (8.0 deg, yaw 4.5 deg),
-// objects 180/180, S 1.000, L = P 0.803 (289/360). Deterministic; the margin covers one entry.
+// README's demo: measured 2026-12-22 with session 4's forest (run E's trees, mode and
+// calibration): heads 60/60 (4.40 deg, yaw 2.63 deg), objects 180/180, S 1.000, L = P 0.844
+// (304/360; run E's mean: 8.0 deg, 0.803). Deterministic; the margin covers one entry.
 TEST(Demo, AllThirtyFramesAsScriptsDemoRunsThem) {
   const fs::path cfg = kConfigs / "perspective_taking.yaml";
   const auto dir = perspecta_test::temp_dir("demo30");
@@ -116,11 +118,11 @@ TEST(Demo, AllThirtyFramesAsScriptsDemoRunsThem) {
   auto m = final_metrics(dir / "run");
   EXPECT_EQ(m["entries"], 360.0);
   EXPECT_GE(m["head_detection"], 1.0);
-  EXPECT_LE(m["head_angle_error_deg"], 8.5);
+  EXPECT_LE(m["head_angle_error_deg"], 4.9);
   EXPECT_GE(m["object_recall"], 1.0);
   EXPECT_GE(m["S_accuracy"], 1.0 - 1e-9);
-  EXPECT_GE(m["L_accuracy"], 288.0 / 360.0 - 1e-9);
-  EXPECT_GE(m["P_accuracy"], 288.0 / 360.0 - 1e-9);
+  EXPECT_GE(m["L_accuracy"], 303.0 / 360.0 - 1e-9);
+  EXPECT_GE(m["P_accuracy"], 303.0 / 360.0 - 1e-9);
 }
 
 TEST(Demo, IsDeterministic) {

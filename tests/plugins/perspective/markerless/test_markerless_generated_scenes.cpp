@@ -35,22 +35,24 @@ std::map<std::string, double> run_scene(const fs::path& scene, const fs::path& o
 }
 
 // Levels: measured by this test (it prints the figures; the run is deterministic, the
-// margin only absorbs rounding), with models/heads.forest of 2026-12-22 (run E of
-// docs/head_pose.md, trained on normalised views) and the models/objects.json of session 3
-// (clusters with point gaps, the brightness-spread feature, object permanence, heads low over
-// the table ignored by the person filter):
+// margin only absorbs rounding), with session 4's models/heads.forest (run E's trees of
+// docs/head_pose.md, trained on normalised views, with the mode of the angle votes and the
+// trainer's calibration, 2026-12-22) and the models/objects.json of session 3 (clusters with
+// point gaps, the brightness-spread feature, object permanence, heads low over the table
+// ignored by the person filter):
 //   ctest --test-dir build -R GeneratedScenes --output-on-failure
-// Measured after merging both: heads 172/172; objects 677/702 (0.964; target 0.95 met;
-// session 2: 652, 0.929), 23 spurious, labels 1.000 (target 0.95 met), person parts in 0 of
-// 100 frames (target <= 1% met), entries 1236: S 0.824, L 0.719, P 0.646 (target 0.85 missed:
-// the head's yaw on heads turned far from the camera). Each branch alone: the new objects with
-// the camera-view forest P 0.561; the new forest with the session-2 objects P 0.616.
+// Measured: heads 172/172; objects 677/702 (0.964; target 0.95 met; session 2: 652, 0.929),
+// 23 spurious, labels 1.000 (target 0.95 met), person parts in 0 of 100 frames (target <= 1%
+// met), entries 1236: S 0.811, L 0.762, P 0.678 (target 0.85 missed). With run E's trees and
+// the release's mean of the votes (session 3): S 0.824, L 0.719, P 0.646. Each session-3
+// branch alone: the new objects with the camera-view forest P 0.561; run E with the session-2
+// objects P 0.616.
 // Of the 702 true objects, 4 (object-frames) have no pixel in the camera's image in any
 // frame so far; they stay counted as missed (perspecta-train-objects --diagnose, models/README.md).
 constexpr double kObjectRecall = 0.964;
 constexpr double kLabelAccuracy = 0.995;
 constexpr double kPersonPartFrames = 0.01;
-constexpr double kPAccuracy = 0.64;
+constexpr double kPAccuracy = 0.67;
 }  // namespace
 
 TEST(GeneratedScenes, MarkerlessOnFiftyUnseenScenes) {

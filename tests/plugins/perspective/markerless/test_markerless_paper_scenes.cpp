@@ -74,12 +74,13 @@ void print(const std::string& scene, const SceneRun& r) {
 
 // Measured (5 frames each) with
 //   build/bin/perspecta run configs/perspective_taking.yaml --set camera.scene=scenes/<scene>.yaml --frames 5
-// with the forest trained on normalised views (models/heads.forest of 2026-12-22) and
-// objects.tabletop of the same day: fig6a/b/c: heads 5/5 (angle error 13.8-13.9 deg, yaw
-// 1.2-1.3 deg), objects 15/15 labelled right, S, L, P 15/15. fig7: heads 5/5 (13.0 deg, yaw
-// 1.3 deg), no spurious head at the toy any more (the camera-view forest found one there; the
-// person filter also ignores a head low over the table, person_min_head_height_m), objects
-// 15/15, S, L, P 15/15.
+// with session 4's models/heads.forest (run E's trees trained on normalised views, the mode of
+// the angle votes and the trainer's calibration; 2026-12-22) and objects.tabletop of session 3:
+// fig6a/b/c: heads 5/5 (angle error 5.7-6.0 deg, yaw 1.2-1.4 deg; run E's mean: 13.8-13.9,
+// 1.2-1.3), objects 15/15 labelled right, S, L, P 15/15. fig7: heads 5/5 (5.1 deg, yaw 1.2 deg;
+// run E's mean: 13.0, 1.3), no spurious head at the toy (the camera-view forest found one
+// there; the person filter also ignores a head low over the table, person_min_head_height_m),
+// objects 15/15, S, L, P 15/15.
 constexpr double kFig6P = 1.0;
 constexpr double kFig7P = 1.0;
 constexpr double kFig7ObjectRecall = 1.0;
