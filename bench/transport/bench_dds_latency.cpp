@@ -3,6 +3,11 @@
 // the same payload size and the same Cyclone configuration, in the same run. Prints a table.
 //
 //   bench_dds_latency [--frames 300] [--rate 30] [--burst 150] [--ddsperf-seconds 10]
+//                     [--cyclone-config FILE] [--heap-keep-mb N]
+//
+// --cyclone-config and --heap-keep-mb reproduce the settings before 2026-12-22's fixes:
+// bench/transport/cyclone_adaptive_whc.xml (Cyclone's adaptive writer watermark) and
+// --heap-keep-mb 0 (glibc's malloc defaults); docs/benchmarks/transport.md has the A/B.
 //
 // Runs in a network namespace of its own when it can (root): loopback, no multicast.
 #include <sys/resource.h>
@@ -18,6 +23,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -51,8 +57,28 @@ double quantile(std::vector<double> v, double q) {
   return v[std::size_t(q * double(v.size() - 1) + 0.5)];
 }
 
+// p50 and min (ms) of each stage of the subscriber's side, measured from the send stamp.
+json stages(const std::vector<std::vector<double>>& taken, const std::vector<double>& decoded,
+            const std::vector<double>& output) {
+  static const char* kParts[] = {"colour taken", "depth taken", "camera info taken", "TF taken", "frame info taken"};
+  json out = json::array();
+  auto add = [&](const std::string& name, const std::vector<double>& v) {
+    if (v.empty()) return;
+    out.push_back({{"stage", name}, {"p50_ms", quantile(v, 0.5) * 1e3}, {"min_ms", quantile(v, 0.0) * 1e3}});
+  };
+  for (std::size_t k = 0; k < taken.size(); ++k) add(kParts[k], taken[k]);
+  add("frame decoded", decoded);
+  add("node output (one-way latency)", output);
+  return out;
+}
+
+std::string g_cyclone_config;   // --cyclone-config: a Cyclone XML file for both bridges (and ddsperf)
+int g_heap_keep_mb = -1;        // --heap-keep-mb: the bridges' heap_keep_mb (-1: their default)
+
 void network(perspecta::testing::Harness& h, const std::string& topic) {
   dds::testing::on_loopback(h, topic, "perspecta.RgbdFrame").param("qos", "lossless");
+  if (!g_cyclone_config.empty()) h.param("cyclone_config", g_cyclone_config.c_str());
+  if (g_heap_keep_mb >= 0) h.param("heap_keep_mb", g_heap_keep_mb);
 }
 
 constexpr std::size_t kFrameBytes = 640 * 480 * 3 + 640 * 480 * 4;   // bgr8 + 32FC1
@@ -65,7 +91,8 @@ void subscriber(int fd, const std::vector<std::string>& topics) {
     network(sub, topic);
     sub.param("wait_for_publisher_s", 60.0);
     sub.open();
-    std::vector<double> latency;
+    std::vector<double> latency, decoded;
+    std::vector<std::vector<double>> taken(5);   // per part: taken from Cyclone, after the stamp
     double first = 0, last = 0, cpu0 = 0;
     std::int64_t lost = 0;
     while (sub.tick()) {
@@ -77,7 +104,12 @@ void subscriber(int fd, const std::vector<std::string>& topics) {
         cpu0 = cpu_s();
       }
       last = t;
-      latency.push_back(t - static_cast<const RgbdFrame&>(*m).stamp);   // stamp = the publisher's send time
+      const double stamp = static_cast<const RgbdFrame&>(*m).stamp;   // the publisher's send time
+      latency.push_back(t - stamp);
+      const dds::Arrival& a = static_cast<const dds::DdsSubscribe&>(sub.node()).reader()->last_arrival();
+      for (std::size_t k = 0; k < taken.size() && k < a.taken_s.size(); ++k)
+        if (a.taken_s[k] > 0) taken[k].push_back(a.taken_s[k] - stamp);
+      decoded.push_back(a.decoded_s - stamp);
     }
     sub.finish();
     const double cpu = cpu_s() - cpu0;
@@ -85,7 +117,8 @@ void subscriber(int fd, const std::vector<std::string>& topics) {
                    {"p50_ms", quantile(latency, 0.5) * 1e3}, {"p99_ms", quantile(latency, 0.99) * 1e3},
                    {"max_ms", quantile(latency, 1.0) * 1e3},
                    {"mb_s", latency.size() > 1 ? double(latency.size() - 1) * kFrameBytes / (last - first) / 1e6 : 0},
-                   {"cpu_pct", last > first ? 100 * cpu / (last - first) : 0}});
+                   {"cpu_pct", last > first ? 100 * cpu / (last - first) : 0},
+                   {"stages", stages(taken, decoded, latency)}});
   }
   const std::string s = out.dump() + "\n";
   if (::write(fd, s.data(), s.size()) < 0) std::perror("write");
@@ -100,6 +133,8 @@ json publish(const std::string& topic, std::int64_t frames, double rate) {
   std::vector<std::shared_ptr<RgbdFrame>> ring;
   for (int i = 0; i < 8; ++i) ring.push_back(dds::testing::test_frame(i));
   const double t0 = now_s(), cpu0 = cpu_s();
+  std::vector<double> written;   // stamp -> tick() returned (encode + the five dds_writes)
+  const auto& node = static_cast<const dds::DdsPublish&>(pub.node());
   // Paced here, not by the node's max_rate_hz: that sleeps inside tick(), after the stamp was
   // taken, and the sleep (up to a frame period) would count as latency (it did until
   // 2026-12-22: 38 ms at 30 Hz on an idle machine, a 33 ms period plus the transfer).
@@ -114,10 +149,15 @@ json publish(const std::string& topic, std::int64_t frames, double rate) {
     f->stamp = now_s();
     pub.push("in", f);
     pub.tick();
+    written.push_back(now_s() - f->stamp);
   }
   const double wall = now_s() - t0, cpu = cpu_s() - cpu0;
+  const dds::WriterFlow flow = node.writer()->flow();
   pub.finish();
-  return {{"cpu_pct", 100 * cpu / wall}, {"seconds", wall}};
+  return {{"cpu_pct", 100 * cpu / wall}, {"seconds", wall},
+          {"write_p50_ms", quantile(written, 0.5) * 1e3}, {"write_min_ms", quantile(written, 0.0) * 1e3},
+          {"write_max_ms", quantile(written, 1.0) * 1e3}, {"throttled", flow.throttled},
+          {"throttled_ms", flow.throttled_s * 1e3}, {"retransmitted_bytes", flow.retransmitted_bytes}};
 }
 
 // ddsperf's per-second lines: "... size S mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N".
@@ -164,6 +204,13 @@ int main(int argc, char** argv) {
     else if (k == "--rate") rate = std::atof(argv[i + 1]);
     else if (k == "--burst") burst = std::atoll(argv[i + 1]);
     else if (k == "--ddsperf-seconds") ddsperf_seconds = std::atoi(argv[i + 1]);
+    else if (k == "--cyclone-config") g_cyclone_config = argv[i + 1];
+    else if (k == "--heap-keep-mb") g_heap_keep_mb = std::atoi(argv[i + 1]);
+    else {
+      std::cerr << "bench_dds_latency: unknown option '" << k
+                << "' (expected --frames, --rate, --burst, --ddsperf-seconds, --cyclone-config, --heap-keep-mb)\n";
+      return 2;
+    }
   }
   const std::string why = dds::testing::enter_private_network();
   std::cerr << (why.empty() ? "private network namespace (lo only)" : "shared network: " + why) << "\n";
@@ -192,10 +239,12 @@ int main(int argc, char** argv) {
   n.multicast = false;
   n.peers = {"127.0.0.1"};
   n.lease_s = 1.0;
-  const std::string xml_file = "/tmp/perspecta-bench-dds-" + std::to_string(getpid()) + ".xml";
-  std::ofstream(xml_file) << n.cyclone_xml();
+  const std::string xml_file = g_cyclone_config.empty()
+                                   ? "/tmp/perspecta-bench-dds-" + std::to_string(getpid()) + ".xml"
+                                   : g_cyclone_config;
+  if (g_cyclone_config.empty()) std::ofstream(xml_file) << n.cyclone_xml();
   const json perf = ddsperf_seconds > 0 ? ddsperf(xml_file, kFrameBytes, ddsperf_seconds) : json();
-  std::remove(xml_file.c_str());
+  if (g_cyclone_config.empty()) std::remove(xml_file.c_str());
 
   const json& a = sub[0];
   const json& b = sub[1];
@@ -218,6 +267,20 @@ int main(int argc, char** argv) {
                 perf["rtt_p99_ms"].get<double>(), perf["rtt_max_ms"].get<double>());
     std::printf("\nperspecta one-way p50 / (ddsperf round trip p50 / 2): %.2f\n",
                 a["p50_ms"].get<double>() / (perf["rtt_p50_ms"].get<double>() / 2));
+  }
+  // Where the time of a frame goes, from the send stamp (the same steady clock in both processes).
+  for (const auto& [name, pubside, subside] :
+       {std::make_tuple(std::string("30 Hz"), paced, a), std::make_tuple(std::string("as fast as possible"), flat, b)}) {
+    std::printf("\nWhere the time goes, %s (ms after the send stamp):\n\n| stage | p50 ms | min ms |\n|---|---|---|\n",
+                name.c_str());
+    std::printf("| publisher: the five dds_writes returned | %.2f | %.2f |\n", pubside["write_p50_ms"].get<double>(),
+                pubside["write_min_ms"].get<double>());
+    for (const auto& st : subside["stages"])
+      std::printf("| subscriber: %s | %.2f | %.2f |\n", st["stage"].get<std::string>().c_str(),
+                  st["p50_ms"].get<double>(), st["min_ms"].get<double>());
+    std::printf("\nwrites that waited for acknowledgements: %llu (%.1f ms in all), bytes retransmitted: %llu\n",
+                (unsigned long long)pubside["throttled"].get<std::uint64_t>(), pubside["throttled_ms"].get<double>(),
+                (unsigned long long)pubside["retransmitted_bytes"].get<std::uint64_t>());
   }
   json summary{{"paced", a}, {"burst", b}, {"ddsperf", perf}, {"pub_paced", paced}, {"pub_burst", flat}};
   std::printf("\n%s\n", summary.dump().c_str());

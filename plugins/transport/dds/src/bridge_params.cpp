@@ -27,6 +27,11 @@ void BridgeParams::declare(Spec& s) {
   s.param(socket_buffer_kb, "socket_buffer_kb", "UDP receive buffer requested (KiB); 640x480 RGB-D at 30 Hz needs "
                                                 "several 1.5 MB frames of room", 8192)
       .range(64, 1 << 20);
+  s.param(heap_keep_mb, "heap_keep_mb", "process-wide (glibc malloc, set with the first bridge): freed memory up to "
+                                        "this many MiB stays in the process and blocks below 32 MiB come from the heap, "
+                                        "so that megabyte messages do not fault in fresh pages every time (0 = glibc's "
+                                        "defaults)", 256)
+      .range(0, 1 << 20);
   s.param(config_file, "cyclone_config", "a Cyclone DDS XML file to use instead of the generated configuration", "");
   s.param(ticks, "ticks", "tick markers for the parts of a split graph (inserted by perspecta run --process)", false);
 }
@@ -53,6 +58,7 @@ NetworkSettings BridgeParams::network() const {
   n.multicast = multicast;
   n.peers = peers;
   n.socket_buffer_kb = socket_buffer_kb;
+  n.heap_keep_mb = heap_keep_mb;
   n.config_file = config_file;
   n.lease_s = std::max(liveliness_s, 1.0);
   return n;

@@ -14,6 +14,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+double clock_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
 const char* policy_name(dds_qos_policy_id_t id) {
   switch (id) {
     case DDS_RELIABILITY_QOS_POLICY_ID: return "reliability (a best-effort writer cannot serve a reliable reader)";
@@ -49,6 +51,7 @@ BridgeReader::BridgeReader(std::shared_ptr<Participant> p, const Codec& codec, c
     check(dds_waitset_attach(waitset_, r.condition, 0), "topic '" + ros_name + "': waitset");
   };
   parts_ = std::vector<PartReader>(codec.parts().size());   // in place: PartReader is not copyable
+  pool_.resize(parts_.size());
   for (std::size_t k = 0; k < parts_.size(); ++k)
     make(parts_[k], codec.parts()[k].descriptor, topic + codec.parts()[k].suffix, qos.get());
   if (opt_.ticks) {
@@ -62,6 +65,7 @@ BridgeReader::BridgeReader(std::shared_ptr<Participant> p, const Codec& codec, c
 }
 
 BridgeReader::~BridgeReader() {
+  lent_.clear();
   for (PartReader* r : [&] {
          std::vector<PartReader*> v;
          for (auto& p : parts_) v.push_back(&p);
@@ -86,7 +90,16 @@ void BridgeReader::drain(PartReader& r, const Part& part, std::size_t index) {
     // nothing (most calls) must not pay for.
     if (!r.spare) {
       r.spare = std::make_unique<OwnedSample>(part.descriptor);
-      if (pixels) codec_.prime(index, *r.spare, r.last_pixel_size);
+      if (pixels) {
+        recycle();
+        if (!pool_[index].empty()) {
+          r.spare->pixels() = std::move(pool_[index].back());   // sized like the last frame's: no zeroing
+          r.spare->pixels().taken = false;
+          r.spare->pixels().recycled = true;
+          pool_[index].pop_back();
+        }
+        codec_.prime(index, *r.spare, r.last_pixel_size);
+      }
     }
     void* buf = r.spare->get();
     dds_sample_info_t info;
@@ -98,8 +111,26 @@ void BridgeReader::drain(PartReader& r, const Part& part, std::size_t index) {
       continue;
     }
     r.writer_left = false;
+    r.spare->set_taken_s(clock_s());
     if (pixels) r.last_pixel_size = codec_.pixel_size(index, r.spare->get());
     r.queue.push_back(std::move(r.spare));
+  }
+}
+
+void BridgeReader::recycle() {
+  for (auto it = lent_.begin(); it != lent_.end();) {
+    if (it->use_count() != 1) {
+      ++it;
+      continue;
+    }
+    // The last reference: nobody else can see the message any more, and it was made
+    // non-const by the codec (const only through MessagePtr).
+    std::vector<PixelBuffer> back(parts_.size());
+    codec_.reclaim(const_cast<Message&>(**it), back);
+    for (std::size_t k = 0; k < back.size(); ++k)
+      if ((!back[k].bytes.empty() || !back[k].floats.empty()) && pool_[k].size() < kLent)
+        pool_[k].push_back(std::move(back[k]));
+    it = lent_.erase(it);
   }
 }
 
@@ -193,9 +224,22 @@ MessagePtr BridgeReader::decode_front(const std::vector<bool>& use) {
     pop();   // a malformed sample is reported once, not again at the next call
     throw;
   }
+  arrival_.taken_s.assign(parts_.size(), 0.0);
+  for (std::size_t k = 0; k < parts_.size(); ++k)
+    if (samples[k]) arrival_.taken_s[k] = samples[k]->taken_s();
+  arrival_.decoded_s = clock_s();
+  bool lent = false;
   for (const OwnedSample* s : samples)
-    if (s && s->pixels().taken) ++zero_copy_;
+    if (s && s->pixels().taken) {
+      ++zero_copy_;
+      if (s->pixels().recycled) ++recycled_;
+      lent = true;
+    }
   pop();
+  if (lent) {
+    lent_.push_back(m);
+    if (lent_.size() > kLent) lent_.pop_front();   // held on to downstream: not recycled
+  }
   count(*m);
   return m;
 }

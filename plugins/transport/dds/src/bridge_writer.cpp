@@ -3,6 +3,8 @@
 #include <chrono>
 #include <thread>
 
+#include <dds/ddsc/dds_statistics.h>
+
 #include "perspecta/dds/ros_names.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta_msgs.h"
@@ -21,6 +23,7 @@ BridgeWriter::BridgeWriter(std::shared_ptr<Participant> p, const Codec& codec, c
     check(w, "topic '" + topic + part.suffix + "': writer");
     topics_.push_back(t);
     writers_.push_back(w);
+    stats_.push_back(dds_create_statistics(w));
   }
   if (ticks) {
     QosSettings tq = q;
@@ -36,10 +39,27 @@ BridgeWriter::BridgeWriter(std::shared_ptr<Participant> p, const Codec& codec, c
 }
 
 BridgeWriter::~BridgeWriter() {
+  for (dds_statistics* st : stats_) dds_delete_statistics(st);
   for (dds_entity_t w : writers_) dds_delete(w);
   for (dds_entity_t t : topics_) dds_delete(t);
   if (tick_writer_) dds_delete(tick_writer_);
   if (tick_topic_) dds_delete(tick_topic_);
+}
+
+WriterFlow BridgeWriter::flow() const {
+  WriterFlow f;
+  auto value = [](const dds_statistics* st, const char* name) -> std::uint64_t {
+    const dds_stat_keyvalue* kv = dds_lookup_statistic(st, name);
+    if (!kv) return 0;
+    return kv->kind == DDS_STAT_KIND_UINT32 ? kv->u.u32 : kv->u.u64;
+  };
+  for (dds_statistics* st : stats_) {
+    if (!st || dds_refresh_statistics(st) != DDS_RETCODE_OK) continue;
+    f.throttled += value(st, "throttle_count");
+    f.throttled_s += double(value(st, "time_throttle")) * 1e-9;
+    f.retransmitted_bytes += value(st, "rexmit_bytes");
+  }
+  return f;
 }
 
 void BridgeWriter::wait_for_readers(int count, double timeout_s) {

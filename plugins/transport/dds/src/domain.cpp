@@ -1,5 +1,8 @@
 #include "perspecta/dds/domain.hpp"
 
+#include <malloc.h>
+
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -32,10 +35,36 @@ std::string NetworkSettings::cyclone_xml() const {
     << "</Discovery><Internal>"
     << "<SocketReceiveBufferSize min=\"default\" max=\"" << socket_buffer_kb << "KiB\"/>"
     << "<SocketSendBufferSize min=\"default\" max=\"" << socket_buffer_kb / 4 << "KiB\"/>"
-    << "<Watermarks><WhcHigh>" << socket_buffer_kb / 2 << "KiB</WhcHigh></Watermarks>"
+    // A reliable writer blocks (waits for an ACK round trip) when it holds more unacknowledged
+    // bytes than its high watermark. Cyclone's adaptive watermark starts at 30 kB and grows only
+    // when a write blocked, so at 30 Hz about half the writes of a 1.2 MB depth image waited for
+    // the previous one's ACK (bench_dds_latency, 2026-12-22: 45 of 90); a fixed watermark of two
+    // frames lets a writer block only when the reader is really behind.
+    << "<Watermarks><WhcHigh>" << socket_buffer_kb / 2 << "KiB</WhcHigh><WhcHighInit>" << socket_buffer_kb / 2
+    << "KiB</WhcHighInit><WhcAdaptive>false</WhcAdaptive></Watermarks>"
     << "</Internal></Domain></CycloneDDS>";
   return x.str();
 }
+
+namespace {
+
+// See NetworkSettings::heap_keep_mb. Returns what was done, for the node's log.
+std::string keep_heap(int mb) {
+#if defined(__GLIBC__)
+  if (mb <= 0) return {};
+  constexpr int kMmapThreshold = 32 << 20;   // glibc's upper bound for M_MMAP_THRESHOLD on 64-bit
+  const long keep = std::min<long>(long(mb) << 20, 1L << 30);
+  if (mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 || mallopt(M_TRIM_THRESHOLD, int(keep)) != 1)
+    return "malloc settings for large messages could not be applied (mallopt refused them)";
+  return "malloc: blocks below 32 MiB from the heap, up to " + std::to_string(keep >> 20) +
+         " MiB of freed memory kept (heap_keep_mb), for megabyte messages without page faults";
+#else
+  (void)mb;
+  return {};
+#endif
+}
+
+}  // namespace
 
 std::shared_ptr<Participant> Participant::get(const NetworkSettings& s, std::string* note) {
   static std::mutex m;
@@ -50,6 +79,12 @@ std::shared_ptr<Participant> Participant::get(const NetworkSettings& s, std::str
     xml = ss.str();
   } else {
     xml = s.cyclone_xml();
+  }
+  static bool heap_set = false;
+  if (!heap_set) {
+    heap_set = true;
+    const std::string what = keep_heap(s.heap_keep_mb);
+    if (note) *note = what;
   }
   auto it = configured.find(s.domain_id);
   if (it == configured.end()) {

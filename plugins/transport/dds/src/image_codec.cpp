@@ -46,6 +46,9 @@ class ImageCodec final : public Codec {
   void prime(std::size_t part, OwnedSample& s, PixelSize last) const override {
     if (part == 0) prime_color(*static_cast<sensor_msgs_msg_dds__Image_*>(s.get()), s.pixels(), last);
   }
+  void reclaim(Message& m, std::vector<PixelBuffer>& into) const override {
+    into[0].bytes = std::move(static_cast<ImageMessage&>(m).image.data);
+  }
   PixelSize pixel_size(std::size_t part, const void* sample) const override {
     return part == 0 ? dds::pixel_size(*static_cast<const sensor_msgs_msg_dds__Image_*>(sample)) : PixelSize{};
   }

@@ -56,7 +56,12 @@ void DdsPublish::process(Context& c) {
 void DdsPublish::close() {
   if (!writer_) return;
   writer_->finish(5.0);
-  if (ctx_) ctx_->log("dds.publish topic '" + p_.topic + "': " + std::to_string(writer_->written()) + " messages written");
+  const WriterFlow f = writer_->flow();
+  if (ctx_)
+    ctx_->log("dds.publish topic '" + p_.topic + "': " + std::to_string(writer_->written()) + " messages written; " +
+              std::to_string(f.throttled) + " writes waited for acknowledgements (" +
+              std::to_string(f.throttled_s * 1e3) + " ms in all), " + std::to_string(f.retransmitted_bytes) +
+              " bytes retransmitted");
   writer_.reset();
   participant_.reset();
 }

@@ -118,6 +118,11 @@ class RgbdFrameCodec final : public Codec {
     if (part == 0) prime_color(img, s.pixels(), last);
     if (part == 1) prime_depth(img, s.pixels(), last);
   }
+  void reclaim(Message& m, std::vector<PixelBuffer>& into) const override {
+    auto& f = static_cast<RgbdFrame&>(m);
+    into[0].bytes = std::move(f.rgb.data);
+    into[1].floats = std::move(f.depth.data);
+  }
   PixelSize pixel_size(std::size_t part, const void* sample) const override {
     if (part > 1) return {};
     return dds::pixel_size(*static_cast<const sensor_msgs_msg_dds__Image_*>(sample));

@@ -10,7 +10,8 @@ void DdsSubscribe::setup(Spec& s) {
              "reassembled from Image + Image + CameraInfo (+ TF) by header stamp. The stream ends when the "
              "publisher ends it or leaves (after its liveliness lease).");
   s.output<AnyMessage>("out", "the received messages (of the type named by 'type')");
-  s.output<Metrics>("loss", "at the end, with report_loss: dds_received, dds_lost (gaps in the index), dds_dropped");
+  s.output<Metrics>("loss", "at the end, with report_loss: dds_received, dds_lost (gaps in the index), dds_dropped, "
+                               "dds_zero_copy_images, dds_recycled_images");
   p_.declare(s);
   s.param(ro_.wait_for_publisher_s, "wait_for_publisher_s", "fail if no publisher appears within this time", 10.0)
       .range(0, 3600);
@@ -69,6 +70,7 @@ void DdsSubscribe::finish(Context& c) {
     m->set("dds_lost", double(reader_->lost()));
     m->set("dds_dropped", double(reader_->dropped()));
     m->set("dds_zero_copy_images", double(reader_->zero_copy_images()));
+    m->set("dds_recycled_images", double(reader_->recycled_images()));
     c.emit("loss", m);
   }
 }

@@ -119,6 +119,46 @@ TEST(DdsRoundTrip, PixelsAreDeserialisedIntoTheImagesOwnStorage) {
   }
 }
 
+// Once the graph lets go of a received frame, its pixel storage receives a later frame (no
+// allocation and zeroing of 2 MB per frame); a frame still held is never written into.
+TEST(DdsRoundTrip, ReleasedFramesPixelStorageReceivesLaterFrames) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  const std::string topic = "/rt/recycle";
+  Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
+  on_loopback(pub, topic, "perspecta.RgbdFrame").param("qos", "lossless");
+  pub.open();
+  Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
+  on_loopback(sub, topic, "perspecta.RgbdFrame").param("wait_for_publisher_s", 5.0).param("qos", "lossless");
+  sub.param("report_loss", true);
+  sub.open();
+  constexpr int kFrames = 8;
+  std::shared_ptr<const RgbdFrame> held;   // frame 1, kept while the others arrive
+  for (int i = 0; i < kFrames; ++i) {
+    auto f = dds::testing::test_frame(i);
+    pub.push("in", f);
+    pub.tick();
+    ASSERT_TRUE(sub.tick()) << "frame " << i;
+    const auto g = sub.output<RgbdFrame>("out");
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->content_hash(), f->content_hash()) << "frame " << i;
+    if (i == 1) held = g;
+  }
+  pub.finish();
+  sub.finish();
+  ASSERT_TRUE(held);
+  EXPECT_EQ(held->content_hash(), dds::testing::test_frame(1)->content_hash()) << "a held frame was written into";
+  const auto loss = sub.output<Metrics>("loss");
+  ASSERT_TRUE(loss);
+  double recycled = -1;
+  for (const auto& [k, v] : loss->values)
+    if (k == "dds_recycled_images") recycled = v;
+  // Frame 0 is copied (its size is not known before it arrives). The storage for frame k + 1 is
+  // primed right after frame k's sample is taken, so frames 1 to 3 get fresh storage (frame 1 is
+  // held; frame 2 is decoded after frame 3's storage was primed); from frame 4 on, colour and
+  // depth go into the storage of the frame two before.
+  EXPECT_EQ(recycled, 2.0 * (kFrames - 4));
+}
+
 TEST(DdsRoundTrip, Rgb8And16UC1AreRos2sConventions) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   auto f = dds::testing::test_frame(3);

@@ -21,6 +21,7 @@ struct BridgeParams {
   bool multicast = true;
   std::vector<std::string> peers;
   int socket_buffer_kb = 8192;
+  int heap_keep_mb = 256;
   bool ticks = false;
 
   void declare(Spec& s);

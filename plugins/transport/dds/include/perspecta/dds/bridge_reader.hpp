@@ -29,6 +29,14 @@ struct Received {
   std::string note;                    // why the stream ended
 };
 
+// When the parts of the last message were taken from Cyclone and when it was decoded
+// (steady clock, seconds since its epoch, as std::chrono::steady_clock: comparable across
+// processes of one machine). 0 for a part the message did not have.
+struct Arrival {
+  std::vector<double> taken_s;   // per part, in the codec's order
+  double decoded_s = 0;
+};
+
 class BridgeReader {
  public:
   BridgeReader(std::shared_ptr<Participant> p, const Codec& codec, const std::string& topic, const QosSettings& q,
@@ -49,6 +57,9 @@ class BridgeReader {
   // Images whose pixels Cyclone deserialised straight into the message's own storage (every
   // image of a stream but the first, whose size is not known before it arrives).
   std::int64_t zero_copy_images() const { return zero_copy_; }
+  // Images deserialised into the storage of an earlier message the graph had let go of.
+  std::int64_t recycled_images() const { return recycled_; }
+  const Arrival& last_arrival() const { return arrival_; }
 
  private:
   struct PartReader {
@@ -61,6 +72,8 @@ class BridgeReader {
   static constexpr std::size_t kNoPart = std::size_t(-1);
   // `index`: the part's index in the codec's parts, or kNoPart for the tick topic.
   void drain(PartReader& r, const Part& part, std::size_t index);
+  // Moves the pixel storage of lent messages nobody else holds any more into pool_.
+  void recycle();
   bool wait(std::chrono::milliseconds d);
   bool publisher_alive(std::size_t part) const;
   void check_discovery() const;
@@ -77,9 +90,18 @@ class BridgeReader {
   std::vector<PartReader> parts_;
   PartReader tick_;
   dds_entity_t waitset_ = 0, publications_ = 0;
+  Arrival arrival_;
+  // Pixel storage is recycled: a decoded message whose images took over their samples' pixels
+  // is kept here (the last kLent of them) until the graph lets go of it, then its vectors
+  // return to pool_ (per part) and the next samples are deserialised into them. Without this,
+  // every frame allocated and zeroed 2 MB of fresh memory (page faults included) before the
+  // take could fill it: a third of the subscriber's CPU time (perf, 2026-12-22).
+  static constexpr std::size_t kLent = 4;
+  std::deque<MessagePtr> lent_;
+  std::vector<std::vector<PixelBuffer>> pool_;
   std::optional<std::pair<std::int64_t, bool>> pending_tick_;   // (tick, finishing)
   bool ever_matched_ = false, ended_ = false;
-  std::int64_t received_ = 0, lost_ = 0, dropped_ = 0, last_index_ = -1, zero_copy_ = 0;
+  std::int64_t received_ = 0, lost_ = 0, dropped_ = 0, last_index_ = -1, zero_copy_ = 0, recycled_ = 0;
 };
 
 }  // namespace perspecta::dds

@@ -2,6 +2,7 @@
 // tick companion topic when the bridge joins two parts of a split graph.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,7 +11,19 @@
 #include "perspecta/dds/domain.hpp"
 #include "perspecta/dds/qos.hpp"
 
+struct dds_statistics;
+
 namespace perspecta::dds {
+
+// What Cyclone's reliability protocol cost the writers of a bridge so far (its writer
+// statistics, summed over the message's parts): how often and how long dds_write blocked
+// because the writer history held more unacknowledged bytes than its high watermark, and
+// what was sent again on a reader's request.
+struct WriterFlow {
+  std::uint64_t throttled = 0;       // writes that waited for acknowledgements
+  double throttled_s = 0;            // their total wait
+  std::uint64_t retransmitted_bytes = 0;
+};
 
 class BridgeWriter {
  public:
@@ -27,12 +40,14 @@ class BridgeWriter {
   void finish(double timeout_s);
   const std::string& topic() const { return topic_; }
   std::int64_t written() const { return written_; }
+  WriterFlow flow() const;
 
  private:
   std::shared_ptr<Participant> participant_;
   const Codec& codec_;
   std::string topic_;
   std::vector<dds_entity_t> topics_, writers_;
+  std::vector<dds_statistics*> stats_;   // one per writer of writers_ (null: none offered)
   dds_entity_t tick_topic_ = 0, tick_writer_ = 0;
   std::int64_t written_ = 0;
 };

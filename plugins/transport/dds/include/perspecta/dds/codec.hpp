@@ -47,6 +47,11 @@ class Codec {
   // (the part's previous sample), so that Cyclone deserialises into it. No-op for parts without
   // pixels and before the first sample.
   virtual void prime(std::size_t part, OwnedSample& s, PixelSize last) const {}
+  // Gives the pixel storage of a message this codec decoded back (its images' vectors, moved
+  // into `into[part]`, which has one entry per part), for the next samples of those parts to be
+  // deserialised into. Called only when the reader holds the message's last reference. No-op
+  // for types without images.
+  virtual void reclaim(Message& m, std::vector<PixelBuffer>& into) const {}
   // The pixel data size of a taken sample of part `part` (the next prime's size); 0 without pixels.
   virtual PixelSize pixel_size(std::size_t part, const void* sample) const { return {}; }
   // Header stamp of a part's sample in nanoseconds (time matching of ROS 2 peers' parts).

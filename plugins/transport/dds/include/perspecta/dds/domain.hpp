@@ -20,6 +20,12 @@ struct NetworkSettings {
   int fragment_kb = 60;             // DATA_FRAG size within it
   double lease_s = 2.0;             // participant lease: a killed process is forgotten after this
   std::string config_file;          // a Cyclone XML file of the user's instead of all the above
+  // Process-wide, applied once with the first participant (glibc only): malloc keeps up to this
+  // much freed memory (M_TRIM_THRESHOLD) and serves blocks below 32 MiB from its heap instead of
+  // mmap (M_MMAP_THRESHOLD). With glibc's defaults the 1-2 MB samples of a frame (Cyclone's
+  // serialised data on both sides, the pixels) were mapped and unmapped, or the heap trimmed,
+  // for every frame: fresh pages faulted in and zeroed each time. 0 leaves glibc's defaults.
+  int heap_keep_mb = 256;
 
   // The Cyclone XML these settings stand for (what `domain()` passes to dds_create_domain).
   std::string cyclone_xml() const;

@@ -18,6 +18,7 @@ struct PixelBuffer {
   std::vector<std::uint8_t> bytes;   // colour (bgr8 / rgb8)
   std::vector<float> floats;         // depth (32FC1 in place, 16UC1 widened in place)
   bool taken = false;
+  bool recycled = false;             // the storage of an earlier message (BridgeReader's pool)
 };
 
 // The size of a received image's pixel data: what the next sample of its part is primed for.
@@ -34,11 +35,15 @@ class OwnedSample {
   OwnedSample& operator=(const OwnedSample&) = delete;
   void* get() const { return p_; }
   PixelBuffer& pixels() { return pixels_; }
+  // When dds_take filled it (steady clock, seconds): how long a part waited for its partners.
+  void set_taken_s(double t) { taken_s_ = t; }
+  double taken_s() const { return taken_s_; }
   const PixelBuffer& pixels() const { return pixels_; }
 
  private:
   const dds_topic_descriptor_t* d_;
   void* p_;
+  double taken_s_ = 0;
   PixelBuffer pixels_;   // destroyed after the sample: a primed sequence never owns it (_release false)
 };
 

@@ -19,6 +19,8 @@ class DdsPublish : public Node {
   void open(Context& c) override;
   void process(Context& c) override;
   void close() override;
+  // Between open() and close() (null otherwise): for benchmarks and diagnostics.
+  const BridgeWriter* writer() const { return writer_.get(); }
 
  private:
   BridgeParams p_;

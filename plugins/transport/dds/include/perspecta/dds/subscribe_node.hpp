@@ -19,6 +19,8 @@ class DdsSubscribe : public Node {
   void process(Context& c) override;
   void finish(Context& c) override;
   void close() override;
+  // Between open() and close() (null otherwise): for benchmarks and diagnostics.
+  const BridgeReader* reader() const { return reader_.get(); }
 
  private:
   void emit(Context& c, const Received& r);
