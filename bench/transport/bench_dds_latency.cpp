@@ -10,6 +10,7 @@
 // --heap-keep-mb 0 (glibc's malloc defaults); docs/benchmarks/transport.md has the A/B.
 //
 // Runs in a network namespace of its own when it can (root): loopback, no multicast.
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -220,17 +221,34 @@ int main(int argc, char** argv) {
   const pid_t child = fork();
   if (child == 0) {
     ::close(fds[0]);
-    subscriber(fds[1], {"/bench/paced", "/bench/burst"});
+    try {
+      subscriber(fds[1], {"/bench/paced", "/bench/burst"});
+    } catch (const std::exception& e) {
+      std::cerr << "bench_dds_latency: the subscriber failed: " << e.what() << "\n";
+      ::_exit(1);
+    }
     ::_exit(0);
   }
   ::close(fds[1]);
-  const json paced = publish("/bench/paced", frames, rate);
-  const json flat = publish("/bench/burst", burst, 0);
+  json paced, flat;
+  try {
+    paced = publish("/bench/paced", frames, rate);
+    flat = publish("/bench/burst", burst, 0);
+  } catch (const std::exception& e) {
+    std::cerr << "bench_dds_latency: the publisher failed: " << e.what() << "\n";
+    ::kill(child, SIGTERM);
+    waitpid(child, nullptr, 0);
+    return 1;
+  }
   std::string text;
   char buf[4096];
   for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) text.append(buf, std::size_t(n));
   int status = 0;
   waitpid(child, &status, 0);
+  if (text.empty()) {
+    std::cerr << "bench_dds_latency: the subscriber process returned no results (exit status " << status << ")\n";
+    return 1;
+  }
   const json sub = json::parse(text);
 
   // ddsperf with the configuration the bridges generate.

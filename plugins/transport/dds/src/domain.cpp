@@ -38,9 +38,12 @@ std::string NetworkSettings::cyclone_xml() const {
     // A reliable writer blocks (waits for an ACK round trip) when it holds more unacknowledged
     // bytes than its high watermark. Cyclone's adaptive watermark starts at 30 kB and grows only
     // when a write blocked, so at 30 Hz about half the writes of a 1.2 MB depth image waited for
-    // the previous one's ACK (bench_dds_latency, 2026-12-22: 45 of 90); a fixed watermark of two
-    // frames lets a writer block only when the reader is really behind.
-    << "<Watermarks><WhcHigh>" << socket_buffer_kb / 2 << "KiB</WhcHigh><WhcHighInit>" << socket_buffer_kb / 2
+    // the previous one's ACK (bench_dds_latency, 2026-12-22: 45 of 90). A fixed watermark of a
+    // quarter of the receive buffer per writer (2 MiB: two colour or depth images) blocks a
+    // writer only when the reader is two frames behind, and keeps what the two image writers
+    // can have in flight together (2 x (2 MiB + one image)) within the receiver's socket buffer;
+    // with half of it per writer they overran it under load and fragments were retransmitted.
+    << "<Watermarks><WhcHigh>" << socket_buffer_kb / 4 << "KiB</WhcHigh><WhcHighInit>" << socket_buffer_kb / 4
     << "KiB</WhcHighInit><WhcAdaptive>false</WhcAdaptive></Watermarks>"
     << "</Internal></Domain></CycloneDDS>";
   return x.str();
