@@ -233,6 +233,11 @@ int main(int argc, char** argv) {
   json paced, flat;
   try {
     paced = publish("/bench/paced", frames, rate);
+    // Both processes delete the paced phase's participants and create new ones: started at
+    // once, the burst phase raced Cyclone's rediscovery of the re-created participants (its first
+    // frames were never acknowledged and a dds_write blocked 10 s, in 2 to 4 runs of 6 on
+    // 2026-12-22; 0 of 6 with this pause of two participant leases).
+    std::this_thread::sleep_for(std::chrono::seconds(2));
     flat = publish("/bench/burst", burst, 0);
   } catch (const std::exception& e) {
     std::cerr << "bench_dds_latency: the publisher failed: " << e.what() << "\n";

@@ -36,15 +36,17 @@ std::string NetworkSettings::cyclone_xml() const {
     << "<SocketReceiveBufferSize min=\"default\" max=\"" << socket_buffer_kb << "KiB\"/>"
     << "<SocketSendBufferSize min=\"default\" max=\"" << socket_buffer_kb / 4 << "KiB\"/>"
     // A reliable writer blocks (waits for an ACK round trip) when it holds more unacknowledged
-    // bytes than its high watermark. Cyclone's adaptive watermark starts at 30 kB and grows only
-    // when a write blocked, so at 30 Hz about half the writes of a 1.2 MB depth image waited for
-    // the previous one's ACK (bench_dds_latency, 2026-12-22: 45 of 90). A fixed watermark of a
-    // quarter of the receive buffer per writer (2 MiB: two colour or depth images) blocks a
-    // writer only when the reader is two frames behind, and keeps what the two image writers
-    // can have in flight together (2 x (2 MiB + one image)) within the receiver's socket buffer;
-    // with half of it per writer they overran it under load and fragments were retransmitted.
-    << "<Watermarks><WhcHigh>" << socket_buffer_kb / 4 << "KiB</WhcHigh><WhcHighInit>" << socket_buffer_kb / 4
-    << "KiB</WhcHighInit><WhcAdaptive>false</WhcAdaptive></Watermarks>"
+    // bytes than its high watermark. Cyclone's adaptive watermark starts at WhcHighInit (30 kB by
+    // default) and grows only after a write blocked, so at 30 Hz about half the writes of a
+    // 1.2 MB depth image waited for the previous one's ACK (bench_dds_latency, 2026-12-22: 45 of
+    // 90). It starts here at a quarter of the receive buffer (2 MiB: one unacknowledged image
+    // never blocks the next) and stays adaptive up to half of it: Cyclone lowers it again when a
+    // reader asks for retransmits, the flow control that keeps the image writers from overrunning
+    // the reader's socket: fixed (not adaptive) at 4 or 2 MiB, 0.6-29 MB were retransmitted at
+    // 30 Hz in 6 of 13 runs on the loaded machine, adaptive from 2 MiB none in 7
+    // (docs/benchmarks/transport.md).
+    << "<Watermarks><WhcHigh>" << socket_buffer_kb / 2 << "KiB</WhcHigh><WhcHighInit>" << socket_buffer_kb / 4
+    << "KiB</WhcHighInit></Watermarks>"
     << "</Internal></Domain></CycloneDDS>";
   return x.str();
 }
