@@ -51,9 +51,6 @@ std::string NetworkSettings::cyclone_xml() const {
   return x.str();
 }
 
-namespace {
-
-// See NetworkSettings::heap_keep_mb. Returns what was done, for the node's log.
 std::string keep_heap(int mb) {
 #if defined(__GLIBC__)
   if (mb <= 0) return {};
@@ -68,8 +65,6 @@ std::string keep_heap(int mb) {
   return {};
 #endif
 }
-
-}  // namespace
 
 std::shared_ptr<Participant> Participant::get(const NetworkSettings& s, std::string* note) {
   static std::mutex m;

@@ -45,6 +45,11 @@ class Participant {
   dds_entity_t participant_;
 };
 
+// NetworkSettings::heap_keep_mb's malloc settings (Participant::get applies them once, with the
+// first participant of the process). Returns what was done for the log: "" for mb <= 0 (and
+// where the C library is not glibc); the kept memory is capped at 1 GiB.
+std::string keep_heap(int mb);
+
 // "topic 'x': <dds_strretcode>" when rc < 0.
 void check(dds_return_t rc, const std::string& what);
 
