@@ -1,5 +1,8 @@
 #include "perspecta/dds/domain.hpp"
 
+#include <malloc.h>
+
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -32,9 +35,35 @@ std::string NetworkSettings::cyclone_xml() const {
     << "</Discovery><Internal>"
     << "<SocketReceiveBufferSize min=\"default\" max=\"" << socket_buffer_kb << "KiB\"/>"
     << "<SocketSendBufferSize min=\"default\" max=\"" << socket_buffer_kb / 4 << "KiB\"/>"
-    << "<Watermarks><WhcHigh>" << socket_buffer_kb / 2 << "KiB</WhcHigh></Watermarks>"
+    // A reliable writer blocks (waits for an ACK round trip) when it holds more unacknowledged
+    // bytes than its high watermark. Cyclone's adaptive watermark starts at WhcHighInit (30 kB by
+    // default) and grows only after a write blocked, so at 30 Hz about half the writes of a
+    // 1.2 MB depth image waited for the previous one's ACK (bench_dds_latency, 2026-12-22: 45 of
+    // 90). It starts here at a quarter of the receive buffer (2 MiB: one unacknowledged image
+    // never blocks the next) and stays adaptive up to half of it: Cyclone lowers it again when a
+    // reader asks for retransmits, the flow control that keeps the image writers from overrunning
+    // the reader's socket: fixed (not adaptive) at 4 or 2 MiB, 0.6-29 MB were retransmitted at
+    // 30 Hz in 6 of 13 runs on the loaded machine, adaptive from 2 MiB none in 7
+    // (docs/benchmarks/transport.md).
+    << "<Watermarks><WhcHigh>" << socket_buffer_kb / 2 << "KiB</WhcHigh><WhcHighInit>" << socket_buffer_kb / 4
+    << "KiB</WhcHighInit></Watermarks>"
     << "</Internal></Domain></CycloneDDS>";
   return x.str();
+}
+
+std::string keep_heap(int mb) {
+#if defined(__GLIBC__)
+  if (mb <= 0) return {};
+  constexpr int kMmapThreshold = 32 << 20;   // glibc's upper bound for M_MMAP_THRESHOLD on 64-bit
+  const long keep = std::min<long>(long(mb) << 20, 1L << 30);
+  if (mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 || mallopt(M_TRIM_THRESHOLD, int(keep)) != 1)
+    return "malloc settings for large messages could not be applied (mallopt refused them)";
+  return "malloc: blocks below 32 MiB from the heap, up to " + std::to_string(keep >> 20) +
+         " MiB of freed memory kept (heap_keep_mb), for megabyte messages without page faults";
+#else
+  (void)mb;
+  return {};
+#endif
 }
 
 std::shared_ptr<Participant> Participant::get(const NetworkSettings& s, std::string* note) {
@@ -50,6 +79,12 @@ std::shared_ptr<Participant> Participant::get(const NetworkSettings& s, std::str
     xml = ss.str();
   } else {
     xml = s.cyclone_xml();
+  }
+  static bool heap_set = false;
+  if (!heap_set) {
+    heap_set = true;
+    const std::string what = keep_heap(s.heap_keep_mb);
+    if (note) *note = what;
   }
   auto it = configured.find(s.domain_id);
   if (it == configured.end()) {
