@@ -1,19 +1,20 @@
 #include "perspecta/core/executor.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
 #include <time.h>
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "perspecta/messages/metrics.hpp"
@@ -145,12 +146,18 @@ Executor::Executor(Graph& graph, RunOptions options) : g_(graph), opt_(std::move
   errors_.assign(N, {});
   error_kind_.assign(N, 0);
   active_.assign(N, true);
+  schedule_ = CriticalPathSchedule(successors_, g_.order);
+  last_wall_s_.assign(N, 0.0);
+  last_thread_cpu_s_.assign(N, 0.0);
+  last_process_cpu_s_.assign(N, 0.0);
+  sampled_.assign(N, 0);
   if (opt_.sources_only)
     for (std::size_t k = 0; k < N; ++k) active_[k] = g_.nodes[k].source;
 }
 
 void Executor::run_node(std::size_t k, std::int64_t tick, bool finishing) {
   auto& node = g_.nodes[k];
+  sampled_[k] = 0;
   if (!active_[k] || !node.instance) return;
   Context& ctx = node.instance->context();
   ctx.begin_tick(tick, finishing);
@@ -181,9 +188,14 @@ void Executor::run_node(std::size_t k, std::int64_t tick, bool finishing) {
       if (ins[s].required && !ctx.inputs()[s].message) ready = false;
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+    const double p0 = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID);
     const auto sample = [&] {
-      samples_[k].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      cpu_samples_[k].push_back(cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - c0);
+      last_wall_s_[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      last_thread_cpu_s_[k] = cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - c0;
+      last_process_cpu_s_[k] = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - p0;
+      sampled_[k] = 1;
+      samples_[k].push_back(last_wall_s_[k]);
+      cpu_samples_[k].push_back(last_thread_cpu_s_[k]);
     };
     if (finishing) {
       // Only a process() call in the finish tick counts as a timing sample.
@@ -218,32 +230,126 @@ void Executor::run_node(std::size_t k, std::int64_t tick, bool finishing) {
   }
 }
 
-// Every node of the tick is a task that starts when the last of its inputs' nodes is done,
-// so a long branch never waits for a short one at a level boundary (head poses and the map
-// of the markerless demo run side by side, the objects start when the heads are done while
-// the map is still being built). A node whose upstream node failed does not run (nor do its
-// descendants), the other nodes of the tick do, and the failure reported is the first in
-// level order: the serial run follows the same rule, so both give the same outputs.
+CriticalPathSchedule::CriticalPathSchedule(std::vector<std::vector<std::size_t>> successors,
+                                           std::vector<std::size_t> order)
+    : successors_(std::move(successors)), order_(std::move(order)) {
+  cost_s_.assign(successors_.size(), 0.0);
+  extra_threads_.assign(successors_.size(), -1.0);
+  path_.assign(successors_.size(), 0.0);
+}
+
+// Less than 0.5 ms or 30% of the calling thread's time on other threads counts as none (an
+// idle oneTBB worker spins for a while before it sleeps).
+void CriticalPathSchedule::learn(std::size_t k, double wall_s, double thread_cpu_s, double process_cpu_s, bool alone) {
+  constexpr double kWeight = 0.3;
+  cost_s_[k] = cost_s_[k] == 0.0 ? wall_s : (1 - kWeight) * cost_s_[k] + kWeight * wall_s;
+  if (!alone) return;
+  const double others = std::max(0.0, process_cpu_s - thread_cpu_s);
+  const double extra = (others < 5e-4 || others < 0.3 * thread_cpu_s) ? 0.0 : others / std::max(thread_cpu_s, 1e-9);
+  extra_threads_[k] = extra_threads_[k] < 0 ? extra : (1 - kWeight) * extra_threads_[k] + kWeight * extra;
+}
+
+void CriticalPathSchedule::begin_tick() {
+  for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
+    double longest = 0.0;
+    for (std::size_t s : successors_[*it]) longest = std::max(longest, path_[s]);
+    path_[*it] = cost_s_[*it] + longest;
+  }
+}
+
+int CriticalPathSchedule::holds(std::size_t k, int threads) const {
+  if (extra_threads_[k] < 0) return threads;
+  return std::clamp(1 + int(std::ceil(extra_threads_[k] - 0.3)), 1, threads);
+}
+
+std::size_t CriticalPathSchedule::startable(std::vector<std::size_t>& ready, int running, int held, int threads,
+                                            const std::vector<char>& hold_none) const {
+  std::sort(ready.begin(), ready.end(),
+            [&](std::size_t a, std::size_t b) { return path_[a] != path_[b] ? path_[a] > path_[b] : a < b; });
+  std::size_t n = 0;
+  for (; n < ready.size(); ++n) {
+    const int h = hold_none[ready[n]] ? 0 : holds(ready[n], threads);
+    if (running > 0 && held + h > threads) break;   // the more critical node waits for room; none passes it
+    held += h;
+    ++running;
+  }
+  return n;
+}
+
+// Every node of the tick starts when the last of its inputs' nodes is done, so a long branch
+// never waits for a short one at a level boundary (head poses and the map of the markerless
+// demo run side by side, the objects start when the heads are done while the map is still
+// being built). A node whose upstream node failed does not run (nor do its descendants), the
+// other nodes of the tick do, and the failure reported is the first in level order: the
+// serial run follows the same rule, so both give the same outputs.
+//
+// Which ready node starts first is critical-path list scheduling: the ready node with the
+// longest remaining path (its own average wall time plus the longest path of its successors,
+// from the ticks before; ties and the first tick in declaration order) starts first. oneTBB
+// does not preempt, so a node that spreads its own work over the threads (head_pose.normalise's
+// anchors) would lose the free thread to a less critical node started beside it. Each running
+// node therefore holds as many threads as it was measured to keep busy (1 + its extra threads,
+// at most all of them; a node not yet measured alone holds all, so the first tick runs one node
+// after another and measures each), and a ready node starts only while the threads held leave
+// room for it, or when nothing runs. The next ready node in priority order waits for room
+// rather than being passed by a less critical one.
 void Executor::run_tick_parallel(std::int64_t tick, bool finishing) {
   const std::size_t N = g_.nodes.size();
-  std::vector<std::atomic<int>> waiting(N);
-  for (std::size_t k = 0; k < N; ++k) waiting[k].store(in_edges_[k], std::memory_order_relaxed);
-  std::vector<std::atomic<bool>> skipped(N);   // an upstream node failed this tick
-  for (auto& b : skipped) b.store(false, std::memory_order_relaxed);
+  const int threads = std::max(1, std::min<int>(tbb::this_task_arena::max_concurrency(),
+                                                int(tbb::global_control::active_value(
+                                                    tbb::global_control::max_allowed_parallelism))));
+  schedule_.begin_tick();
+  std::mutex m;   // guards everything below and the schedule's learning
+  std::vector<int> waiting(in_edges_);
+  std::vector<char> skipped(N, 0);   // an upstream node failed this tick: runs nothing, holds no thread
+  std::vector<std::size_t> ready;
+  std::vector<int> holds(N, 0);
+  std::vector<std::uint64_t> started_at(N, 0);
+  std::vector<char> started_alone(N, 0);
+  int held = 0, running = 0;
+  std::uint64_t starts = 0;
   tbb::task_group tasks;
-  std::function<void(std::size_t)> start = [&](std::size_t k) {
-    tasks.run([&, k] {
-      const bool skip = skipped[k].load(std::memory_order_relaxed);   // ordered by the acquire below
-      if (!skip) run_node(k, tick, finishing);
-      const bool stop = skip || error_kind_[k];
-      for (std::size_t s : successors_[k]) {
-        if (stop) skipped[s].store(true, std::memory_order_relaxed);   // published by the release below
-        if (waiting[s].fetch_sub(1, std::memory_order_acq_rel) == 1) start(s);
-      }
-    });
+  std::function<void()> dispatch;   // with m held
+  const auto finished = [&](std::size_t k) {
+    std::lock_guard<std::mutex> lock(m);
+    held -= holds[k];
+    --running;
+    if (sampled_[k])
+      schedule_.learn(k, last_wall_s_[k], last_thread_cpu_s_[k], last_process_cpu_s_[k],
+                      started_alone[k] && starts == started_at[k]);
+    const bool stop = skipped[k] || error_kind_[k];
+    for (std::size_t s : successors_[k]) {
+      if (stop) skipped[s] = 1;
+      if (--waiting[s] == 0) ready.push_back(s);
+    }
+    dispatch();
   };
-  for (std::size_t k = 0; k < N; ++k)
-    if (in_edges_[k] == 0) start(k);
+  dispatch = [&] {
+    const std::size_t n = schedule_.startable(ready, running, held, threads, skipped);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = ready[i];
+      const bool skip = skipped[k];
+      holds[k] = skip ? 0 : schedule_.holds(k, threads);
+      held += holds[k];
+      ++running;
+      started_at[k] = ++starts;
+      started_alone[k] = running == 1;
+      tasks.run([&, k, skip] {
+        if (skip)
+          sampled_[k] = 0;
+        else
+          run_node(k, tick, finishing);
+        finished(k);
+      });
+    }
+    ready.erase(ready.begin(), ready.begin() + std::ptrdiff_t(n));
+  };
+  {
+    std::lock_guard<std::mutex> lock(m);
+    for (std::size_t k = 0; k < N; ++k)
+      if (in_edges_[k] == 0) ready.push_back(k);
+    dispatch();
+  }
   tasks.wait();
 }
 

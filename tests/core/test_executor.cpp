@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "perspecta/core/executor.hpp"
 
 namespace fs = std::filesystem;
 using perspecta_test::run_perspecta;
@@ -223,3 +224,62 @@ TEST(Executor, AFrameTravelsATenNodeChainWithoutACopy) {
       << metrics;
 }
 }  // namespace
+
+// The parallel executor's choice among ready nodes, on the markerless demo's shape: after the
+// source, a node with inner parallel work (heads, 10 ms wall, as much CPU again on a second
+// thread) leads to a long chain (objects 11 ms), while a sequential node (map, 12 ms) leads
+// to a short one (views 6 ms).
+TEST(Executor, CriticalPathScheduleStartsTheLongestRemainingPathAndKeepsThreadsForInnerWork) {
+  // 0 source, 1 map, 2 heads, 3 objects, 4 views (declaration order: map before heads).
+  perspecta::core::CriticalPathSchedule s({{1, 2}, {4}, {3, 4}, {}, {}}, {0, 1, 2, 3, 4});
+  const std::vector<char> none(5, 0);
+  // First tick: nothing measured, declaration order, and every node holds both threads.
+  s.begin_tick();
+  std::vector<std::size_t> ready{2, 1};
+  EXPECT_EQ(s.startable(ready, 0, 0, 2, none), 1u);
+  EXPECT_EQ(ready, (std::vector<std::size_t>{1, 2}));
+  EXPECT_EQ(s.holds(1, 2), 2);
+  // Measured alone: map sequential, heads with a second thread busy 9 of its 10 ms.
+  s.learn(0, 0.001, 0.001, 0.001, true);
+  s.learn(1, 0.012, 0.012, 0.0121, true);
+  s.learn(2, 0.010, 0.010, 0.019, true);
+  s.learn(3, 0.011, 0.011, 0.011, true);
+  s.learn(4, 0.006, 0.006, 0.006, true);
+  s.begin_tick();
+  EXPECT_DOUBLE_EQ(s.path(2), 0.010 + 0.011);
+  EXPECT_DOUBLE_EQ(s.path(1), 0.012 + 0.006);
+  EXPECT_DOUBLE_EQ(s.path(0), 0.001 + 0.021);
+  EXPECT_EQ(s.holds(1, 2), 1);
+  EXPECT_EQ(s.holds(2, 2), 2);
+  EXPECT_EQ(s.holds(2, 1), 1);
+  EXPECT_EQ(s.holds(2, 8), 2);
+  // Heads first and alone on two threads: the map waits for it.
+  ready = {1, 2};
+  EXPECT_EQ(s.startable(ready, 0, 0, 2, none), 1u);
+  EXPECT_EQ(ready.front(), 2u);
+  // With four threads both start at once, heads first.
+  ready = {1, 2};
+  EXPECT_EQ(s.startable(ready, 0, 0, 4, none), 2u);
+  EXPECT_EQ(ready, (std::vector<std::size_t>{2, 1}));
+  // Map and objects are sequential: both run beside each other, the longer path first.
+  ready = {3, 1};
+  EXPECT_EQ(s.startable(ready, 0, 0, 2, none), 2u);
+  EXPECT_EQ(ready, (std::vector<std::size_t>{1, 3}));
+  // A thread busy with the map: heads waits for room and the less critical views does not pass it.
+  ready = {4, 2};
+  EXPECT_EQ(s.startable(ready, 1, 1, 2, none), 0u);
+  // A skipped node (its input failed) holds no thread and always starts.
+  std::vector<char> skipped(5, 0);
+  skipped[2] = 1;
+  ready = {2};
+  EXPECT_EQ(s.startable(ready, 1, 2, 2, skipped), 1u);
+  // A node measured beside another one keeps what it learnt alone: only its time moves.
+  s.learn(2, 0.020, 0.020, 0.020, false);
+  EXPECT_EQ(s.holds(2, 2), 2);
+  EXPECT_DOUBLE_EQ(s.cost(2), 0.7 * 0.010 + 0.3 * 0.020);
+  // A spinning idle worker (under 0.5 ms, or under 30% of the node's time) is no inner work.
+  s.learn(3, 0.011, 0.011, 0.0135, true);   // 2.5 ms: under 30%
+  s.learn(1, 0.002, 0.002, 0.0024, true);   // 0.4 ms
+  EXPECT_EQ(s.holds(3, 2), 1);
+  EXPECT_EQ(s.holds(1, 2), 1);
+}

@@ -56,6 +56,41 @@ struct RunResult {
   std::filesystem::path out_dir;
 };
 
+// Critical-path list scheduling for the parallel executor. Per node, from the ticks before:
+// an exponential average of its wall time per process() call (weight 0.3 for the newest), and
+// how many threads beyond its own it kept busy (its inner parallel work: the process's CPU
+// time minus the calling thread's over a call in which no other node of the graph ran; not
+// measured yet = it holds every thread). A node's priority is its remaining path: its own
+// average plus the longest remaining path of its successors (all zero on the first tick, so
+// declaration order). Ready nodes start in priority order; each running node holds the
+// threads it keeps busy, and the next ready node starts only when they leave room for it
+// (or when nothing runs), so a node's own parallel work gets the free thread before a less
+// critical node takes it (oneTBB does not preempt a running task).
+class CriticalPathSchedule {
+ public:
+  CriticalPathSchedule() = default;
+  // successors: one entry per edge; order: a topological order of the nodes.
+  CriticalPathSchedule(std::vector<std::vector<std::size_t>> successors, std::vector<std::size_t> order);
+  // One process() call of node k: its wall time, the calling thread's and the process's CPU time.
+  void learn(std::size_t k, double wall_s, double thread_cpu_s, double process_cpu_s, bool alone);
+  // The remaining paths for the next tick (from the averages so far).
+  void begin_tick();
+  double path(std::size_t k) const { return path_[k]; }
+  // Threads node k holds while it runs, out of `threads`.
+  int holds(std::size_t k, int threads) const;
+  // Sorts `ready` by priority and returns how many of its first entries start now, given the
+  // nodes running and the threads they hold; hold_none marks nodes that hold no thread.
+  std::size_t startable(std::vector<std::size_t>& ready, int running, int held, int threads,
+                        const std::vector<char>& hold_none) const;
+  double cost(std::size_t k) const { return cost_s_[k]; }
+  double extra_threads(std::size_t k) const { return extra_threads_[k]; }
+
+ private:
+  std::vector<std::vector<std::size_t>> successors_;
+  std::vector<std::size_t> order_;
+  std::vector<double> cost_s_, extra_threads_, path_;
+};
+
 class Executor {
  public:
   Executor(Graph& graph, RunOptions options);
@@ -72,6 +107,10 @@ class Executor {
   Graph& g_;
   RunOptions opt_;
   void run_tick_parallel(std::int64_t tick, bool finishing);
+  // What the parallel executor learnt of each node from the ticks before (run_node's last call).
+  CriticalPathSchedule schedule_;
+  std::vector<double> last_wall_s_, last_thread_cpu_s_, last_process_cpu_s_;
+  std::vector<char> sampled_;                      // process() ran (and was timed) in this call
 
   std::vector<std::vector<std::size_t>> levels_;   // nodes per topological level
   std::vector<std::size_t> rank_;                  // position in the level-by-level order
