@@ -6,7 +6,9 @@ add_library(perspecta_sdk SHARED
   src/harness.cpp
   src/messages_json.cpp
   src/node_instance.cpp
+  src/names.cpp
   src/occlusion_trace_params.cpp
+  src/param_binder.cpp
   src/params.cpp
   src/point_cloud.cpp
   src/spec.cpp)

@@ -82,22 +82,8 @@ class RegistryHost : public NodeHost {
                                             const std::string& name) override {
     if (!g_.registry) throw RuntimeFailure("no plugin registry for nested node '" + name + "'");
     auto inst = g_.registry->create(kind, name);
-    std::map<std::string, ParamValue> values;
-    std::string problems;
-    for (const auto& [k, text] : params) {
-      const ParamSpec* ps = inst->spec().find_param(k);
-      if (!ps) {
-        problems += "\n  " + k + ": unknown parameter of " + kind;
-        continue;
-      }
-      std::string err;
-      if (auto v = parse_param_text(*ps, text, &err))
-        values[k] = *v;
-      else
-        problems += "\n  " + k + ": " + err;
-    }
-    for (const auto& e : inst->bind(values)) problems += "\n  " + e;
-    if (!problems.empty()) throw InvalidInput(name + " (" + kind + "): invalid parameters:" + problems);
+    const RegistryPlugins plugins(*g_.registry);
+    bind_table(*inst, kind, params, name, &plugins);
     inst->context().configure(name, splitmix64(seed_ ^ std::hash<std::string>{}(name)), dir_, this);
     inst->open();
     return inst;

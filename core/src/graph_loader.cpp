@@ -451,97 +451,38 @@ void load_plugins_for(const GraphConfig& g, PluginRegistry& registry) {
 
 namespace {
 
-std::optional<ParamValue> yaml_to_value(const ParamSpec& spec, const YAML::Node& n, const fs::path& base_dir,
-                                        std::string* err) {
-  auto fail = [&](const std::string& what) -> std::optional<ParamValue> {
-    *err = "expected " + what + ", got " + node_kind(n);
-    return std::nullopt;
-  };
-  switch (spec.type()) {
-    case ParamType::boolean: {
-      if (!n.IsScalar()) return fail("true or false");
-      bool b;
-      if (!YAML::convert<bool>::decode(n, b)) return fail("true or false");
-      return ParamValue(b);
-    }
-    case ParamType::integer: {
-      if (!n.IsScalar()) return fail("an integer");
-      try {
-        return ParamValue(n.as<std::int64_t>());
-      } catch (const YAML::Exception&) {
-        return fail("an integer");
-      }
-    }
-    case ParamType::real: {
-      if (!n.IsScalar()) return fail("a number");
-      try {
-        return ParamValue(n.as<double>());
-      } catch (const YAML::Exception&) {
-        return fail("a number");
-      }
-    }
-    case ParamType::string: {
-      if (!n.IsScalar()) return fail("a string");
-      std::string s = n.Scalar();
-      const PathKind k = spec.path_kind();
-      if (k == PathKind::input_file || k == PathKind::input_dir || k == PathKind::input_path) {
-        auto expanded = expand_variables(s, err);
-        if (!expanded) return std::nullopt;
-        s = *expanded;
-        if (!s.empty() && fs::path(s).is_relative()) s = (base_dir / s).lexically_normal().string();
-      }
-      return ParamValue(s);
-    }
-    case ParamType::real_list: {
-      if (!n.IsSequence()) return fail("a list of numbers like [1, 2.5]");
-      std::vector<double> v;
-      for (const auto& e : n) {
-        try {
-          v.push_back(e.as<double>());
-        } catch (const YAML::Exception&) {
-          return fail("a list of numbers like [1, 2.5]");
-        }
-      }
-      return ParamValue(v);
-    }
-    case ParamType::string_list: {
-      if (!n.IsSequence()) return fail("a list of strings");
-      std::vector<std::string> v;
-      for (const auto& e : n) {
-        if (!e.IsScalar()) return fail("a list of strings");
-        v.push_back(e.Scalar());
-      }
-      return ParamValue(v);
-    }
-    case ParamType::table: {
-      if (!n.IsMap()) return fail("a map of key: value");
-      ParamTable t;
-      for (auto it = n.begin(); it != n.end(); ++it) t[key_text(it->first)] = scalar_text(it->second);
-      return ParamValue(t);
-    }
-  }
-  return std::nullopt;
+ParamMark mark_of(const YAML::Node& n) {
+  const Where w = where(n);
+  return ParamMark{"", w.line, w.column};
 }
 
-// Longest path a path parameter may hold (Linux's PATH_MAX).
-constexpr std::size_t kMaxPathBytes = 4096;
-
-// What is wrong with a path parameter's value, or "". An empty path is refused unless
-// the parameter's default is empty too (then it means "not given").
-std::string path_problem(const ParamSpec& spec, const ParamValue& v) {
-  const auto* s = std::get_if<std::string>(&v);
-  if (spec.path_kind() == PathKind::none || !s) return "";
-  if (s->size() > kMaxPathBytes)
-    return "a path of " + std::to_string(s->size()) + " bytes; paths are at most " + std::to_string(kMaxPathBytes);
-  if (s->empty()) {
-    const auto& d = spec.default_value();
-    const bool empty_default = d && std::holds_alternative<std::string>(*d) && std::get<std::string>(*d).empty();
-    if (spec.is_required() || !empty_default)
-      return "empty path; expected " + std::string(spec.path_kind() == PathKind::input_dir ? "a folder" : "a file") +
-             " (" + spec.doc() + ")";
-    return "";
+// A YAML value as the parameter binder reads it, every part with its mark (or all with
+// `forced`, for a value given on the command line).
+ParamSource to_source(const YAML::Node& n, const ParamMark* forced) {
+  const ParamMark m = forced ? *forced : mark_of(n);
+  if (n.IsScalar()) return ParamSource::scalar(n.Scalar(), m, node_kind(n));
+  if (n.IsSequence()) {
+    std::vector<ParamSource> items;
+    for (const auto& e : n) items.push_back(to_source(e, forced));
+    ParamSource s = ParamSource::list(std::move(items), m);
+    return s;
   }
-  return check_path_param(spec, *s);
+  if (n.IsMap()) {
+    std::vector<ParamSource::Entry> entries;
+    for (auto it = n.begin(); it != n.end(); ++it)
+      entries.push_back({key_text(it->first), forced ? *forced : mark_of(it->first), to_source(it->second, forced)});
+    return ParamSource::table(std::move(entries), m);
+  }
+  ParamSource s;
+  s.mark = m;
+  s.shown = node_kind(n);
+  return s;
+}
+
+Where where_of(const ParamMark& m, const Where& fallback) {
+  if (!m.origin.empty()) return Where{0, 0, m.origin};
+  if (m.line > 0) return Where{m.line, m.column};
+  return fallback;
 }
 
 // Unknown plugins: the nearest installed kinds and where plugins are looked for.
@@ -558,6 +499,16 @@ std::string unknown_plugin_message(const std::string& kind, const std::vector<st
 }
 
 }  // namespace
+
+std::optional<std::string> RegistryPlugins::role_of(const std::string& kind, std::string* why) const {
+  if (registry_.has(kind)) return registry_.info(kind).role;
+  if (why) *why = unknown_plugin_message(kind, registry_.kinds());
+  return std::nullopt;
+}
+
+std::unique_ptr<NodeInstance> RegistryPlugins::probe(const std::string& kind) const {
+  return registry_.has(kind) ? registry_.create(kind, kind) : nullptr;
+}
 
 Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::vector<ParamOverride>& overrides) {
   Collector c{file_label(cfg.file), cfg.variant, {}};
@@ -625,134 +576,41 @@ Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::v
     }
   }
 
-  // Pass 2: parameters (type, range, choices, required, files, nested nodes).
+  // Pass 2: parameters, through the SDK's ParamBinder (type, range, choices, required, files,
+  // nested nodes and their tables). What binds is assigned even when another parameter of
+  // the node has a problem, so one problem gives one diagnostic.
+  const RegistryPlugins plugins(registry);
+  // Nodes whose input ports named by a parameter (ParamSpec::input_ports) are unknown.
+  std::vector<bool> ports_unknown(cfg.nodes.size(), false);
   for (std::size_t k = 0; k < cfg.nodes.size(); ++k) {
     const NodeConfig& n = cfg.nodes[k];
     NodeInstance* inst = g.nodes[k].instance.get();
     if (!inst) continue;
-    const Spec& spec = inst->spec();
-    std::vector<std::string> pnames;
-    for (const auto& p : spec.params()) pnames.push_back(p.name());
-    std::map<std::string, YAML::Node> raw = n.params;
-    std::map<std::string, Where> at = n.param_at;
-    std::set<std::string> from_command_line;
-    for (const auto& [key, val] : extra[n.name]) {
-      raw[key] = val;
-      at[key] = Where{0, 0, "--set " + n.name + "." + key + "=" + scalar_text(val)};
-      from_command_line.insert(key);
-    }
-    // A value's own place, or its key's when the value has none (or came from --set).
-    auto place = [&](const std::string& key, const YAML::Node& val) {
-      return from_command_line.count(key) || !where(val).line ? at[key] : where(val);
+    BindOptions options;
+    options.owner = n.plugin;
+    options.plugins = &plugins;
+    options.resolve_path = [&](const std::string& text, std::string* err) -> std::optional<std::string> {
+      auto expanded = expand_variables(text, err);
+      if (!expanded) return std::nullopt;
+      if (!expanded->empty() && fs::path(*expanded).is_relative())
+        return (cfg.base_dir / *expanded).lexically_normal().string();
+      return expanded;
     };
-    std::map<std::string, ParamValue> values;
-    bool bad = false;
-    for (const auto& [key, val] : raw) {
-      const std::string path = "nodes." + n.name + ".params." + key;
-      const ParamSpec* ps = spec.find_param(key);
-      if (!ps) {
-        c.add(at[key], path,
-              "unknown parameter '" + key + "' of " + n.plugin + suggest(key, pnames) + "; parameters: " + list(pnames));
-        bad = true;
-        continue;
-      }
-      std::string err;
-      auto v = yaml_to_value(*ps, val, cfg.base_dir, &err);
-      if (!v) {
-        c.add(place(key, val), path, err);
-        bad = true;
-        continue;
-      }
-      if (std::string e = ps->check(*v); !e.empty()) {
-        c.add(place(key, val), path, e);
-        bad = true;
-        continue;
-      }
-      if (std::string e = path_problem(*ps, *v); !e.empty()) {
-        c.add(place(key, val), path, e);
-        bad = true;
-        continue;
-      }
-      if (!ps->plugin_role().empty()) {
-        const std::string kind = std::get<std::string>(*v);
-        if (!registry.has(kind)) {
-          c.add(place(key, val), path, unknown_plugin_message(kind, kinds));
-          bad = true;
-          continue;
-        }
-        if (registry.info(kind).role != ps->plugin_role()) {
-          c.add(place(key, val), path,
-                "plugin '" + kind + "' has role " + registry.info(kind).role + ", expected " + ps->plugin_role());
-          bad = true;
-          continue;
-        }
-      }
-      values[key] = *v;
+    ParamBinder binder(inst->spec(), options);
+    for (const auto& [key, val] : n.params) {
+      auto at = n.param_at.find(key);
+      binder.set(key, to_source(val, nullptr),
+                 at == n.param_at.end() ? ParamMark{} : ParamMark{"", at->second.line, at->second.column});
     }
-    // Nested parameter tables: validated against the nested plugin's spec.
-    for (const auto& p : spec.params()) {
-      if (p.params_of().empty()) continue;
-      const ParamSpec* kind_spec = spec.find_param(p.params_of());
-      std::string kind;
-      if (auto it = values.find(p.params_of()); it != values.end())
-        kind = std::get<std::string>(it->second);
-      else if (kind_spec && kind_spec->default_value())
-        kind = std::get<std::string>(*kind_spec->default_value());
-      if (kind.empty() || !registry.has(kind)) continue;
-      auto probe = registry.create(kind, n.name + "." + p.name());
-      ParamTable table;
-      if (auto it = values.find(p.name()); it != values.end()) table = std::get<ParamTable>(it->second);
-      std::map<std::string, ParamValue> nested;
-      const YAML::Node rawtable = raw.count(p.name()) ? raw[p.name()] : YAML::Node();
-      for (const auto& [key, text] : table) {
-        const std::string path = "nodes." + n.name + ".params." + p.name() + "." + key;
-        const YAML::Node valnode = rawtable && rawtable.IsMap() ? rawtable[key] : YAML::Node();
-        Where w = valnode ? where(valnode) : at[p.name()];
-        const ParamSpec* nps = probe->spec().find_param(key);
-        if (!nps) {
-          std::vector<std::string> nn;
-          for (const auto& q : probe->spec().params()) nn.push_back(q.name());
-          c.add(w, path, "unknown parameter '" + key + "' of " + kind + suggest(key, nn));
-          bad = true;
-          continue;
-        }
-        std::string err;
-        std::optional<ParamValue> v;
-        if (valnode) v = yaml_to_value(*nps, valnode, cfg.base_dir, &err);
-        else v = parse_param_text(*nps, text, &err);
-        if (!v) {
-          c.add(w, path, err);
-          bad = true;
-          continue;
-        }
-        if (std::string e = nps->check(*v); !e.empty()) {
-          c.add(w, path, e);
-          bad = true;
-          continue;
-        }
-        if (std::string e = path_problem(*nps, *v); !e.empty()) {
-          c.add(w, path, e);
-          bad = true;
-          continue;
-        }
-        nested[key] = *v;
-        // Hand the nested node resolved text (absolute paths) rather than the raw YAML.
-        table[key] = ParamSpec::format(*v);
-      }
-      for (const auto& q : probe->spec().params())
-        if (q.is_required() && !nested.count(q.name())) {
-          c.add(at.count(p.name()) ? at[p.name()] : n.at, "nodes." + n.name + ".params." + p.name(),
-                "missing required parameter '" + q.name() + "' of " + kind + " (" + q.doc() + ")");
-          bad = true;
-        }
-      values[p.name()] = table;
+    for (const auto& [key, val] : extra[n.name]) {
+      const ParamMark arg{"--set " + n.name + "." + key + "=" + scalar_text(val)};
+      binder.set(key, to_source(val, &arg), arg);
     }
-    if (bad) continue;
-    auto errors = inst->bind(values);
-    for (const auto& e : errors) {
-      const std::string key = e.substr(0, e.find(':'));
-      c.add(at.count(key) ? at[key] : n.at, "nodes." + n.name + ".params." + key, e.substr(e.find(':') + 2));
-    }
+    const BindResult bound = binder.bind();
+    for (const auto& p : inst->assign(bound))
+      c.add(where_of(p.mark, n.at), "nodes." + n.name + ".params." + p.key, p.message);
+    for (const auto& key : bound.failed)
+      if (const ParamSpec* ps = inst->spec().find_param(key); ps && ps->names_input_ports()) ports_unknown[k] = true;
   }
 
   // Pass 3: ports (inputs exist, upstream exists, types match, required inputs connected).
@@ -771,6 +629,10 @@ Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::v
             in = &ins[s];
             to_slot = s;
           }
+        if (!in && ports_unknown[k]) {   // the parameter naming its ports has a problem (reported)
+          connected.insert(r.port);
+          continue;
+        }
         if (!in) {
           std::vector<std::string> pn;
           for (const auto& p : ins) pn.push_back(p.name);

@@ -21,11 +21,20 @@ std::filesystem::path fresh_temp_dir() {
   return dir;
 }
 
-std::string join_errors(const std::string& who, const std::vector<std::string>& errors) {
-  std::string msg = who + ": invalid parameters:";
-  for (const auto& e : errors) msg += "\n  " + e;
-  return msg;
-}
+// The kinds given to Harness::provide, as the parameter binder sees them: their tables are
+// bound against their specs; roles are not known (factories have none), so not checked.
+class ProvidedPlugins : public NestedPlugins {
+ public:
+  explicit ProvidedPlugins(const std::map<std::string, Harness::Factory>& factories) : factories_(factories) {}
+  std::optional<std::string> role_of(const std::string&, std::string*) const override { return std::string(); }
+  std::unique_ptr<NodeInstance> probe(const std::string& kind) const override {
+    auto it = factories_.find(kind);
+    return it == factories_.end() ? nullptr : make_instance(it->second(), kind);
+  }
+
+ private:
+  const std::map<std::string, Harness::Factory>& factories_;
+};
 }  // namespace
 
 Harness::Harness(std::unique_ptr<Node> node, std::string name)
@@ -53,8 +62,16 @@ Harness& Harness::provide(const std::string& kind, Factory factory) {
 Harness& Harness::open() {
   if (out_dir_.empty()) out_dir_ = fresh_temp_dir();
   inst_->context().configure(name_, seed_, out_dir_, this);
-  auto errors = inst_->bind(params_);
-  if (!errors.empty()) throw InvalidInput(join_errors(name_, errors));
+  const ProvidedPlugins plugins(factories_);
+  BindOptions options;
+  options.plugins = &plugins;
+  ParamBinder binder(inst_->spec(), options);
+  for (const auto& [key, v] : params_) binder.set(key, v);
+  if (auto problems = inst_->assign(binder.bind()); !problems.empty()) {
+    std::string msg = name_ + ": invalid parameters:";
+    for (const auto& e : problems) msg += "\n  " + e.str();
+    throw InvalidInput(msg);
+  }
   inst_->open();
   opened_ = true;
   return *this;
@@ -96,25 +113,8 @@ std::unique_ptr<EmbeddedNode> Harness::create_node(const std::string& kind, cons
   if (it == factories_.end())
     throw InvalidInput("harness: no factory for nested node kind '" + kind + "' (use Harness::provide)");
   auto inst = make_instance(it->second(), name);
-  std::map<std::string, ParamValue> values;
-  std::vector<std::string> errors;
-  for (const auto& [k, text] : params) {
-    const ParamSpec* ps = inst->spec().find_param(k);
-    if (!ps) {
-      errors.push_back(k + ": unknown parameter of " + kind);
-      continue;
-    }
-    std::string err;
-    if (auto v = parse_param_text(*ps, text, &err))
-      values[k] = *v;
-    else
-      errors.push_back(k + ": " + err);
-  }
-  if (errors.empty()) {
-    auto more = inst->bind(values);
-    errors.insert(errors.end(), more.begin(), more.end());
-  }
-  if (!errors.empty()) throw InvalidInput(join_errors(name, errors));
+  const ProvidedPlugins plugins(factories_);
+  bind_table(*inst, kind, params, name, &plugins);
   inst->context().configure(name, seed_, out_dir_, this);
   inst->open();
   return inst;

@@ -54,45 +54,28 @@ std::string check_path_param(const ParamSpec& spec, const std::string& path) {
   return {};
 }
 
-std::vector<std::string> NodeInstance::bind(const std::map<std::string, ParamValue>& values) {
-  std::vector<std::string> errors;
-  for (const auto& [key, v] : values)
-    if (!spec_.find_param(key)) errors.push_back(key + ": unknown parameter");
+std::vector<ParamProblem> NodeInstance::assign(const BindResult& bound) {
+  std::vector<ParamProblem> problems = bound.problems;
   resolved_.clear();
   for (const auto& p : spec_.params()) {
-    auto it = values.find(p.name());
-    std::optional<ParamValue> v;
-    if (it != values.end()) {
-      v = p.coerce(it->second);
-      if (!v) {
-        errors.push_back(p.name() + ": expected a " + to_string(p.type()) + ", got " + ParamSpec::format(it->second));
-        continue;
-      }
-    } else if (p.default_value()) {
-      v = p.default_value();
-    } else {
-      errors.push_back(p.name() + ": required parameter is missing (" + p.doc() + ")");
-      continue;
-    }
-    if (std::string e = p.check(*v); !e.empty()) {
-      errors.push_back(p.name() + ": " + e);
-      continue;
-    }
-    if (p.path_kind() != PathKind::none && it != values.end()) {
-      if (auto s = std::get_if<std::string>(&*v); s && !s->empty())
-        if (std::string e = check_path_param(p, *s); !e.empty()) {
-          errors.push_back(p.name() + ": " + e);
-          continue;
-        }
-    }
-    p.assign(*v);
-    resolved_[p.name()] = *v;
+    auto it = bound.values.find(p.name());
+    if (it == bound.values.end()) continue;   // a problem (reported): the member keeps its default
+    p.assign(it->second);
+    resolved_[p.name()] = it->second;
   }
-  add_named_inputs(errors);
+  add_named_inputs(bound, problems);
+  return problems;
+}
+
+std::vector<std::string> NodeInstance::bind(const std::map<std::string, ParamValue>& values) {
+  ParamBinder binder(spec_);
+  for (const auto& [key, v] : values) binder.set(key, v);
+  std::vector<std::string> errors;
+  for (const auto& p : assign(binder.bind())) errors.push_back(p.key + ": " + p.message);
   return errors;
 }
 
-void NodeInstance::add_named_inputs(std::vector<std::string>& errors) {
+void NodeInstance::add_named_inputs(const BindResult& bound, std::vector<ParamProblem>& problems) {
   spec_.inputs_.erase(spec_.inputs_.begin() + std::ptrdiff_t(declared_inputs_), spec_.inputs_.end());
   ctx_.inputs().erase(ctx_.inputs().begin() + std::ptrdiff_t(declared_inputs_), ctx_.inputs().end());
   for (const auto& p : spec_.params()) {
@@ -101,7 +84,9 @@ void NodeInstance::add_named_inputs(std::vector<std::string>& errors) {
     if (it == resolved_.end()) continue;
     for (const auto& port : std::get<std::vector<std::string>>(it->second)) {
       if (spec_.find_input(port)) {
-        errors.push_back(p.name() + ": '" + port + "' is already an input port (named twice, or declared)");
+        auto m = bound.marks.find(p.name());
+        problems.push_back(ParamProblem{m == bound.marks.end() ? ParamMark{} : m->second, p.name(), port,
+                                        "'" + port + "' is already an input port (named twice, or declared)"});
         continue;
       }
       spec_.inputs_.push_back(PortSpec{port, "*", "named by the parameter '" + p.name() + "'", false});

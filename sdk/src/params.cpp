@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 
 #include "perspecta/errors.hpp"
+#include "perspecta/param_binder.hpp"
 
 namespace perspecta {
 
@@ -228,77 +228,9 @@ std::string ParamSpec::format(const ParamValue& v) {
       v);
 }
 
-namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
-bool parse_double(const std::string& t, double* out) {
-  if (t.empty()) return false;
-  char* end = nullptr;
-  *out = std::strtod(t.c_str(), &end);
-  return end && *end == '\0';
-}
-
-std::vector<std::string> split_list(std::string t) {
-  t = trim(t);
-  if (t.size() >= 2 && t.front() == '[' && t.back() == ']') t = t.substr(1, t.size() - 2);
-  std::vector<std::string> parts;
-  if (trim(t).empty()) return parts;
-  std::string cur;
-  std::istringstream is(t);
-  while (std::getline(is, cur, ',')) parts.push_back(trim(cur));
-  return parts;
-}
-
-}  // namespace
-
-std::optional<ParamValue> parse_param_text(const ParamSpec& spec, const std::string& raw, std::string* error) {
-  const std::string t = trim(raw);
-  auto fail = [&](const std::string& what) -> std::optional<ParamValue> {
-    if (error) *error = "'" + t + "' is not " + what;
-    return std::nullopt;
-  };
-  switch (spec.type()) {
-    case ParamType::boolean:
-      if (t == "true" || t == "yes" || t == "on" || t == "1") return ParamValue(true);
-      if (t == "false" || t == "no" || t == "off" || t == "0") return ParamValue(false);
-      return fail("a boolean (true or false)");
-    case ParamType::integer: {
-      double d;
-      if (!parse_double(t, &d) || std::floor(d) != d) return fail("an integer");
-      return ParamValue(std::int64_t(d));
-    }
-    case ParamType::real: {
-      double d;
-      if (!parse_double(t, &d)) return fail("a number");
-      return ParamValue(d);
-    }
-    case ParamType::string: {
-      std::string s = t;
-      if (s.size() >= 2 && ((s.front() == '"' && s.back() == '"') || (s.front() == '\'' && s.back() == '\'')))
-        s = s.substr(1, s.size() - 2);
-      return ParamValue(s);
-    }
-    case ParamType::real_list: {
-      std::vector<double> out;
-      for (const auto& p : split_list(t)) {
-        double d;
-        if (!parse_double(p, &d)) return fail("a list of numbers like [1, 2.5]");
-        out.push_back(d);
-      }
-      return ParamValue(out);
-    }
-    case ParamType::string_list:
-      return ParamValue(split_list(t));
-    case ParamType::table:
-      return fail("a table (tables cannot be given as text)");
-  }
-  return std::nullopt;
+// The text of a --set value or a table entry: read as ParamBinder reads written text.
+std::optional<ParamValue> parse_param_text(const ParamSpec& spec, const std::string& text, std::string* error) {
+  return convert_param(spec, ParamSource::from_text(text), error);
 }
 
 }  // namespace perspecta

@@ -81,4 +81,46 @@ TEST(Validate, BadSetOverrideIsReported) {
   EXPECT_NE(r.err.find("nodes.add.params.offset: 900 is above the maximum 100"), std::string::npos) << r.err;
 }
 
+// One problem, one diagnostic (issue 14): a node whose parameters have a problem is still
+// bound with the rest, so sink.json's ports named by a good `ports:` exist, and a bad
+// `ports:` does not add "has no input port" errors for the ports it would have named.
+const char* kJsonGraph = R"(perspecta: 1
+nodes:
+  count:
+    plugin: test.counter
+    params: { frames: 2 }
+  json:
+    plugin: sink.json
+    params: { layout: combined, ports: [left, right] }
+    inputs: { right: count.value, left: count.value }
+)";
+
+std::size_t count_of(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+void expect_one_diagnostic(const std::string& name, const std::string& from, const std::string& to,
+                           const std::string& message) {
+  std::string text = kJsonGraph;
+  text.replace(text.find(from), from.size(), to);
+  const fs::path config = perspecta_test::write_config(name, text);
+  const auto r = run_perspecta("validate " + config.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_of(r.err, config.string() + ":"), 1u) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("has no input port"), std::string::npos) << r.err;
+}
+
+TEST(Validate, ABadPortsParameterGivesOneErrorNotOnePerPort) {
+  expect_one_diagnostic("one-error-ports", "[left, right]", "[left, right, left]",
+                        ":8:40: nodes.json.params.ports: element 2: the port 'left' is named twice");
+}
+
+TEST(Validate, ABadParameterBesidePortsKeepsThePortsItNames) {
+  expect_one_diagnostic("one-error-layout", "layout: combined", "layout: sideways",
+                        ":8:23: nodes.json.params.layout: 'sideways' is not one of: combined, per_port");
+}
+
 }  // namespace

@@ -64,9 +64,9 @@ TEST(Params, ParseTextForEveryType) {
   EXPECT_EQ(std::get<std::vector<double>>(*parse_param_text(*s.find_param("l"), "[1, 2.5]", &err)),
             (std::vector<double>{1, 2.5}));
   EXPECT_FALSE(parse_param_text(*s.find_param("i"), "4.5", &err));
-  EXPECT_EQ(err, "'4.5' is not an integer");
+  EXPECT_EQ(err, "expected an integer, got '4.5'");
   EXPECT_FALSE(parse_param_text(*s.find_param("b"), "maybe", &err));
-  EXPECT_EQ(err, "'maybe' is not a boolean (true or false)");
+  EXPECT_EQ(err, "expected true or false, got 'maybe'");
 }
 
 TEST(Spec, DuplicatePortsAndParametersAreRejected) {

@@ -10,6 +10,7 @@
 
 #include "perspecta/context.hpp"
 #include "perspecta/node.hpp"
+#include "perspecta/param_binder.hpp"
 #include "perspecta/spec.hpp"
 
 namespace perspecta {
@@ -28,10 +29,13 @@ class NodeInstance : public EmbeddedNode {
   Node& node() { return *node_; }
   Context& context() { return ctx_; }
 
-  // Binds the given values and the defaults of the rest to the node's members.
-  // Checks type, range, choices, required and file parameters; returns every problem
-  // as "key: message" (empty when all is well). Then adds the input ports named by
-  // ParamSpec::input_ports parameters (optional, any type) after the declared ones.
+  // Assigns what a ParamBinder bound (param_binder.hpp) to the node's members, even when
+  // other parameters had problems, then adds the input ports named by ParamSpec::input_ports
+  // parameters (optional, any type) after the declared ones. Returns the binder's problems
+  // and those of the named ports, located (empty when all is well).
+  std::vector<ParamProblem> assign(const BindResult& bound);
+  // Binds typed values and the defaults of the rest through a ParamBinder; returns every
+  // problem as "key: message" (empty when all is well).
   std::vector<std::string> bind(const std::map<std::string, ParamValue>& values);
   // The value of every parameter after bind (for run.json).
   const std::map<std::string, ParamValue>& resolved() const { return resolved_; }
@@ -47,7 +51,7 @@ class NodeInstance : public EmbeddedNode {
   bool opened() const { return opened_; }
 
  private:
-  void add_named_inputs(std::vector<std::string>& errors);
+  void add_named_inputs(const BindResult& bound, std::vector<ParamProblem>& problems);
 
   std::shared_ptr<const void> keep_alive_;   // declared first: destroyed last
   std::unique_ptr<Node, Deleter> node_;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "perspecta/errors.hpp"
+#include "perspecta/names.hpp"
 
 namespace perspecta::core {
 
@@ -26,15 +27,11 @@ struct ConfigErrors : InvalidInput {
   std::vector<Diagnostic> diagnostics;
 };
 
-// Closest candidate by edit distance, or "" when none is close enough. Bounded work:
-// words longer than kMaxSuggestedBytes get no suggestion, and at most
-// kMaxSuggestionCandidates candidates are compared.
-std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
-// Up to `n` candidates nearest to `word` by edit distance, nearest first (same bounds).
-std::vector<std::string> nearest_names(const std::string& word, const std::vector<std::string>& candidates,
-                                       std::size_t n);
-
-inline constexpr std::size_t kMaxSuggestedBytes = 256;
-inline constexpr std::size_t kMaxSuggestionCandidates = 1000;
+// Suggestions for misspelt names live in the SDK (perspecta/names.hpp), shared with the
+// parameter binder.
+using perspecta::closest_name;
+using perspecta::kMaxSuggestedBytes;
+using perspecta::kMaxSuggestionCandidates;
+using perspecta::nearest_names;
 
 }  // namespace perspecta::core

@@ -91,6 +91,18 @@ GraphConfig apply_variant(const GraphConfig& g, const std::string& variant);
 // Variant names (from `variants:` and `sweep:`), in file order.
 std::vector<std::string> variant_names(const GraphConfig& g);
 
+// The registry as the parameter binder sees it (param_binder.hpp): plugin kinds, their
+// roles, and a fresh node of a kind to bind a nested parameter table against.
+class RegistryPlugins : public NestedPlugins {
+ public:
+  explicit RegistryPlugins(const PluginRegistry& registry) : registry_(registry) {}
+  std::optional<std::string> role_of(const std::string& kind, std::string* why) const override;
+  std::unique_ptr<NodeInstance> probe(const std::string& kind) const override;
+
+ private:
+  const PluginRegistry& registry_;
+};
+
 // Validates every rule of DESIGN.md §3 in passes and builds the runnable graph.
 // Throws ConfigErrors listing every problem found.
 Graph build_graph(const GraphConfig& g, PluginRegistry& registry, const std::vector<ParamOverride>& overrides = {});
