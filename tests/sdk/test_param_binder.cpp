@@ -2,10 +2,13 @@
 // used by the graph loader, nested nodes and the harness (issue 14, step 1).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "perspecta/messages.hpp"
 #include "perspecta/node_instance.hpp"
 #include "perspecta/param_binder.hpp"
 #include "perspecta/testing/harness.hpp"
+#include "perspecta/testing/temp_dir.hpp"
 
 using namespace perspecta;
 
@@ -41,14 +44,31 @@ std::unique_ptr<NodeInstance> instance(Node* node) {
 
 ParamMark at(int line, int column) { return ParamMark{"", line, column}; }
 
+BindOptions owned_by(const std::string& kind) {
+  BindOptions o;
+  o.owner = kind;
+  return o;
+}
+
+// An absolute path of a readable file, for the input_file parameter (ctest runs the
+// cases in another folder than the build's).
+std::string a_file() {
+  static const std::string path = [] {
+    const auto f = perspecta::testing::fresh_test_dir("sdk", "param-binder") / "a.txt";
+    std::ofstream(f) << "x\n";
+    return f.string();
+  }();
+  return path;
+}
+
 TEST(ParamBinder, ConvertsWrittenValuesAndTakesDefaultsForTheRest) {
   auto* knobs = new Knobs();
   auto inst = instance(knobs);
-  ParamBinder b(inst->spec(), {"test.knobs"});
+  ParamBinder b(inst->spec(), owned_by("test.knobs"));
   b.set("offset", ParamSource::scalar("2.5", at(3, 13)), at(3, 5));
   b.set("enabled", ParamSource::scalar("off", at(4, 14)), at(4, 5));
   b.set("size", ParamSource::from_text("[4, 5, 6]"));
-  b.set("path", ParamSource::scalar(__FILE__));
+  b.set("path", ParamSource::scalar(a_file()));
   const BindResult r = b.bind();
   ASSERT_TRUE(r.ok()) << r.problems.front().str();
   EXPECT_TRUE(inst->assign(r).empty());
@@ -61,7 +81,7 @@ TEST(ParamBinder, ConvertsWrittenValuesAndTakesDefaultsForTheRest) {
 
 TEST(ParamBinder, EveryProblemIsLocatedAtItsValueWithTheKeyAndWhatWasExpected) {
   auto inst = instance(new Knobs());
-  ParamBinder b(inst->spec(), {"test.knobs"});
+  ParamBinder b(inst->spec(), owned_by("test.knobs"));
   b.set("offset", ParamSource::scalar("abc", at(10, 15), "'abc'"), at(10, 7));
   b.set("count", ParamSource::scalar("2.5", at(11, 14)), at(11, 7));
   b.set("mode", ParamSource::scalar("c", at(12, 13)), at(12, 7));
@@ -101,7 +121,7 @@ TEST(ParamBinder, WhatBindsIsAssignedEvenWhenAnotherParameterHasAProblem) {
   ParamBinder b(inst->spec());
   b.set("offset", ParamSource::scalar("abc"));
   b.set("ports", ParamSource::from_text("[left, right]"));
-  b.set("path", ParamSource::scalar(__FILE__));
+  b.set("path", ParamSource::scalar(a_file()));
   const auto problems = inst->assign(b.bind());
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].key, "offset");
@@ -115,7 +135,7 @@ TEST(ParamBinder, APortNamedTwiceOrDeclaredIsLocatedAtItsParameter) {
   auto inst = instance(new Knobs());
   ParamBinder b(inst->spec());
   b.set("ports", ParamSource::from_text("[objects]", at(7, 12)), at(7, 5));
-  b.set("path", ParamSource::scalar(__FILE__));
+  b.set("path", ParamSource::scalar(a_file()));
   const auto problems = inst->assign(b.bind());
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].str(), "7:5: ports: 'objects' is already an input port (named twice, or declared)");
@@ -169,7 +189,7 @@ TEST(ParamBinder, ANestedTableIsBoundAgainstTheNestedSpecAndItsProblemsLocated) 
   ParamBinder b(inst->spec(), options);
   b.set("inner_params",
         ParamSource::table({{"offset", at(6, 7), ParamSource::scalar("99", at(6, 15))},
-                            {"path", at(7, 7), ParamSource::scalar(__FILE__, at(7, 13))}},
+                            {"path", at(7, 7), ParamSource::scalar(a_file(), at(7, 13))}},
                            at(5, 5)),
         at(5, 3));
   BindResult r = b.bind();
@@ -183,11 +203,11 @@ TEST(ParamBinder, ANestedTableIsBoundAgainstTheNestedSpecAndItsProblemsLocated) 
   EXPECT_EQ(r.problems[0].str(), "5:5: inner_params.path: required parameter is missing (a file)");
 
   ParamBinder good(inst->spec(), options);
-  good.set("inner_params", ParamSource::table({{"path", {}, ParamSource::scalar(__FILE__)}}));
+  good.set("inner_params", ParamSource::table({{"path", {}, ParamSource::scalar(a_file())}}));
   r = good.bind();
   ASSERT_TRUE(r.ok()) << r.problems.front().str();
   EXPECT_TRUE(inst->assign(r).empty());
-  EXPECT_EQ(outer->inner_params_, (ParamTable{{"path", __FILE__}}));
+  EXPECT_EQ(outer->inner_params_, (ParamTable{{"path", a_file()}}));
 }
 
 TEST(ParamBinder, ANestedKindOfTheWrongRoleOrUnknownIsAProblem) {
@@ -233,7 +253,7 @@ TEST(ParamBinder, YamlScalarsConvertAsTheLoaderReadsThem) {
 // The harness binds through the same binder: a nested table's problem at open, named.
 TEST(ParamBinder, TheHarnessBindsNestedTablesOfProvidedKinds) {
   perspecta::testing::Harness h(std::make_unique<Outer>(), "outer");
-  h.param("inner_params", ParamValue(ParamTable{{"offset", "99"}, {"path", __FILE__}}))
+  h.param("inner_params", ParamValue(ParamTable{{"offset", "99"}, {"path", a_file()}}))
       .provide("test.knobs", [] { return std::make_unique<Knobs>(); });
   try {
     h.open();
