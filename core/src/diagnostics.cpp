@@ -1,7 +1,5 @@
 #include "perspecta/core/diagnostics.hpp"
 
-#include <algorithm>
-
 namespace perspecta::core {
 
 std::string Diagnostic::str() const {
@@ -19,7 +17,6 @@ std::string join(const std::vector<Diagnostic>& d) {
   for (std::size_t i = 0; i < d.size(); ++i) s += (i ? "\n" : "") + d[i].str();
   return s;
 }
-
 }  // namespace
 
 ConfigErrors::ConfigErrors(std::vector<Diagnostic> d) : InvalidInput(join(d)), diagnostics(std::move(d)) {}

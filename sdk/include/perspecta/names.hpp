@@ -1,5 +1,5 @@
 // "Did you mean ...?": the candidates nearest to a misspelt word (a key, a plugin kind, a
-// port), by edit distance. Shared by the host's config checks and plugins that read their own
+// port), by edit distance. Shared by the SDK's parameter binder, the host's config checks and plugins that read their own
 // files (the synthetic world's scenes).
 #pragma once
 

@@ -27,8 +27,11 @@ struct ConfigErrors : InvalidInput {
   std::vector<Diagnostic> diagnostics;
 };
 
-// Suggestions for misspelt names (the SDK's, shared with plugins).
+// Suggestions for misspelt names live in the SDK (perspecta/names.hpp), shared with the
+// parameter binder.
 using perspecta::closest_name;
+using perspecta::kMaxSuggestedBytes;
+using perspecta::kMaxSuggestionCandidates;
 using perspecta::nearest_names;
 
 }  // namespace perspecta::core

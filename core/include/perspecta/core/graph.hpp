@@ -101,6 +101,18 @@ bool sweep_changes_source(const GraphConfig& g);
 // removed; `variants:` are kept. Throws ConfigErrors for an unknown name.
 GraphConfig apply_sweep_value(const GraphConfig& g, const std::string& name);
 
+// The registry as the parameter binder sees it (param_binder.hpp): plugin kinds, their
+// roles, and a fresh node of a kind to bind a nested parameter table against.
+class RegistryPlugins : public NestedPlugins {
+ public:
+  explicit RegistryPlugins(const PluginRegistry& registry) : registry_(registry) {}
+  std::optional<std::string> role_of(const std::string& kind, std::string* why) const override;
+  std::unique_ptr<NodeInstance> probe(const std::string& kind) const override;
+
+ private:
+  const PluginRegistry& registry_;
+};
+
 // Validates every rule of DESIGN.md §3 in passes and builds the runnable graph.
 // Throws ConfigErrors listing every problem found.
 Graph build_graph(const GraphConfig& g, PluginRegistry& registry, const std::vector<ParamOverride>& overrides = {});
