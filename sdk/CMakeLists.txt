@@ -7,7 +7,6 @@ add_library(perspecta_sdk SHARED
   src/messages_json.cpp
   src/names.cpp
   src/node_instance.cpp
-  src/names.cpp
   src/occlusion_trace_params.cpp
   src/param_binder.cpp
   src/params.cpp
