@@ -105,22 +105,22 @@ const std::map<std::pair<std::string, int>, std::string> kCellsFar = {
 // (committed 04:32 that day).
 const std::map<std::pair<std::string, int>, std::string> kOwnCells = {
     {{"fig5 original", 2}, "60/60"},
-    {{"fig5 original", 3}, "4.6"},
-    {{"fig5 original", 4}, "7.8"},
-    {{"fig5 normalised", 3}, "1.8"},
-    {{"fig5 normalised", 4}, "6.1"},
-    {{"fig5 normalised", 8}, "0.8"},
-    {{"fig5 normalised_skeleton", 3}, "2.2"},
-    {{"fig5 normalised_skeleton", 8}, "2.0"},   // worse than normalised's 0.8 at 0°
-    {{"fig8 original", 7}, "5.8"},
-    {{"fig8 normalised", 7}, "2.0"},
-    {{"fig8 normalised_skeleton", 7}, "2.4"},
+    {{"fig5 original", 3}, "4.0"},
+    {{"fig5 original", 4}, "5.4"},
+    {{"fig5 normalised", 3}, "2.9"},
+    {{"fig5 normalised", 4}, "2.8"},
+    {{"fig5 normalised", 8}, "1.1"},
+    {{"fig5 normalised_skeleton", 3}, "3.1"},
+    {{"fig5 normalised_skeleton", 8}, "2.0"},   // worse than normalised's 1.1 at 0°
+    {{"fig8 original", 7}, "4.1"},
+    {{"fig8 normalised", 7}, "3.4"},
+    {{"fig8 normalised_skeleton", 7}, "3.5"},
     {{"fig8 original vs normalised", 3}, "30"},
-    {{"fig8 original vs normalised", 5}, "3.8 [2.3, 5.4]"},
-    {{"fig8 original vs normalised", 9}, "0.031 (0.031)"},
-    {{"distance original", 2}, "60 / 4.6 / 5.8"},
-    {{"distance normalised", 2}, "60 / 1.8 / 2.0"},
-    {{"distance normalised_skeleton", 2}, "60 / 2.2 / 2.4"},
+    {{"fig8 original vs normalised", 5}, "0.7 [-0.5, 1.9]"},   // not significant with this forest
+    {{"fig8 original vs normalised", 9}, "0.38 (0.031)"},
+    {{"distance original", 2}, "60 / 4.0 / 4.1"},
+    {{"distance normalised", 2}, "60 / 2.9 / 3.4"},
+    {{"distance normalised_skeleton", 2}, "60 / 3.1 / 3.5"},
 };
 
 }  // namespace
