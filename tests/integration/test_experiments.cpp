@@ -49,10 +49,9 @@ double mean_of(const nlohmann::json& report, const std::string& metric, const st
 
 // Paper A Fig. 6a-c (docs/experiments.md): level-1 accuracy of every tracer and of
 // Algorithm 1 at every leaf size, all 30 frames of each scene. Measured (2026-12-22, with the
-// surface march of issue 12's second round: thickness prior, provisional target-zone events):
-// every grid variant 100% on Fig. 6a, 6b and 6c; surface_march 100% on Fig. 6b and 6c (it was
-// 80.0% on 6c before, one hidden object false visible on 18 frames) and 98.9% on Fig. 6a (89
-// of 90 pairs: one pair wrong on one frame).
+// surface march of issue 12's fourth session: through-the-measured-surface rule, noise band
+// 4 mm + 4 mm/m² D²): every variant 100% on Fig. 6a, 6b and 6c (surface_march was 98.9% on
+// Fig. 6a after the second round, and 80.0% on 6c before it).
 TEST(Experiments, Level1Fig6TracersAndLeafSizes) {
   const std::vector<std::string> variants = {"voxel_traversal", "octomap",     "field_of_view", "surface_march",
                                              "leaf_m=0.005",    "leaf_m=0.01", "leaf_m=0.015",  "leaf_m=0.03"};
@@ -61,8 +60,7 @@ TEST(Experiments, Level1Fig6TracersAndLeafSizes) {
     ASSERT_FALSE(report.is_null()) << scene;
     EXPECT_TRUE(report["input_hashes"]["identical"].get<bool>()) << scene;
     for (const auto& v : variants) {
-      const double want = (scene == "fig6a" && v == "surface_march") ? 89.0 / 90.0 : 1.0;
-      EXPECT_NEAR(mean_of(report, "eval_visibility.accuracy", v), want, 1e-9) << scene << " " << v;
+      EXPECT_NEAR(mean_of(report, "eval_visibility.accuracy", v), 1.0, 1e-9) << scene << " " << v;
       EXPECT_EQ(report["metrics"]["eval_visibility.accuracy"]["per_variant"][v]["n"].get<int>(), 30) << scene << " " << v;
     }
   }

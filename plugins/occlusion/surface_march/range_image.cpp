@@ -15,20 +15,24 @@ RangeImage::RangeImage(const RangeImageParams& p) : p_(p) {
     throw InvalidInput("range image: half fields of view must be 0.01 to 1.5 rad");
   if (!(p.near_m > 0 && p.near_m < 10))
     throw InvalidInput("range image: near_m must be > 0 and < 10 m, got " + std::to_string(p.near_m));
+  if (!(p.band_const_m >= 0 && p.band_const_m <= 1 && p.band_quad_per_m >= 0 && p.band_quad_per_m <= 1))
+    throw InvalidInput("range image: band_const_m and band_quad_per_m must be 0 to 1, got " +
+                       std::to_string(p.band_const_m) + " and " + std::to_string(p.band_quad_per_m));
   f_ = 1.0 / p.pixel_rad;
   width_ = 2 * int(std::ceil(f_ * std::tan(p.half_fov_h_rad)));
   height_ = 2 * int(std::ceil(f_ * std::tan(p.half_fov_v_rad)));
   cx_ = width_ / 2.0;
   cy_ = height_ / 2.0;
-  depth_.assign(std::size_t(width_) * std::size_t(height_), kNone);
+  px_.assign(std::size_t(width_) * std::size_t(height_), Pixel{kNone, 0.0f});
   tiles_w_ = (width_ + kTile - 1) / kTile;
   tiles_h_ = (height_ + kTile - 1) / kTile;
   tiles_.assign(std::size_t(tiles_w_) * std::size_t(tiles_h_), Tile{0.0f, 0.0f});
 }
 
 void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const Eigen::Isometry3d& T_K_cloud) {
-  std::fill(depth_.begin(), depth_.end(), kNone);
+  std::fill(px_.begin(), px_.end(), Pixel{kNone, 0.0f});
   filled_ = 0;
+  const float bc = float(p_.band_const_m), bq = float(p_.band_quad_per_m);
   const bool identity = T_K_cloud.matrix().isIdentity(0.0);
   const Eigen::Matrix3f R = T_K_cloud.linear().cast<float>();
   const Eigen::Vector3f t = T_K_cloud.translation().cast<float>();
@@ -42,16 +46,27 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
     // A non-finite y or z gives a non-finite u or v, which fails the bounds.
     const float u = cx - f * p.y() * inv, v = cy - f * p.z() * inv;
     if (!(u >= 0.0f && u < w && v >= 0.0f && v < h)) continue;
-    float& d = depth_[std::size_t(v) * std::size_t(width_) + std::size_t(u)];
-    if (d == kNone) ++filled_;
-    d = std::min(d, p.x());
+    const std::size_t at = std::size_t(v) * std::size_t(width_) + std::size_t(u);
+    float &d = px_[at].depth, &b = px_[at].back;
+    const float x = p.x();
+    if (d == kNone) {
+      ++filled_;
+      d = b = x;
+    } else if (x < d) {
+      // A nearer point: the span keeps what lies within its band.
+      const float band = bc + bq * x * x;
+      b = b - x <= band ? b : d - x <= band ? d : x;
+      d = x;
+    } else if (x - d <= bc + bq * d * d) {
+      b = std::max(b, x);
+    }
   }
   // Single-pixel holes between two measured pixels (a cloud slightly sparser than the
   // pixels) take the farther neighbour: a hole is not a wall, and silhouettes do not grow.
   const auto fill = [&](std::size_t i, std::size_t step) {
-    float& d = depth_[i];
-    const float a = depth_[i - step], b = depth_[i + step];
-    if (d == kNone && a != kNone && b != kNone) d = std::max(a, b), ++filled_;
+    float& d = px_[i].depth;
+    const float a = px_[i - step].depth, b = px_[i + step].depth;
+    if (d == kNone && a != kNone && b != kNone) d = std::max(a, b), ++filled_;   // back stays kNone: no point
   };
   const std::size_t W = std::size_t(width_);
   for (std::size_t v = 0; v < std::size_t(height_); ++v)
@@ -62,12 +77,13 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
   // nearest 0 (kNone is infinite: the farthest is then infinite too).
   std::fill(tiles_.begin(), tiles_.end(), Tile{kNone, 0.0f});
   for (int v = 0; v < height_; ++v) {
-    const float* row = &depth_[std::size_t(v) * W];
+    const Pixel* row = &px_[std::size_t(v) * W];
     Tile* tiles = &tiles_[std::size_t(v >> kTileShift) * std::size_t(tiles_w_)];
     for (int u = 0; u < width_; ++u) {
       Tile& t = tiles[u >> kTileShift];
-      t.nearest = row[u] == kNone ? 0.0f : std::min(t.nearest, row[u]);
-      t.farthest = std::max(t.farthest, row[u]);
+      const float d = row[u].depth;
+      t.nearest = d == kNone ? 0.0f : std::min(t.nearest, d);
+      t.farthest = std::max(t.farthest, d);
     }
   }
 }
@@ -84,10 +100,10 @@ RangeImage::Local RangeImage::local(int u, int v, int r, float band) const {
   float sum = 0.0f;
   int n = 0;
   for (int vv = v0; vv <= v1; ++vv) {
-    const float* row = &depth_[std::size_t(vv) * std::size_t(width_)];
+    const Pixel* row = &px_[std::size_t(vv) * std::size_t(width_)];
     const bool near_v = std::abs(vv - v) <= 1;
     for (int uu = u0; uu <= u1; ++uu) {
-      const float d = row[uu];
+      const float d = row[uu].depth;
       if (std::abs(d - d0) <= band) sum += d, ++n;   // kNone (infinite) is never within the band
       else if (near_v && std::abs(uu - u) <= 1 && d > d0) l.edge = true;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace perspecta::occlusion {
 
@@ -99,9 +100,54 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   const double inv_du = du != 0 ? 1.0 / du : 0.0, inv_dv = dv != 0 ? 1.0 / dv : 0.0;
   int tried_u = -1, tried_v = -1;   // the tile of the last skipping attempt
   const double k_zone = sigma_zone * n;   // samples past it lie in the target's zone
+  // Through the measured surface: the points of a pixel span the depths [depth, back]
+  // (within the noise band of the nearest); the line passes through that measured patch
+  // where, inside the pixel, its depth lies in the span, with no noise band around it: a
+  // line through a measured point meets it. x is monotonic and 1/x, u and v are linear in
+  // the sample index t. The line is inside the pixel of sample k only for t in (k - 1,
+  // k + 1) (one pixel per sample along the major axis); between samples k - 1 and k it
+  // may cross one more pixel, a corner of the two samples' pixels, when both u and v
+  // change: every pixel it crosses is checked once. `hit`: the first t in [ta, tb] where
+  // the line is inside pixel (pu, pv) at a depth of its span, or -1; [xlo, xhi] bounds the
+  // line's depth there, widened by a millionth for rounding.
+  const auto hit = [&](int pu, int pv, double ta, double tb, double xlo, double xhi) -> double {
+    const RangeImage::Pixel& px = img.pixel(pu, pv);
+    if (px.back < xlo || px.depth > xhi) return -1.0;   // no point (back 0), or all in front of or behind the line
+    const float Db = px.back, Dn = px.depth;
+    double t0 = std::max(0.0, ta), t1 = std::min(double(n), tb);
+    const auto within = [&](double a, double b) {   // a <= t <= b, either order
+      t0 = std::max(t0, std::min(a, b)), t1 = std::min(t1, std::max(a, b));
+    };
+    // A millionth of the depth and a thousandth of a pixel of rounding allowed.
+    if (dinv != 0) within((1.0 / (double(Db) * (1 + 1e-6)) - inv0) / dinv, (1.0 / (double(Dn) * (1 - 1e-6)) - inv0) / dinv);
+    const auto axis = [&](double c0, double dc, int pc) {
+      if (dc != 0) within((pc - 1e-3 - c0) / dc, (pc + 1 + 1e-3 - c0) / dc);
+      else if (!(c0 > pc - 1e-3 && c0 < pc + 1 + 1e-3)) t1 = t0 - 1;
+    };
+    axis(u0, du, pu);
+    axis(v0, dv, pv);
+    return t0 <= t1 ? t0 : -1.0;
+  };
+  // The line's depth at sample t (beyond the far end of the camera's frustum: infinite).
+  const auto depth_at = [&](double t) {
+    const double w = inv0 + t * dinv;
+    return w > 0 ? 1.0 / w : std::numeric_limits<double>::infinity();
+  };
+  double x_prev = depth_at(-1), x_cur = depth_at(0);   // the line's depth at samples k - 1, k
+  int prev_u = pixel_u(0), prev_v = pixel_v(0);
   for (int k = 0; k <= n; ++k) {
     double inv = inv0 + k * dinv;
     int iu = pixel_u(k), iv = pixel_v(k);
+    const double x = x_cur, x_next = depth_at(k + 1);
+    // Outside the target's zone only: inside it the line touching a surface is the
+    // target's own surface or a neighbour's, which the rules below tell apart.
+    const bool judge_points = k - 1 < k_zone;
+    if (judge_points && k > 0 && prev_u != iu && prev_v != iv) {   // the corners between k - 1 and k
+      const double lo = std::min(x_prev, x) * (1 - 1e-6), hi = std::max(x_prev, x) * (1 + 1e-6);
+      double t = hit(prev_u, iv, k - 1, k, lo, hi);
+      if (t < 0) t = hit(iu, prev_v, k - 1, k, lo, hi);
+      if (t >= 0 && t <= k_zone) return blocked(point(t / n), k);
+    }
     // Empty-space skipping: while the line is confidently in front (or nothing was seen
     // yet) and nothing is provisional, a run of samples in one fully measured tile that
     // all lie in front of the tile's every depth changes nothing but the state at its
@@ -123,14 +169,16 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
         while (ke > k && !inside(ke)) --ke;   // rounding at the tile's face: at most a step or two
         if (ke > k) {
           const double inv_e = inv0 + ke * dinv;
-          // x is monotonic along the line; the in-pixel test widens the band by x² |Δ(1/x)| / 2,
-          // which grows with x: the farthest sample bounds both.
-          const double x_far = 1.0 / std::min(inv, inv_e);
-          const double reach = x_far + 0.5 * x_far * x_far * std::abs(dinv);
+          // x is monotonic along the line; the in-pixel test looks half a sample and the
+          // pixels of the run one sample beyond its ends: the line's farthest depth over
+          // [k - 1, ke + 1] bounds both.
+          const double reach = std::max(depth_at(k - 1.0), depth_at(ke + 1.0));
           if (reach < std::min(front_limit(tile.nearest), front_limit(tile.farthest))) {
             k = ke;
             inv = inv_e;
             iu = pixel_u(k), iv = pixel_v(k);
+            x_prev = depth_at(k), x_cur = depth_at(k + 1);
+            prev_u = iu, prev_v = iv;
             const float raw = img.depth(iu, iv);
             last = kFront;
             broken = false;
@@ -141,6 +189,12 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
         }
       }
     }
+    if (judge_points) {   // the pixel of sample k, all of it
+      const double t = hit(iu, iv, k - 1, k + 1, std::min(x_prev, x_next) * (1 - 1e-6), std::max(x_prev, x_next) * (1 + 1e-6));
+      if (t >= 0 && t <= k_zone) return blocked(point(t / n), k);
+    }
+    x_prev = x, x_cur = x_next;
+    prev_u = iu, prev_v = iv;
     const float raw = img.depth(iu, iv);
     const bool in_zone = k > k_zone;
     if (raw == RangeImage::kNone) {
@@ -161,13 +215,13 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       if (jump > p.jump_const_m + p.jump_quad_per_m * far * far) broken = true;
     }
     prev_depth = float(D);
-    const double s = 1.0 / inv - D;   // > 0: behind the surface
+    const double s = x - D;   // > 0: behind the surface
     const double tau = p.tau_const_m + p.tau_quad_per_m * D * D;
     const Side side = s < -tau ? kFront : s > tau ? kBehind : kOn;
     // A line running nearly along the camera's ray changes depth by more than the noise
     // band within one pixel (half a sample: x² |Δ(1/x)| / 2): it passes through the
     // measured point inside the pixel when that depth lies in its range there.
-    const double x = 1.0 / inv, half_step = 0.5 * x * x * std::abs(dinv);
+    const double half_step = 0.5 * x * x * std::abs(dinv);
     if (half_step > tau && std::abs(s) <= tau + half_step) {
       // Where the line's depth equals the measured one (1/x is linear in the image).
       const double sigma = inv1 != inv0 ? std::clamp((1.0 / D - inv0) / (inv1 - inv0), (k - 0.5) / n, (k + 0.5) / n)

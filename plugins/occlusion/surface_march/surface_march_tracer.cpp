@@ -49,7 +49,8 @@ void SurfaceMarchTracer::configure(Spec& s) {
   s.describe(
       "Level-1 perspective taking against the observed surface (issue 12): the line of sight is marched through "
       "the range image of the cloud seen from the camera and is blocked where it passes from in front of the "
-      "measured surface to behind it where that surface is continuous (a depth jump is an edge, not a wall). "
+      "measured surface to behind it where that surface is continuous (a depth jump is an edge, not a wall), or "
+      "where it passes through the depths a pixel's measured points span. "
       "Lines through unobserved space (camera shadows, holes, outside the view) are assumed free and flagged "
       "unknown.");
   declare_trace_params(s, params_);
@@ -61,7 +62,7 @@ void SurfaceMarchTracer::configure(Spec& s) {
       .range(1.0, 85.0);
   s.param(march_.tau_const_m, "tau_const_m", "noise band τ(D) = tau_const_m + tau_quad_per_m D² (metres)", 0.004)
       .range(0.0, 1.0);
-  s.param(march_.tau_quad_per_m, "tau_quad_per_m", "quadratic growth of the noise band (per metre)", 0.001)
+  s.param(march_.tau_quad_per_m, "tau_quad_per_m", "quadratic growth of the noise band (per metre)", 0.004)
       .range(0.0, 1.0);
   s.param(march_.jump_const_m, "jump_const_m",
           "neighbouring depths differing by more than J(D) = jump_const_m + jump_quad_per_m D² are an edge", 0.03)
@@ -94,6 +95,8 @@ void SurfaceMarchTracer::open(Context&) {
   p.pixel_rad = pixel_mrad_ * 1e-3;
   p.half_fov_h_rad = deg2rad(half_fov_h_deg_);
   p.half_fov_v_rad = deg2rad(half_fov_v_deg_);
+  p.band_const_m = march_.tau_const_m;   // a pixel's measured span: the noise band τ(D)
+  p.band_quad_per_m = march_.tau_quad_per_m;
   image_ = std::make_unique<RangeImage>(p);
 }
 

@@ -99,13 +99,13 @@ std::string percent(double v) {
 // Measured on this code (deterministic: fixed scenes and seeds); asserted to 0.15 points,
 // which covers floating-point differences between machines and compilers, not behaviour.
 // The targets of issue 12 for occlusion.surface_march were 98% (generated) and 99% (paper
-// and demo): the second is met (99.8%), the first missed (94.5%); these are the measured
+// and demo): the second is met (99.9%), the first missed (94.6%); these are the measured
 // levels, not the targets. Why the rest fail: test_failure_analysis.cpp.
 const std::map<std::string, std::map<std::string, double>> kMeasured = {
     {"generated",
-     {{"voxel_traversal", 0.8550}, {"octomap", 0.8550}, {"field_of_view", 0.8550}, {"surface_march", 0.9448}}},
+     {{"voxel_traversal", 0.8550}, {"octomap", 0.8550}, {"field_of_view", 0.8550}, {"surface_march", 3275.0 / 3462}}},
     {"paper_demo",
-     {{"voxel_traversal", 0.9993}, {"octomap", 0.9993}, {"field_of_view", 0.9993}, {"surface_march", 0.9979}}},
+     {{"voxel_traversal", 0.9993}, {"octomap", 0.9993}, {"field_of_view", 0.9993}, {"surface_march", 1438.0 / 1440}}},
 };
 constexpr double kTolerance = 0.0015;
 

@@ -40,7 +40,7 @@ struct Variant {
 
 TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
   const std::filesystem::path dir = perspecta::testing::fresh_test_dir("occlusion", "development");
-  // The defaults (3 mrad pixels, thickness prior 4 cm, noise band 4 mm + 1 mm/m² D², no
+  // The defaults (3 mrad pixels, thickness prior 4 cm, noise band 4 mm + 4 mm/m² D², no
   // smoothing) and one change at a time.
   const auto d = [](double v) { return ParamValue(v); };
   std::vector<Variant> variants = {{"defaults", {}}, {"no thickness prior", {{"thickness_m", d(0.0)}}}};
@@ -49,7 +49,7 @@ TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
   for (double px : {2.5, 4.0}) variants.push_back({"pixel_mrad " + num(px), {{"pixel_mrad", d(px)}}});
   variants.push_back({"smooth_radius_px 1", {{"smooth_radius_px", ParamValue(std::int64_t(1))}}});
   for (double tc : {0.002, 0.008}) variants.push_back({"tau_const_m " + num(tc), {{"tau_const_m", d(tc)}}});
-  for (double tq : {0.002, 0.004}) variants.push_back({"tau_quad_per_m " + num(tq), {{"tau_quad_per_m", d(tq)}}});
+  for (double tq : {0.001, 0.002}) variants.push_back({"tau_quad_per_m " + num(tq), {{"tau_quad_per_m", d(tq)}}});
   std::vector<eval::VisibilityCounts> counts(variants.size());
   for (int s = 0; s < kDevelopmentScenes; ++s) {
     const std::uint64_t seed = kFirstDevelopmentSeed + std::uint64_t(s);
@@ -79,9 +79,9 @@ TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
     }
   }
   // Measured on this code (deterministic), asserted exactly: {false visible, false occluded}.
-  const std::vector<std::pair<int, int>> kMeasured = {{21, 5}, {46, 5}, {29, 5}, {23, 5}, {19, 8},
-                                                      {17, 10}, {8, 17}, {26, 6}, {24, 3}, {23, 0},
-                                                      {20, 6}, {23, 1}, {22, 3}, {24, 1}};
+  const std::vector<std::pair<int, int>> kMeasured = {{19, 3}, {37, 3}, {25, 3}, {21, 3}, {17, 7},
+                                                      {16, 12}, {6, 19}, {21, 6}, {22, 4}, {19, 4},
+                                                      {19, 3}, {18, 6}, {20, 6}, {18, 4}};
   ASSERT_EQ(kMeasured.size(), variants.size());
   std::cout << "| variant | pairs | false visible | false occluded | accuracy |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < variants.size(); ++k) {

@@ -47,18 +47,18 @@ std::vector<Tracer> tracers() {
 
 // Measured on this code (fixed seeds), per cloud and tracer: the agreement with the point
 // oracle (asserted to one point: 1% of 1,000 pairs is 10 pairs, a change of behaviour) and
-// the violations of the must-be-occluded bound (asserted exactly). The grid tracers violate
-// no bound; occlusion.surface_march still violates the must-be-occluded bound on 2-4% of
-// the lines through a measured point (31, 30 and 85 before its thickness prior and in-pixel
-// crossing test): issue 12's acceptance is not met by it, and this records by how much.
+// the violations of the must-be-occluded bound (asserted exactly). No tracer violates a
+// bound. occlusion.surface_march violated the must-be-occluded bound on 2, 4 and 10 lines
+// before its through-the-measured-surface rule (31, 30 and 85 before its thickness prior and
+// in-pixel crossing test).
 struct Measured {
   double agreement;
   int occluded_violations;
 };
 const std::map<std::string, std::map<std::string, Measured>> kMeasured = {
-    {"five_people", {{"voxel_traversal", {0.891, 0}}, {"octomap", {0.891, 0}}, {"surface_march", {0.677, 2}}}},
-    {"table_scene_mug", {{"voxel_traversal", {0.881, 0}}, {"octomap", {0.881, 0}}, {"surface_march", {0.684, 4}}}},
-    {"icl_nuim", {{"voxel_traversal", {0.882, 0}}, {"octomap", {0.882, 0}}, {"surface_march", {0.737, 10}}}},
+    {"five_people", {{"voxel_traversal", {0.891, 0}}, {"octomap", {0.891, 0}}, {"surface_march", {0.610, 0}}}},
+    {"table_scene_mug", {{"voxel_traversal", {0.881, 0}}, {"octomap", {0.881, 0}}, {"surface_march", {0.707, 0}}}},
+    {"icl_nuim", {{"voxel_traversal", {0.882, 0}}, {"octomap", {0.882, 0}}, {"surface_march", {0.788, 0}}}},
 };
 
 void check(const std::string& label, const std::vector<PointCloud>& clouds) {
@@ -71,6 +71,13 @@ void check(const std::string& label, const std::vector<PointCloud>& clouds) {
       total.must_visible += r.must_visible, total.must_visible_violations += r.must_visible_violations;
       total.must_occluded += r.must_occluded, total.must_occluded_violations += r.must_occluded_violations;
       total.oracle_pairs += r.oracle_pairs, total.oracle_agree += r.oracle_agree;
+      for (const auto& v : r.violations) {
+        // The geometry of a violation (lines, cloud frame), to find its cause.
+        std::printf("  violation (%s) %s cloud %zu: from (%.3f %.3f %.3f) through (%.3f %.3f %.3f) to (%.3f %.3f %.3f) end (%.3f %.3f %.3f)%s\n",
+                    v.must_visible ? "must be visible" : "must be occluded", t.name.c_str(), k, v.from.x(), v.from.y(),
+                    v.from.z(), v.through.x(), v.through.y(), v.through.z(), v.to.x(), v.to.y(), v.to.z(), v.end.x(),
+                    v.end.y(), v.end.z(), v.unknown ? " unknown" : "");
+      }
     }
     // | cloud | tracer | must be visible | violated | must be occluded | violated | oracle pairs | agreement |
     std::printf("| %s | %s | %d | %d | %d | %d | %d | %.1f%% |\n", label.c_str(), t.name.c_str(), total.must_visible,

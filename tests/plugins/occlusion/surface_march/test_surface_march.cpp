@@ -213,3 +213,50 @@ TEST(VisibilityMessage, UnknownFlagIsInJsonAndHashOnlyWhenSet) {
   m.traces[0].unknown = false;
   EXPECT_EQ(m.content_hash(), hash_before);
 }
+
+// Issue 12, real-cloud bound: a line through a measured point is blocked, also where it only
+// touches the surface there (tangent, on the rim next to unmeasured pixels) and does not pass
+// from in front of it to behind it; a line a few millimetres in front of the same points is not.
+TEST(SurfaceMarch, ALineThroughAMeasuredPointIsBlockedEvenWhereItOnlyTouches) {
+  // One point alone at (2, 0, 0): no surface to cross, nothing around it measured.
+  PointCloud c;
+  c.points.emplace_back(2.0f, 0.0f, 0.0f);
+  RangeImage img;
+  img.build(c.points.data(), c.points.size(), Eigen::Isometry3d::Identity());
+  const RangeImage::Pixel& px = img.pixel(int(img.cx()), int(img.cy()));
+  EXPECT_FLOAT_EQ(px.depth, 2.0f);
+  EXPECT_FLOAT_EQ(px.back, 2.0f);
+  // Across the camera's ray through the point (at constant depth), and obliquely.
+  const MarchResult across = march_line(img, {2.0, 0.5, 0.0}, {2.0, -0.5, 0.0}, {});
+  EXPECT_FALSE(across.visible);
+  EXPECT_NEAR((across.end - Eigen::Vector3d(2.0, 0.0, 0.0)).norm(), 0.0, 0.01);
+  EXPECT_FALSE(march_line(img, {2.3, 0.4, 0.1}, {1.7, -0.4, -0.1}, {}).visible);
+  // 5 mm in front of the point: the pixel holds only that point, the line misses it.
+  EXPECT_TRUE(march_line(img, {1.995, 0.5, 0.0}, {1.995, -0.5, 0.0}, {}).visible);
+  // Inside the target's zone the point may be the target's own surface: reached.
+  EXPECT_TRUE(march_line(img, {2.0, 0.5, 0.0}, {2.0, -0.01, 0.0}, {}, 0.03).visible);
+}
+
+TEST(SurfaceMarch, APixelSpansItsPointsWithinTheNoiseBand) {
+  // Three points in one pixel: 2.000 and 2.006 (within τ(2) = 8 mm) and 2.5 (another surface).
+  PointCloud c;
+  for (float x : {2.5f, 2.006f, 2.0f}) c.points.emplace_back(x, 0.0f, 0.0f);
+  RangeImage img;
+  img.build(c.points.data(), c.points.size(), Eigen::Isometry3d::Identity());
+  const RangeImage::Pixel& px = img.pixel(int(img.cx()), int(img.cy()));
+  EXPECT_FLOAT_EQ(px.depth, 2.0f);
+  EXPECT_FLOAT_EQ(px.back, 2.006f);
+  // A filled single-pixel hole has a depth but no point.
+  PointCloud h;
+  h.points.emplace_back(2.0f, 0.009f, 0.0f);    // u = cx - 1.5 (pixels are 6 mm wide at 2 m)
+  h.points.emplace_back(2.0f, -0.003f, 0.0f);   // u = cx + 0.5: the hole between at cx - 1
+  RangeImage hole;
+  hole.build(h.points.data(), h.points.size(), Eigen::Isometry3d::Identity());
+  int filled = 0;
+  for (int u = int(hole.cx()) - 3; u <= int(hole.cx()) + 3; ++u) {
+    const RangeImage::Pixel& q = hole.pixel(u, int(hole.cy()));
+    if (q.depth != RangeImage::kNone && q.back == 0.0f) ++filled;
+  }
+  EXPECT_EQ(hole.filled(), 3u);
+  EXPECT_EQ(filled, 1);
+}

@@ -40,10 +40,21 @@ struct BoundsOptions {
   std::uint64_t seed = 2016;
 };
 
+// A line that violates a bound: its ends (cloud frame), the measured point it was drawn
+// through (must-be-occluded lines; the segment's nearest point otherwise), where the tracer
+// ended it and the trace's unknown flag.
+struct BoundsViolation {
+  bool must_visible = false;
+  Eigen::Vector3d from = Eigen::Vector3d::Zero(), through = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+  bool unknown = false;
+};
+
 struct BoundsReport {
   int must_visible = 0, must_visible_violations = 0;
   int must_occluded = 0, must_occluded_violations = 0;
   int oracle_pairs = 0, oracle_agree = 0;
+  std::vector<BoundsViolation> violations;
   double oracle_agreement() const { return oracle_pairs ? double(oracle_agree) / oracle_pairs : 0.0; }
 };
 
@@ -94,15 +105,20 @@ inline BoundsReport check_real_cloud_bounds(const PointCloud& cloud, const std::
     return t.output<VisibilityMatrix>("visibility");
   };
   const double clear = std::sqrt(3.0) * o.leaf_m, r = o.leaf_m / 2;
-  const auto judge = [&](const LineOfSight& los, double clearance, bool through) {
+  const auto violation = [&](const LineOfSight& los, bool must_visible, const Eigen::Vector3d& through) {
+    rep.violations.push_back({must_visible, los.from_K, through, los.to_K, los.end_K, los.unknown});
+  };
+  const auto judge = [&](const LineOfSight& los, double clearance, bool through, const Eigen::Vector3d& p) {
     if (through) {
       ++rep.must_occluded;
       rep.must_occluded_violations += los.visible;
+      if (los.visible) violation(los, false, p);
       return;
     }
     if (clearance > clear) {
       ++rep.must_visible;
       rep.must_visible_violations += !los.visible;
+      if (!los.visible) violation(los, true, p);
     }
     ++rep.oracle_pairs;
     rep.oracle_agree += los.visible == (clearance > r);
@@ -126,23 +142,25 @@ inline BoundsReport check_real_cloud_bounds(const PointCloud& cloud, const std::
       for (int i = 0; i < o.objects; ++i)
         judge(S->at(j, i), segment_clearance(pts, hp.heads[std::size_t(j)].T_K_H.translation(),
                                              ob.objects[std::size_t(i)].position_R, o),
-              false);
+              false, Eigen::Vector3d::Zero());
   }
   // Lines through a measured point well inside the segment.
   {
     Objects ob;
     HeadPoses hp;
+    std::vector<Eigen::Vector3d> through;
     while (int(hp.heads.size()) < o.through) {
       const Eigen::Vector3d a = random_point(), p = surface_point();
       const double k = uniform(1.3, 2.5), len = k * (p - a).norm();
       if ((p - a).norm() < o.head_clearance_m + 0.1 || (k - 1) * (p - a).norm() < o.delta_m + 0.1 || len > 20) continue;
       const Eigen::Vector3d b = a + k * (p - a);
+      through.push_back(p);
       hp.heads.push_back(make_head(int(hp.heads.size()), a, b - a));
       ob.objects.push_back(make_object(int(ob.objects.size()), "beyond", b));
     }
     const auto S = run(hp, ob);
     if (!S) return rep;
-    for (int j = 0; j < o.through; ++j) judge(S->at(j, j), 0.0, true);
+    for (int j = 0; j < o.through; ++j) judge(S->at(j, j), 0.0, true, through[std::size_t(j)]);
   }
   return rep;
 }

@@ -19,6 +19,10 @@ struct RangeImageParams {
   double half_fov_h_rad = 0.70;   // about 40 degrees: the sensor's 31 degrees and a margin
   double half_fov_v_rad = 0.56;   // about 32 degrees (sensor: 24.6)
   double near_m = 0.05;           // points closer along x are ignored
+  // The measured surface in a pixel spans the depths of its points within the noise band
+  // band(D) = band_const_m + band_quad_per_m D² of the nearest (the march's τ by default).
+  double band_const_m = 0.004;
+  double band_quad_per_m = 0.004;
 };
 
 class RangeImage {
@@ -39,8 +43,19 @@ class RangeImage {
   const RangeImageParams& params() const { return p_; }
   std::size_t filled() const { return filled_; }
 
-  // Depth (x in K) of the nearest point in pixel (u, v); kNone when none. No bounds check.
-  float depth(int u, int v) const { return depth_[std::size_t(v) * std::size_t(width_) + std::size_t(u)]; }
+  // A pixel: `depth` (x in K) of its nearest point, kNone when none; `back`, the farthest
+  // depth of its points within band(D) of the nearest D: the measured surface in the pixel
+  // spans [depth, back]. Kept in one pass over the points, so a point is dropped when a
+  // nearer one arrives later beyond its band (the span is then narrower, never wider than
+  // the points). back is 0 when no point is in the pixel, also where a hole was filled
+  // (that depth is not a measurement).
+  struct Pixel {
+    float depth, back;
+  };
+  const Pixel& pixel(int u, int v) const { return px_[std::size_t(v) * std::size_t(width_) + std::size_t(u)]; }
+  // No bounds check.
+  float depth(int u, int v) const { return pixel(u, v).depth; }
+  float back(int u, int v) const { return pixel(u, v).back; }
 
   // The surface about pixel (u, v) (measured): the mean of the depths within `band` of the
   // pixel's own over the (2r+1)² window (the depth noise averaged down), and whether one of
@@ -67,7 +82,7 @@ class RangeImage {
   RangeImageParams p_;
   int width_ = 0, height_ = 0;
   double f_ = 0, cx_ = 0, cy_ = 0;
-  std::vector<float> depth_;
+  std::vector<Pixel> px_;
   std::size_t filled_ = 0;
   int tiles_w_ = 0, tiles_h_ = 0;
   std::vector<Tile> tiles_;

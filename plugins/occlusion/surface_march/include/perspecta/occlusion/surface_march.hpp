@@ -18,10 +18,11 @@ namespace perspecta::occlusion {
 
 struct SurfaceMarchParams {
   // The line is "on" the surface (neither in front nor behind) within τ(D) = tau_const +
-  // tau_quad D² of the measured depth D: the depth noise band (the Kinect model's axial
-  // sigma and disparity quantisation at about 2.5 sigma).
+  // tau_quad D² of the measured depth D: the depth noise band, 1.5-1.8 σ of the Kinect
+  // model's axial noise σ(D) = 1.5 mm + 2.85 mm/m² D² over 1-3 m (chosen on the
+  // development seeds 1-20, docs/perspective_taking.md).
   double tau_const_m = 0.004;
-  double tau_quad_per_m = 0.001;
+  double tau_quad_per_m = 0.004;
   // The surface is continuous between neighbouring samples when their depths differ by at
   // most J(D) = jump_const + jump_quad D² (slanted surfaces and noise stay below it).
   double jump_const_m = 0.03;
