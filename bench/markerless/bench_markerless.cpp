@@ -9,9 +9,11 @@
 #include "perspecta/mapping/cloud_map.hpp"
 #include "perspecta/messages/rgbd_frame.hpp"
 #include "perspecta/objects/tabletop.hpp"
+#include "perspecta/perspective/mental_rotation.hpp"
 #include "perspecta/synthetic/scene_parser.hpp"
 #include "perspecta/synthetic/truth_message.hpp"
 #include "perspecta/synthetic/world.hpp"
+#include "perspecta/testing/harness.hpp"
 
 using namespace perspecta;
 
@@ -120,6 +122,51 @@ void BM_HiddenFromCamera(benchmark::State& state) {
   state.counters["hidden"] = hidden;
 }
 BENCHMARK(BM_HiddenFromCamera)->Unit(benchmark::kMillisecond);
+
+// perspective.mental_rotation: both people's views of the map Omega^K (ξ = 2 cm, the demo's)
+// built from the scene's first five frames, at the true head poses (the node's defaults,
+// 640x480, 90 degrees). Per frame the node transforms the map into each head frame, renders
+// it, and emits the first person's head-frame cloud.
+void BM_MentalRotationViews(benchmark::State& state) {
+  static const auto scene = [] {
+    struct S {
+      PointCloud map;
+      HeadPoses heads;
+    } s;
+    synthetic::World w(synthetic::load_scene(std::string(PERSPECTA_SOURCE_DIR) + "/configs/scenes/two_people_table.yaml"));
+    mapping::CloudMapParams p;
+    p.leaf_m = 0.02;
+    mapping::CloudMap map(p);
+    Eigen::Isometry3d T_R_K = Eigen::Isometry3d::Identity();
+    for (int k = 0; k < 5; ++k) {
+      const synthetic::RenderedFrame r = w.render(k, true, 1, false);
+      RgbdFrame f;
+      f.depth = r.buffers.depth;
+      f.rgb = r.buffers.rgb;
+      f.intrinsics = r.intrinsics;
+      f.T_R_K = T_R_K = r.T_R_K;
+      const PointCloud c = cloud_from_frame(f);
+      map.add(c.points, c.colors, c.T_R_K);
+    }
+    map.export_points(T_R_K.inverse(), s.map.points, s.map.colors);
+    s.map.width = int(s.map.points.size());
+    s.map.T_R_K = T_R_K;
+    s.heads = synthetic::to_scene_truth(w.truth(4, 1)).heads;
+    return s;
+  }();
+  testing::Harness h(std::make_unique<perspective::MentalRotationNode>());
+  h.open();
+  const auto map = std::make_shared<const PointCloud>(scene.map);
+  const auto heads = std::make_shared<const HeadPoses>(scene.heads);
+  for (auto _ : state) {
+    h.push("cloud", map).push("heads", heads);
+    h.tick();
+    benchmark::DoNotOptimize(h.output<ImageSet>("views").get());
+  }
+  state.counters["map_points"] = double(scene.map.size());
+  state.counters["people"] = double(scene.heads.heads.size());
+}
+BENCHMARK(BM_MentalRotationViews)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -11,6 +11,9 @@
 #include <sstream>
 
 #include <time.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -81,6 +84,23 @@ json summary(const std::vector<double>& s) {
   mean /= double(v.size());
   return json{{"count", v.size()},       {"mean_ms", mean * 1e3}, {"p50_ms", q(0.5) * 1e3},
               {"p95_ms", q(0.95) * 1e3}, {"max_ms", v.back() * 1e3}};
+}
+
+// The nodes allocate and free frame-sized buffers every tick (a 640x480 cloud is 3.7 MB, its
+// copies, images, z-buffers). glibc serves blocks above its mmap threshold (128 KiB at first)
+// with fresh mappings and returns freed memory at the top of a heap to the kernel, so every
+// tick faulted those pages in again and the kernel zeroed them: a tenth of the markerless
+// graph's CPU (perf, 2026-12-22). A run keeps them instead: blocks below 32 MiB (glibc's
+// upper bound for the threshold on 64-bit) come from the heap, and up to 512 MiB of freed
+// memory stays in the process. Once per process, glibc only.
+void keep_freed_buffers() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  });
+#endif
 }
 
 // Lets nodes create nested nodes from the run's plugin registry.
@@ -399,6 +419,7 @@ void Executor::run_tick(std::int64_t tick, bool finishing, RunResult& r) {
 }
 
 RunResult Executor::run() {
+  keep_freed_buffers();
   RunResult r;
   r.out_dir = opt_.out_dir;
   std::error_code ec;
