@@ -75,6 +75,37 @@ TEST(MentalRotation, NearerPointsHideFartherOnes) {
   EXPECT_EQ(v.image.at(320, 200, 1), 255);
 }
 
+// The node renders the people it emits no cloud for straight from the cloud (the points taken
+// into H while drawn): the very image, depth and count of render_view on to_head_frame's points.
+TEST(MentalRotation, TheViewFromAnotherFrameIsTheViewOfItsHeadFramePoints) {
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<std::array<std::uint8_t, 3>> col;
+  const HeadPose h = head(0, {2.0, 0.3, 0.1}, 170.0, 15.0);
+  // Patches at several depths in front of the person (given in K), some overlapping, a sparse
+  // wall behind them (holes to fill) and a point without a value.
+  for (int k = 0; k < 6; ++k)
+    patch(pts, col, h.T_K_H * Eigen::Vector3d(0.8 + 0.3 * k, 0.25 * (k - 2.5), 0.1 * (k % 3) - 0.1),
+          {std::uint8_t(40 * k), std::uint8_t(255 - 40 * k), 128}, 0.04 + 0.02 * k);
+  for (double a = -1.0; a <= 1.0; a += 0.013)
+    for (double b = -0.6; b <= 0.6; b += 0.017) {
+      pts.push_back((h.T_K_H * Eigen::Vector3d(3.0, a, b)).cast<float>());
+      col.push_back({200, 200, 200});
+    }
+  pts.emplace_back(NAN, 0.0f, 0.0f);
+  col.push_back({1, 2, 3});
+  std::vector<Eigen::Vector3f> pts_H;
+  to_head_frame(pts, h.T_K_H.inverse(), pts_H);
+  for (const bool coloured : {true, false}) {
+    const std::vector<std::array<std::uint8_t, 3>> c = coloured ? col : std::vector<std::array<std::uint8_t, 3>>{};
+    const RenderedView a = render_view(pts_H, c, ViewOptions{});
+    const RenderedView b = render_view(pts, h.T_K_H.inverse(), c, ViewOptions{});
+    EXPECT_GT(a.points_drawn, 1000u);
+    EXPECT_EQ(a.points_drawn, b.points_drawn);
+    EXPECT_EQ(a.image.data, b.image.data) << "coloured " << coloured;
+    EXPECT_EQ(a.depth.data, b.depth.data) << "coloured " << coloured;
+  }
+}
+
 TEST(MentalRotation, OwnFaceAndBadOptions) {
   std::vector<Eigen::Vector3f> pts{{0.03f, 0.0f, 0.0f}};   // 3 cm ahead: the nose
   EXPECT_EQ(render_view(pts, {}, ViewOptions{}).points_drawn, 0u);

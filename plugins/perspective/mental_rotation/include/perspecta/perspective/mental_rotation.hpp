@@ -53,6 +53,11 @@ struct RenderedView {
 // (BGR) may be empty: the depth is then colour-coded.
 RenderedView render_view(const std::vector<Eigen::Vector3f>& points_H,
                          const std::vector<std::array<std::uint8_t, 3>>& colors, const ViewOptions& options);
+// The same view of points given in another frame, each taken into H by T_H_cloud as
+// to_head_frame takes it (Eq. 12) while it is drawn: the result of
+// render_view(to_head_frame(points, T_H_cloud), colors, options) without the head-frame copy.
+RenderedView render_view(const std::vector<Eigen::Vector3f>& points, const Eigen::Isometry3d& T_H_cloud,
+                         const std::vector<std::array<std::uint8_t, 3>>& colors, const ViewOptions& options);
 
 class MentalRotationNode : public Node {
  public:
