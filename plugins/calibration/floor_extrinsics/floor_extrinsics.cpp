@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
+#include <tbb/parallel_invoke.h>
 #include <pcl/ModelCoefficients.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -140,14 +141,28 @@ void FloorExtrinsicsNode::process(Context& c) {
   m.set("rms_m", held_ ? held_->rms_m : nan);
   m.set("no_floor", tried && !found_now ? 1.0 : 0.0);
   c.emit("extrinsics", std::move(m));
-  PointCloud out = *cloud;
-  out.T_R_K = T_R_K;
-  c.emit("cloud", std::move(out));
-  if (auto f = c.get_if<RgbdFrame>("frame")) {
-    RgbdFrame g = *f;
-    g.T_R_K = T_R_K;
-    c.emit("frame", std::move(g));
-  }
+  // The cloud and the frame go on with the estimate: a message is immutable once emitted, so
+  // each is copied, unless it already carries this T_R_K (then the input itself goes on). The
+  // copies (6.7 MB for a 640x480 frame and its cloud) come before every other node of the
+  // graph, so the two run side by side.
+  auto f = c.get_if<RgbdFrame>("frame");
+  std::shared_ptr<const PointCloud> cloud_out = cloud;
+  std::shared_ptr<const RgbdFrame> frame_out = f;
+  const auto copy_cloud = [&] {
+    if (cloud->T_R_K.matrix() == T_R_K.matrix()) return;
+    auto out = std::make_shared<PointCloud>(*cloud);
+    out->T_R_K = T_R_K;
+    cloud_out = std::move(out);
+  };
+  const auto copy_frame = [&] {
+    if (!f || f->T_R_K.matrix() == T_R_K.matrix()) return;
+    auto g = std::make_shared<RgbdFrame>(*f);
+    g->T_R_K = T_R_K;
+    frame_out = std::move(g);
+  };
+  tbb::parallel_invoke(copy_cloud, copy_frame);
+  c.emit("cloud", cloud_out);
+  if (frame_out) c.emit("frame", frame_out);
 }
 
 }  // namespace perspecta::calibration

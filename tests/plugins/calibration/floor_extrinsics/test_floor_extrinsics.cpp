@@ -105,3 +105,29 @@ TEST(FloorExtrinsicsNode, BeforeAFloorIsFoundTheRoughMountingIsUsed) {
   EXPECT_EQ(v["no_floor"], 1.0);   // an empty cloud shows no floor, and the metrics say so
   EXPECT_TRUE(h.output<PointCloud>("cloud")->T_R_K.isApprox(camera_mount(0.575, deg2rad(26))));
 }
+
+// A message that already carries the transform goes on as it is (no copy); one that does not
+// is copied with the estimate, the input left as it was.
+TEST(FloorExtrinsicsNode, AMessageWithTheTransformIsPassedOnNotCopied) {
+  perspecta::testing::Harness h(std::make_unique<FloorExtrinsicsNode>());
+  h.open();
+  const Eigen::Isometry3d rough = camera_mount(0.575, deg2rad(26));
+  auto cloud = std::make_shared<PointCloud>();
+  cloud->T_R_K = rough;
+  auto frame = std::make_shared<RgbdFrame>();
+  frame->T_R_K = rough;
+  h.push("cloud", cloud).push("frame", frame);
+  h.tick();   // no floor: the rough mounting, which both already carry
+  EXPECT_EQ(h.output<PointCloud>("cloud").get(), cloud.get());
+  EXPECT_EQ(h.output<RgbdFrame>("frame").get(), frame.get());
+  auto other = std::make_shared<RgbdFrame>();
+  other->depth = DepthImage(4, 3, 1.5f);
+  h.push("cloud", cloud).push("frame", other);
+  h.tick();
+  auto out = h.output<RgbdFrame>("frame");
+  ASSERT_TRUE(out);
+  EXPECT_NE(out.get(), other.get());
+  EXPECT_TRUE(out->T_R_K.isApprox(rough));
+  EXPECT_EQ(out->depth.data, other->depth.data);
+  EXPECT_TRUE(other->T_R_K.isApprox(Eigen::Isometry3d::Identity()));
+}
