@@ -152,11 +152,9 @@ Eigen::Isometry3d CloudMap::add(const std::vector<Eigen::Vector3f>& points_K, co
   if (index_.empty()) index_.reserve(points_K.size() / 4);
   // Neighbouring pixels mostly fall into the same voxel: the previous point's cell is
   // reused without a lookup, and the voxels of the last rows are found in a small
-  // direct-mapped cache (a voxel of 2 cm spans several image rows) before the index, whose
-  // probes miss the cache. 4096 entries (64 KiB): bench_markerless BM_CloudMapAddExport/2
-  // took 8.9 ms CPU with 1024, 7.7-7.9 with 4096, 8.3-9.7 with 8192 and 16384 (2026-12-22,
-  // loaded machine). The cell found is the index's either way.
-  constexpr int kRecentBits = 12;
+  // direct-mapped cache that stays in L1 (a voxel of 2 cm spans several image rows) before
+  // the index, whose probes miss the cache.
+  constexpr int kRecentBits = 10;
   struct Recent {
     std::int64_t key = std::numeric_limits<std::int64_t>::min();
     std::uint32_t cell = 0;
