@@ -2,25 +2,24 @@
 // tabulated from the run folder of `perspecta ab configs/experiments/fig8_distance_*.yaml`
 // through core/ab (the ab-experiments sections of docs/head_pose.md, plots into
 // docs/images/head_pose_ab_*.png); and the real Biwi frames seen from a virtual robot
-// camera, which it still computes itself (no player moves Biwi frames into a robot camera
-// yet; the experiments section).
+// camera, tabulated from `perspecta ab configs/experiments/biwi_robot_camera.yaml` (the
+// experiments section). It computes no estimate itself.
 //
 //   perspecta ab configs/experiments/fig8_distance_release.yaml --out DIR
 //   perspecta-head-pose-experiments --from-ab DIR --docs docs
-//   perspecta-head-pose-experiments --docs docs            # the Biwi frames
+//   perspecta ab configs/experiments/biwi_robot_camera.yaml --out DIR2
+//   perspecta-head-pose-experiments --biwi-from-ab DIR2 --docs docs     # the Biwi frames
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <map>
-#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -28,20 +27,11 @@
 #include "perspecta/ab/descriptive.hpp"
 #include "perspecta/ab/run_directory.hpp"
 #include "perspecta/ab/unit_comparison.hpp"
-#include "perspecta/data.hpp"
 #include "perspecta/errors.hpp"
-#include "perspecta/eval/head_pose_eval.hpp"
-#include "perspecta/head_pose/biwi.hpp"
-#include "perspecta/head_pose/depth_splatting.hpp"
-#include "perspecta/head_pose/forest_node.hpp"
-#include "perspecta/head_pose/normalise_node.hpp"
-#include "perspecta/head_pose/release_convention.hpp"
-#include "perspecta/testing/harness.hpp"
 #include "plot.hpp"
 
 using namespace perspecta;
-using namespace perspecta::head_pose;
-using perspecta::testing::Harness;
+namespace plot = perspecta::head_pose::plot;
 namespace fs = std::filesystem;
 
 namespace {
@@ -71,45 +61,12 @@ ab::UnitComparison fig8_test(const std::vector<Record>& a, const std::vector<Rec
   return ab::compare_units(obs);
 }
 
-// One estimator under test: a forest node, alone or inside head_pose.normalise.
+// One estimator of an ab run (a variant): its rows' name and the heads node's latency.
 struct Method {
   std::string name, forest_name, variant;   // variant: original, normalised, normalised_skeleton
-  std::unique_ptr<Harness> h;
   double total_ms = 0;
   int calls = 0;
-
-  std::shared_ptr<const HeadPoses> run(std::shared_ptr<const RgbdFrame> f, std::shared_ptr<const HeadPositions> s) {
-    h->push("frame", f);
-    if (s) h->push("skeleton", s);
-    const auto t0 = std::chrono::steady_clock::now();
-    h->tick();
-    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ++calls;
-    return h->output<HeadPoses>("heads");
-  }
 };
-
-std::unique_ptr<Node> forest_node() { return std::make_unique<ForestHeadPoseNode>(); }
-std::unique_ptr<Node> normalise_node() { return std::make_unique<NormaliseNode>(); }
-
-Method make_method(const std::string& forest_name, const std::string& forest, const std::string& variant,
-                   double original_max_distance_m) {
-  Method m;
-  m.forest_name = forest_name;
-  m.variant = variant;
-  m.name = forest_name + " " + variant;
-  if (variant == "original") {
-    m.h = std::make_unique<Harness>(forest_node(), m.name);
-    m.h->param("forest", forest).param("max_distance_m", original_max_distance_m);
-  } else {
-    m.h = std::make_unique<Harness>(normalise_node(), m.name);
-    m.h->param("inner_params", ParamValue(ParamTable{{"forest", forest}}))
-        .param("mode", variant == "normalised_skeleton" ? "skeleton" : "robot_frame")
-        .provide("head_pose.forest", forest_node);
-  }
-  m.h->open();
-  return m;
-}
 
 std::string fmt(double v, int digits = 1) {
   if (!std::isfinite(v)) return "–";
@@ -315,50 +272,92 @@ std::string distance_summary(const std::vector<Method*>& methods,
   return md.str();
 }
 
-// Acceptance 4: the real Biwi frames moved into the paper's robot camera.
-std::string biwi_experiment(const std::vector<std::pair<std::string, std::string>>& forests) {
-  const fs::path dir = data_path("fanelli-forest") / "biwi-frames";
-  if (!fs::exists(dir)) return "The Biwi frames (" + dir.string() + ") are missing: experiment skipped.\n";
+// Acceptance 4: the real Biwi frames moved into the paper's robot camera, tabulated from a
+// `perspecta ab configs/experiments/biwi_robot_camera.yaml --out DIR` run: variants
+// <forest>_<method>_<d>m (forest release / own, method original / normalised); frame k of
+// each is Biwi frame kBiwiFrames[k]; eval.detection, eval.position_error_mm and
+// eval.angle_error_deg per frame.
+const char* const kBiwiFrames[] = {"00100", "00200", "00300"};
+
+std::string biwi_from_ab(const fs::path& dir) {
+  const fs::path vdir = dir / "variants";
+  if (!fs::is_directory(vdir))
+    throw InvalidInput("--biwi-from-ab " + dir.string() + ": no " + vdir.string() +
+                       " (expected the folder of `perspecta ab configs/experiments/biwi_robot_camera.yaml --out DIR`)");
+  struct Key {
+    std::string forest;
+    double distance;
+    std::string method;
+  };
+  std::vector<std::pair<std::string, std::string>> dirs;
+  std::map<std::string, Key> keys;
+  for (const auto& entry : fs::directory_iterator(vdir)) {
+    if (!entry.is_directory()) continue;
+    const std::string v = entry.path().filename().string();
+    // <forest>_<method>_<d>m
+    const auto u2 = v.rfind('_'), u1 = u2 == std::string::npos ? u2 : v.rfind('_', u2 - 1);
+    double d = NAN;
+    if (u1 != std::string::npos && v.size() > u2 + 2 && v.back() == 'm') {
+      try {
+        std::size_t used = 0;
+        d = std::stod(v.substr(u2 + 1, v.size() - u2 - 2), &used);
+        if (used != v.size() - u2 - 2) d = NAN;
+      } catch (const std::exception&) {
+        d = NAN;
+      }
+    }
+    const std::string forest = u1 == std::string::npos ? "" : v.substr(0, u1);
+    const std::string method = u1 == std::string::npos ? "" : v.substr(u1 + 1, u2 - u1 - 1);
+    if (!std::isfinite(d) || (forest != "release" && forest != "own") || (method != "original" && method != "normalised"))
+      throw InvalidInput("--biwi-from-ab " + dir.string() + ": variant '" + v +
+                         "' is not named <release|own>_<original|normalised>_<distance>m (the variants of "
+                         "configs/experiments/biwi_robot_camera.yaml)");
+    dirs.emplace_back(v, entry.path().string());
+    keys[v] = Key{forest, d, method};
+  }
+  if (dirs.empty())
+    throw InvalidInput("--biwi-from-ab " + dir.string() + ": no variant run folder in " + vdir.string());
+  const ab::RunMetrics rm = ab::load_run_directories(dirs);
+  // (forest order, frame, distance) -> method -> cell
+  std::map<std::tuple<int, int, double>, std::map<std::string, std::string>> rows;
+  for (const auto& [v, key] : keys) {
+    const ab::VariantData& vd = rm.variant(v);
+    const auto series = [&](const std::string& metric) -> const ab::FrameSeries& {
+      const auto it = vd.metrics.find("eval." + metric);
+      if (it == vd.metrics.end())
+        throw InvalidInput("--biwi-from-ab " + dir.string() + ": variant " + v + " has no eval." + metric + " metric");
+      return it->second;
+    };
+    const ab::FrameSeries &det = series("detection"), &pos = series("position_error_mm"), &ang = series("angle_error_deg");
+    for (const auto& [k, detected] : det) {
+      if (k < 0 || k >= std::int64_t(std::size(kBiwiFrames)))
+        throw InvalidInput("--biwi-from-ab " + dir.string() + ": variant " + v + " has frame " + std::to_string(k) +
+                           "; the config plays the " + std::to_string(std::size(kBiwiFrames)) + " released Biwi frames");
+      const auto at = [k = k](const ab::FrameSeries& s) {
+        const auto it = s.find(k);
+        return it == s.end() ? NAN : it->second;
+      };
+      rows[{key.forest == "release" ? 0 : 1, int(k), key.distance}][key.method] =
+          detected >= 1.0 ? fmt(at(pos), 0) + " / " + fmt(at(ang)) : "not detected";
+    }
+  }
   std::ostringstream md;
   md << "### Real data: the Biwi frames seen by a virtual robot camera\n\n"
      << "Each Biwi frame's cloud is moved into a camera 57.5 cm higher than Biwi's, pitched 26° down, with the "
-        "head 1.5, 2.0 or 2.5 m ahead horizontally, and splatted into a 640x480 depth image (fx = fy = 575.816). "
-        "Original: the forest on that image (depth cut raised to 3.5 m); normalised: head_pose.normalise "
-        "(robot_frame, head_tops anchors) around the same forest. Errors against the Biwi ground truth moved "
-        "into the same camera.\n\n"
+        "head 1.5, 2.0 or 2.5 m ahead horizontally, and splatted into a 640x480 depth image (fx = fy = 575.816) "
+        "by `sensor.reproject`. Original: the forest on that image (depth cut raised to 3.5 m); normalised: "
+        "head_pose.normalise (robot_frame, head_tops anchors) around the same forest. Errors against the Biwi "
+        "ground truth moved into the same camera.\n\n"
      << "| forest | frame | distance (m) | original: centre error (mm) / angle error (°) | normalised: centre error (mm)"
         " / angle error (°) |\n|---|---|---|---|---|\n";
-  const Intrinsics Kb = read_biwi_calibration(dir / "depth.cal");
-  for (const auto& [fname, fpath] : forests) {
-    Method o = make_method(fname, fpath, "original", 3.5);
-    Method n = make_method(fname, fpath, "normalised", 3.5);
-    for (const char* name : {"00100", "00200", "00300"}) {
-      const DepthImage depth = read_biwi_depth(dir / ("frame_" + std::string(name) + "_depth.bin"));
-      const HeadPose tb = head_pose_from_release(read_biwi_pose(dir / ("frame_" + std::string(name) + "_pose.bin")));
-      for (double distance : {1.5, 2.0, 2.5}) {
-        Eigen::Isometry3d T_Kb_R = Eigen::Isometry3d::Identity();
-        T_Kb_R.translation() = Eigen::Vector3d(tb.centre_K.x() - distance, tb.centre_K.y(), 0);
-        const Eigen::Isometry3d T_R_Kr = camera_mount(0.575, deg2rad(26.0));
-        const Eigen::Isometry3d T_Kr_Kb = (T_Kb_R * T_R_Kr).inverse();
-        auto f = std::make_shared<RgbdFrame>();
-        f->intrinsics = Intrinsics{575.816, 575.816, 320, 240, 640, 480};
-        f->T_R_K = T_R_Kr;
-        f->depth = reproject_depth(depth, Kb, T_Kr_Kb, f->intrinsics);
-        HeadPoses truth;
-        truth.T_R_K = T_R_Kr;
-        HeadPose t = tb;
-        t.centre_K = T_Kr_Kb * tb.centre_K;
-        t.T_K_H = T_Kr_Kb * tb.T_K_H;
-        truth.heads.push_back(t);
-        md << "| " << fname << " | " << name << " | " << fmt(distance);
-        for (Method* m : {&o, &n}) {
-          auto est = m->run(f, nullptr);
-          const auto e = eval::compare_head_poses(*est, truth, 0.25);
-          md << " | " << (e[0].detected() ? fmt(e[0].position_mm, 0) + " / " + fmt(e[0].angle_deg) : "not detected");
-        }
-        md << " |\n";
-      }
+  for (const auto& [key, cells] : rows) {
+    const auto& [forest, frame, distance] = key;
+    md << "| " << (forest == 0 ? "release" : "own") << " | " << kBiwiFrames[frame] << " | " << fmt(distance);
+    for (const char* m : {"original", "normalised"}) {
+      const auto it = cells.find(m);
+      md << " | " << (it == cells.end() ? "–" : it->second);
     }
+    md << " |\n";
   }
   return md.str();
 }
@@ -451,7 +450,7 @@ std::map<double, std::map<std::string, std::vector<Record>>> records_from_ab(con
     }
   }
   for (const std::string& v : variants)
-    methods.push_back(Method{forest_name + " " + v, forest_name, v, nullptr, latency[v].first, latency[v].second});
+    methods.push_back(Method{forest_name + " " + v, forest_name, v, latency[v].first, latency[v].second});
   return out;
 }
 
@@ -476,15 +475,15 @@ void replace_section(const fs::path& doc, const std::string& content, const std:
 
 int main(int argc, char** argv) {
   CLI::App app{"Paper A head-pose experiments: tabulates the Fig. 5 / Fig. 8 distance sweep of a `perspecta ab` "
-               "run (--from-ab); without it, runs the Biwi frames seen by a virtual robot camera"};
+               "run (--from-ab) and the Biwi frames seen by a virtual robot camera (--biwi-from-ab)"};
   std::string docs = "docs";
-  std::string own = std::string(PERSPECTA_SOURCE_DIR) + "/models/heads.forest";
   std::vector<double> main_distances = {1.0, 1.6};
   app.add_option("--main-distances", main_distances, "with --from-ab: distances with detailed Fig. 5 / Fig. 8 tables and plots");
   app.add_option("--docs", docs, "docs folder: head_pose.md and images/ are written there");
-  app.add_option("--forest", own, "the project's forest (Biwi experiment)");
-  std::string forest_set = "both";
-  app.add_option("--forests", forest_set, "forests of the Biwi experiment")->check(CLI::IsMember({"both", "release", "own"}));
+  std::string biwi_ab;
+  app.add_option("--biwi-from-ab", biwi_ab,
+                 "tabulate a `perspecta ab configs/experiments/biwi_robot_camera.yaml` folder (the Biwi frames from a "
+                 "virtual robot camera; writes the experiments section of head_pose.md)");
   std::string from_ab, ab_forest = "release";
   app.add_option("--forest-name", ab_forest,
                  "with --from-ab: the forest of that run (release: fig8_distance_release.yaml, own: "
@@ -526,15 +525,14 @@ int main(int argc, char** argv) {
       std::cout << md.str();
       return 0;
     }
-    std::vector<std::pair<std::string, std::string>> forests;
-    const fs::path release = data_path("fanelli-forest") / "trees";
-    if (fs::exists(release) && forest_set != "own") forests.emplace_back("release", release.string());
-    if (forest_set != "release") forests.emplace_back("own", own);
-    if (forests.empty()) throw InvalidInput("--forests release: no release trees at " + release.string());
+    if (biwi_ab.empty())
+      throw InvalidInput("give --from-ab DIR (a fig8_distance_*.yaml run) or --biwi-from-ab DIR (a "
+                         "biwi_robot_camera.yaml run)");
     std::ostringstream md;
-    md << "Generated by `perspecta-head-pose-experiments --docs docs` (tools/head_pose_experiments). `release` = "
-          "the DAGM 2011 trees, `own` = models/heads.forest.\n\n"
-       << biwi_experiment(forests) << "\n";
+    md << "Generated by `perspecta-head-pose-experiments --biwi-from-ab DIR --docs docs` from `perspecta ab "
+          "configs/experiments/biwi_robot_camera.yaml --out DIR`. `release` = the DAGM 2011 trees, `own` = "
+          "models/heads.forest.\n\n"
+       << biwi_from_ab(biwi_ab) << "\n";
     replace_section(fs::path(docs) / "head_pose.md", md.str());
     std::cout << md.str();
   } catch (const Error& e) {

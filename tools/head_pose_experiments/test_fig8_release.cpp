@@ -1,7 +1,8 @@
 // Fig. 5 / Fig. 8 with the release trees (paper A: p < 0.01) at 1.0 m, through the graph:
 // the paired test over 30 subject x focal-point units of 6 subjects. Release-tree figures do
 // not depend on the project's forest. Needs ${PERSPECTA_DATA}/fanelli-forest/trees and
-// ${PERSPECTA_DATA}/makehuman; skips, naming them, without.
+// ${PERSPECTA_DATA}/makehuman; skips, naming them, without. And the Biwi frames seen by a
+// virtual robot camera (configs/experiments/biwi_robot_camera.yaml), BiwiRobotCamera.*.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -241,5 +242,82 @@ TEST(Fig8ReleaseAb, NotAnAbRunFolderIsAClearError) {
   const std::string text2((std::istreambuf_iterator<char>(in2)), {});
   EXPECT_NE(text2.find("sweep value 'scene=x.yaml' is not a scene named ..._<distance>m.yaml"), std::string::npos)
       << text2;
+  fs::remove_all(dir);
+}
+
+// The Biwi frames from a virtual robot camera (docs/head_pose.md, "Real Biwi frames from a
+// virtual robot camera"): frame, distance -> "original | normalised" cells as the table shows
+// them. Deterministic (no noise; two runs gave identical run folders): spread 0, the cells are
+// the table's rounded text. The release's trees: nothing without normalisation, 9/9 with it.
+const std::map<std::pair<std::string, std::string>, std::pair<std::string, std::string>> kBiwiRelease = {
+    {{"00100", "1.5"}, {"not detected", "4 / 7.2"}}, {{"00100", "2.0"}, {"not detected", "4 / 6.5"}},
+    {{"00100", "2.5"}, {"not detected", "5 / 7.4"}}, {{"00200", "1.5"}, {"not detected", "3 / 4.4"}},
+    {{"00200", "2.0"}, {"not detected", "3 / 4.5"}}, {{"00200", "2.5"}, {"not detected", "3 / 4.3"}},
+    {{"00300", "1.5"}, {"not detected", "2 / 3.5"}}, {{"00300", "2.0"}, {"not detected", "3 / 3.7"}},
+    {{"00300", "2.5"}, {"not detected", "3 / 3.7"}},
+};
+// The same with the project's forest: THE place to update when models/heads.forest is
+// retrained (measured 2026-12-22, 08:40, with session 4's forest, the one kOwnCells names):
+// 3/9 without normalisation (1.5 m only), 9/9 with it; the centre ~6 cm from Biwi's by definition.
+const std::map<std::pair<std::string, std::string>, std::pair<std::string, std::string>> kBiwiOwn = {
+    {{"00100", "1.5"}, {"68 / 19.9", "61 / 6.0"}}, {{"00100", "2.0"}, {"not detected", "61 / 6.2"}},
+    {{"00100", "2.5"}, {"not detected", "60 / 6.5"}}, {{"00200", "1.5"}, {"65 / 10.0", "55 / 6.9"}},
+    {{"00200", "2.0"}, {"not detected", "54 / 7.7"}}, {{"00200", "2.5"}, {"not detected", "53 / 8.2"}},
+    {{"00300", "1.5"}, {"71 / 9.2", "61 / 8.7"}},     {{"00300", "2.0"}, {"not detected", "61 / 8.6"}},
+    {{"00300", "2.5"}, {"not detected", "61 / 9.8"}},
+};
+
+// `perspecta ab configs/experiments/biwi_robot_camera.yaml` (sensor.biwi -> sensor.reproject ->
+// head_pose.forest / head_pose.normalise -> eval.head_pose, 12 variants on 3 frames),
+// tabulated by `perspecta-head-pose-experiments --biwi-from-ab`: every cell of the table.
+// Needs ${PERSPECTA_DATA}/fanelli-forest (frames and trees). About 1 s CPU, 5 s wall.
+TEST(BiwiRobotCamera, TableThroughPerspectaAb) {
+  const fs::path data = perspecta::data_path("fanelli-forest");
+  for (const fs::path& need : {data / "biwi-frames", data / "trees"})
+    if (!fs::is_directory(need)) GTEST_SKIP() << "needs " << need.string();
+  const fs::path dir = fs::temp_directory_path() / ("perspecta-test-biwi-ab-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "docs");
+  const std::string bin = std::string(PERSPECTA_BINARY_DIR) + "/bin/";
+  const std::string ab = bin + "perspecta ab " + std::string(PERSPECTA_SOURCE_DIR) +
+                         "/configs/experiments/biwi_robot_camera.yaml --quiet --out " + (dir / "ab").string() +
+                         " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(ab.c_str()), 0) << ab;
+  const fs::path out = dir / "table.md";
+  const std::string tab = bin + "perspecta-head-pose-experiments --biwi-from-ab " + (dir / "ab").string() +
+                          " --docs " + (dir / "docs").string() + " > " + out.string() + " 2>&1";
+  ASSERT_EQ(std::system(tab.c_str()), 0) << tab;
+  std::map<std::string, std::map<std::pair<std::string, std::string>, std::pair<std::string, std::string>>> got;
+  std::ifstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> c = cells(line);
+    if (c.size() == 5 && (c[0] == "release" || c[0] == "own")) got[c[0]][{c[1], c[2]}] = {c[3], c[4]};
+  }
+  EXPECT_EQ(got["release"], kBiwiRelease);
+  EXPECT_EQ(got["own"], kBiwiOwn);
+  fs::remove_all(dir);
+}
+
+// A folder that is not an ab run of biwi_robot_camera.yaml is a clear error naming it.
+TEST(BiwiRobotCamera, NotItsAbRunIsAClearError) {
+  const fs::path dir = fs::temp_directory_path() / ("perspecta-test-biwi-notab-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "run" / "variants" / "release_original");
+  const fs::path err = dir / "err.txt";
+  const std::string bin = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta-head-pose-experiments";
+  for (const auto& [folder, message] : std::vector<std::pair<std::string, std::string>>{
+           {"nothing", "no " + (dir / "nothing" / "variants").string()},
+           {"run", "variant 'release_original' is not named <release|own>_<original|normalised>_<distance>m"}}) {
+    const std::string cmd = bin + " --biwi-from-ab " + (dir / folder).string() + " --docs " + (dir / "docs").string() +
+                            " > /dev/null 2> " + err.string();
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    std::ifstream in(err);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(text.find(message), std::string::npos) << text;
+  }
+  EXPECT_FALSE(fs::exists(dir / "docs" / "head_pose.md"));
   fs::remove_all(dir);
 }

@@ -1,0 +1,1 @@
+perspecta_add_test(test_sensors_reproject SOURCES test_reproject.cpp LIBRARIES reproject_algo)
