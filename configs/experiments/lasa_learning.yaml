@@ -11,7 +11,10 @@
 #   gmr                          Gaussian mixture regression over the DTW phase (8 components)
 #   promp                        the mean of a ProMP (20 basis functions) over the DTW phase
 #   multimodal_gmr               modes clustered first, GMR per mode, each held-out demonstration
-#                                scored against the mode that starts nearest it
+#                                scored against the mode that starts nearest it; learner.modes is
+#                                the number of modes found (the table's "modes" column)
+#   dtw_mean_from_start          the DTW mean moved to each held-out start, the offset fading
+#                                linearly to 0 at the (common) end: the baseline of the next two
 #   promp_from_start             one ProMP conditioned on each held-out demonstration's start
 #   multimodal_promp_from_start  modes, a ProMP per mode, the nearest mode conditioned on the start
 # The "from start" variants use the held-out start (where the robot is when it reproduces
@@ -19,9 +22,13 @@
 # The shapes are a sweep over the source's file: `perspecta ab` runs the graph once per shape
 # (each shape's demonstrations recorded once and replayed into every variant;
 # DIR/sweep/file=..._<Shape>.mat/, indexed by DIR/sweep.json). The variants' final
-# evaluate.rmse_aligned per shape are the columns of the LASA table in docs/learning.md
-# (tools/lasa_experiment makes the table; it also has dtw_mean_from_start and the mode
-# count, which no node here computes). The learners are deterministic.
+# evaluate.rmse_aligned per shape are the columns of the LASA table in docs/learning.md,
+# multimodal_gmr's learner.modes its mode count:
+#
+#   perspecta ab configs/experiments/lasa_learning.yaml --out DIR
+#   lasa_experiment --from-ab DIR          # the table with its summary rows into docs/learning.md
+#
+# The learners are deterministic.
 perspecta: 1
 description: LASA, all 20 shapes, 5 demonstrations in, 2 held out; the paper's HMM pipeline, the DTW mean, GMR, ProMP, multi-modal
 seed: 1
@@ -67,6 +74,10 @@ variants:
   multimodal_gmr:
     learner: { plugin: learner.multimodal, params: { model: gmr } }
     evaluate: { inputs: { candidates: learner.modes } }
+  dtw_mean_from_start:
+    learner: { plugin: learner.multimodal, params: { model: dtw_mean, max_modes: 1, shift_to_start: true },
+               inputs: { starts: demos.held_out } }
+    evaluate: { inputs: { candidates: learner.reproductions } }
   promp_from_start:
     learner: { plugin: learner.multimodal, params: { model: promp, max_modes: 1, start_sigma: 0.0001 },
                inputs: { starts: demos.held_out } }

@@ -1,7 +1,12 @@
 #include "lasa_evaluation.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
 
+#include "perspecta/ab/run_directory.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta/learning/gmr.hpp"
 #include "perspecta/learning/lasa.hpp"
@@ -15,15 +20,6 @@ namespace perspecta::lasa {
 namespace {
 constexpr double kStartSigma = 1e-4;   // 0.1 mm: the start is known to the robot
 
-// The fair baseline for the "from start" variants: the DTW mean moved to the start, the
-// offset fading linearly to zero at the end (every LASA shape ends at the same target).
-learning::Demonstration shifted_to_start(const learning::Demonstration& d, const Eigen::RowVectorXd& start) {
-  learning::Demonstration out = d;
-  const Eigen::RowVectorXd offset = start - d.x.row(0);
-  const Eigen::Index T = d.x.rows();
-  for (Eigen::Index i = 0; i < T; ++i) out.x.row(i) += (1.0 - double(i) / double(std::max<Eigen::Index>(T - 1, 1))) * offset;
-  return out;
-}
 }  // namespace
 
 const std::vector<std::string>& variant_names() {
@@ -76,7 +72,7 @@ ShapeResult evaluate_shape(const std::filesystem::path& file, const std::vector<
                                                    gmr,
                                                    promp,
                                                    learning::reproduce_from_start(modes_gmr, multi, start),
-                                                   shifted_to_start(mean, start),
+                                                   learning::shifted_to_start(mean, start),
                                                    learning::reproduce_from_start(one_promp, single_promp, start),
                                                    learning::reproduce_from_start(modes_promp, multi_promp, start)};
     for (std::size_t v = 0; v < V; ++v) {
@@ -87,6 +83,110 @@ ShapeResult evaluate_shape(const std::filesystem::path& file, const std::vector<
     }
   }
   return s;
+}
+
+std::vector<ShapeResult> shapes_from_ab(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  if (!ab::has_sweep_index(dir.string()))
+    throw InvalidInput("--from-ab " + dir.string() + ": no " + ab::kSweepFile +
+                       " (expected the folder of `perspecta ab configs/experiments/lasa_learning.yaml --out DIR`, a "
+                       "sweep over the LASA files)");
+  const ab::SweepIndex index = ab::read_sweep_index(dir.string());
+  std::vector<ShapeResult> out;
+  for (const ab::SweepRun& run : index.runs) {
+    ShapeResult r;
+    r.shape = fs::path(run.value).stem().string();
+    std::vector<std::pair<std::string, std::string>> dirs;
+    for (const std::string& v : variant_names()) {
+      const fs::path vd = dir / run.folder / "variants" / v;
+      if (!fs::is_directory(vd))
+        throw InvalidInput("--from-ab " + dir.string() + ": " + r.shape + " has no variant " + v + " (" + vd.string() +
+                           "; expected the variants of configs/experiments/lasa_learning.yaml)");
+      dirs.emplace_back(v, vd.string());
+    }
+    const ab::RunMetrics rm = ab::load_run_directories(dirs);
+    const auto final_of = [&](const std::string& v, const std::string& metric) {
+      const auto& f = rm.variant(v).final_metrics;
+      const auto it = f.find(metric);
+      if (it == f.end())
+        throw InvalidInput("--from-ab " + dir.string() + ": " + r.shape + ", variant " + v + ": no final " + metric);
+      return it->second;
+    };
+    for (const std::string& v : variant_names()) r.rmse.push_back(final_of(v, "evaluate.rmse_aligned"));
+    r.modes = int(std::lround(final_of("multimodal_gmr", "learner.modes")));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+Summary summarise(const std::vector<ShapeResult>& rows) {
+  const std::size_t V = variant_names().size(), baseline = 1;   // dtw_mean
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Summary s;
+  std::vector<double> all(V, 0.0), single(V, 0.0), multi(V, 0.0);
+  s.below_dtw_mean.assign(V, 0);
+  for (const ShapeResult& r : rows) {
+    if (r.rmse.size() != V)
+      throw InvalidInput("LASA summary: " + r.shape + " has " + std::to_string(r.rmse.size()) + " variants, expected " +
+                         std::to_string(V));
+    const bool m = is_multi_pattern(r.shape);
+    ++s.shapes;
+    (m ? s.multi : s.single) += 1;
+    for (std::size_t v = 0; v < V; ++v) {
+      all[v] += r.rmse[v];
+      (m ? multi : single)[v] += r.rmse[v];
+      s.below_dtw_mean[v] += r.rmse[v] < r.rmse[baseline];
+    }
+  }
+  for (std::size_t v = 0; v < V; ++v) {
+    s.mean.push_back(s.shapes ? all[v] / s.shapes : nan);
+    s.mean_single.push_back(s.single ? single[v] / s.single : nan);
+    s.mean_multi.push_back(s.multi ? multi[v] / s.multi : nan);
+    s.multi_over_single.push_back(s.mean_multi[v] / s.mean_single[v]);
+  }
+  return s;
+}
+
+std::string lasa_table(const std::vector<ShapeResult>& rows) {
+  const auto fmt = [](double v, int decimals) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*f", decimals, v);
+    return std::string(b);
+  };
+  const auto& names = variant_names();
+  const std::size_t V = names.size(), baseline = 1;
+  std::ostringstream t;
+  t << "| shape | modes |";
+  for (const auto& n : names) t << " " << n << " |";
+  t << "\n|---|---:|";
+  for (std::size_t v = 0; v < V; ++v) t << "---:|";
+  t << "\n";
+  for (const auto& r : rows) {
+    t << "| " << r.shape << " | " << r.modes << " |";
+    for (std::size_t v = 0; v < V; ++v) t << " " << fmt(1000 * r.rmse[v], 2) << " |";
+    t << "\n";
+  }
+  const Summary s = summarise(rows);
+  const auto summary = [&](const std::string& label, const std::vector<double>& mean, int n) {
+    if (n == 0) return;
+    t << "| **" << label << "** (" << n << ") | |";
+    for (std::size_t v = 0; v < V; ++v) t << " **" << fmt(1000 * mean[v], 2) << "** |";
+    t << "\n";
+  };
+  summary("mean", s.mean, s.shapes);
+  summary("mean, single-pattern shapes", s.mean_single, s.single);
+  summary("mean, multi-pattern sets", s.mean_multi, s.multi);
+  t << "| **below the DTW mean** | |";
+  for (std::size_t v = 0; v < V; ++v)
+    t << " " << (v == baseline ? std::string("–") : std::to_string(s.below_dtw_mean[v]) + " / " + std::to_string(s.shapes))
+      << " |";
+  t << "\n";
+  if (s.single > 0 && s.multi > 0) {
+    t << "| **multi / single-pattern mean** | |";
+    for (std::size_t v = 0; v < V; ++v) t << " " << fmt(s.multi_over_single[v], 1) << "x |";
+    t << "\n";
+  }
+  return t.str();
 }
 
 }  // namespace perspecta::lasa

@@ -3,7 +3,9 @@
 // DTW-mean baseline and the new learners (GMR, ProMP, the multi-modal front end, ProMP
 // reproduced from the held-out start) by the RMSE along the DTW path to the held-out
 // demonstrations. Writes the table into docs/learning.md (between the lasa-table markers)
-// and the plots to docs/images/learning_<shape>.png.
+// and the plots to docs/images/learning_<shape>.png. With --from-ab DIR it only tabulates a
+// `perspecta ab configs/experiments/lasa_learning.yaml --out DIR` run (through core/ab; the
+// table of docs/learning.md is that one), without plots.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -67,9 +69,23 @@ int main(int argc, char** argv) {
   app.add_option("--train", train, "indices of the training demonstrations");
   app.add_flag("!--no-plots", plots, "skip the PNG plots");
   app.add_flag("!--no-docs", write_docs, "print the table only");
+  std::string from_ab;
+  app.add_option("--from-ab", from_ab,
+                 "tabulate a `perspecta ab configs/experiments/lasa_learning.yaml --out DIR` folder instead of "
+                 "learning here (the table only, no plots)");
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (!from_ab.empty()) {
+      const std::string table = lasa::lasa_table(lasa::shapes_from_ab(from_ab));
+      std::cout << table;
+      if (write_docs) {
+        const fs::path md = fs::path(docs) / "learning.md";
+        replace_block(md, table);
+        std::cout << "wrote " << md.string() << "\n";
+      }
+      return 0;
+    }
     std::vector<fs::path> files;
     if (!fs::is_directory(data)) throw InvalidInput(data + ": no such folder (set PERSPECTA_DATA or --data)");
     for (const auto& e : fs::directory_iterator(data))
@@ -135,43 +151,7 @@ int main(int argc, char** argv) {
 
     // The table, RMSE along the DTW path in millimetres, mean over the held-out demonstrations.
     std::ostringstream t;
-    t << "| shape | modes |";
-    for (const auto& n : names) t << " " << n << " |";
-    t << "\n|---|---:|";
-    for (std::size_t v = 0; v < V; ++v) t << "---:|";
-    t << "\n";
-    std::vector<double> all(V, 0.0), single(V, 0.0), multi(V, 0.0);
-    std::vector<int> wins(V, 0);
-    int n_single = 0, n_multi = 0;
-    for (const auto& r : rows) {
-      t << "| " << r.shape << " | " << r.modes << " |";
-      const bool m = lasa::is_multi_pattern(r.shape);
-      (m ? n_multi : n_single) += 1;
-      for (std::size_t v = 0; v < V; ++v) {
-        t << " " << fmt(1000 * r.rmse[v]) << " |";
-        all[v] += r.rmse[v];
-        (m ? multi : single)[v] += r.rmse[v];
-        wins[v] += r.rmse[v] < r.rmse[baseline];
-      }
-      t << "\n";
-    }
-    auto summary = [&](const std::string& label, const std::vector<double>& sum, int n) {
-      if (n == 0) return;
-      t << "| **" << label << "** (" << n << ") | |";
-      for (std::size_t v = 0; v < V; ++v) t << " **" << fmt(1000 * sum[v] / n) << "** |";
-      t << "\n";
-    };
-    summary("mean", all, int(rows.size()));
-    summary("mean, single-pattern shapes", single, n_single);
-    summary("mean, multi-pattern sets", multi, n_multi);
-    t << "| **below the DTW mean** | |";
-    for (std::size_t v = 0; v < V; ++v) t << " " << (v == baseline ? std::string("–") : std::to_string(wins[v]) + " / " + std::to_string(rows.size())) << " |";
-    t << "\n";
-    if (n_single > 0 && n_multi > 0) {
-      t << "| **multi / single-pattern mean** | |";
-      for (std::size_t v = 0; v < V; ++v) t << " " << fmt((multi[v] / n_multi) / (single[v] / n_single), 1) << "x |";
-      t << "\n";
-    }
+    t << lasa::lasa_table(rows);
     std::cout << "\n" << t.str();
     if (write_docs) {
       const fs::path md = fs::path(docs) / "learning.md";

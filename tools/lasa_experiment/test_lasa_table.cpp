@@ -1,7 +1,7 @@
 // The LASA table of docs/learning.md at its measured level, on four of its 20 shapes (CI
-// time; `lasa_experiment` makes the full table, `perspecta ab
-// configs/experiments/lasa_learning.yaml` all but its dtw_mean_from_start column and the mode
-// count for all 20). The expected table is kTable, one place for both tests. The learners are deterministic (fixed
+// time; `perspecta ab configs/experiments/lasa_learning.yaml` and `lasa_experiment
+// --from-ab DIR` make the full table, every column, the mode count and the summary rows).
+// The expected table is kTable (and kModes, kSummary), one place for both tests. The learners are deterministic (fixed
 // initialisation, no random numbers): run-to-run spread 0, so the tolerance (1 % or
 // 0.01 mm) only absorbs floating-point differences between builds. Needs
 // ${PERSPECTA_DATA}/lasa-handwriting; skips, naming it, without.
@@ -20,6 +20,7 @@
 #include "lasa_evaluation.hpp"
 #include "perspecta/ab/run_directory.hpp"
 #include "perspecta/data.hpp"
+#include "perspecta/errors.hpp"
 
 namespace fs = std::filesystem;
 
@@ -43,12 +44,39 @@ const std::map<std::string, std::map<std::string, double>> kTable = {
 
 const std::map<std::string, int> kModes = {{"GShape", 1}, {"Multi_Models_2", 2}, {"Sharpc", 1}, {"Spoon", 1}};
 
+// The summary rows over these four shapes (3 single-pattern, 1 multi-pattern set), per
+// variant: below the DTW mean (of 4, unrounded) and multi / single-pattern mean, measured
+// 2026-12-22 (the same in both tests). Over all 20 shapes docs/learning.md has the same rows
+// (e.g. promp_from_start 17 / 20 and 1.9x); these are their subset's values. On this subset
+// the multi-pattern set is easier than the single-pattern mean for the start- and mode-aware
+// variants (ratio < 1), unlike over all 20: the 2x goal is asserted only as measured here.
+const std::map<std::string, std::pair<int, double>> kSummary = {
+    {"hmm_keypoints", {1, 11.42}},      {"dtw_mean", {0, 11.89}},
+    {"gmr", {3, 11.83}},                {"promp", {1, 11.89}},
+    {"multimodal_gmr", {3, 0.577}},     {"dtw_mean_from_start", {4, 9.65}},
+    {"promp_from_start", {2, 0.401}},   {"multimodal_promp_from_start", {2, 0.495}},
+};
+
+void expect_summary(const std::vector<perspecta::lasa::ShapeResult>& rows) {
+  const perspecta::lasa::Summary s = perspecta::lasa::summarise(rows);
+  const auto& names = perspecta::lasa::variant_names();
+  EXPECT_EQ(s.shapes, 4);
+  EXPECT_EQ(s.multi, 1);
+  for (std::size_t v = 0; v < names.size(); ++v) {
+    if (!kSummary.count(names[v])) continue;
+    const auto& [below, ratio] = kSummary.at(names[v]);
+    EXPECT_EQ(s.below_dtw_mean[v], below) << names[v];
+    EXPECT_NEAR(s.multi_over_single[v], ratio, std::max(0.006, 0.01 * ratio)) << names[v];
+  }
+}
+
 }  // namespace
 
 TEST(LasaTable, FourShapesAtTheirMeasuredLevel) {
   const fs::path data = perspecta::data_path("lasa-handwriting");
   if (!fs::is_directory(data)) GTEST_SKIP() << "needs " << data.string() << " (set PERSPECTA_DATA)";
   const auto& names = perspecta::lasa::variant_names();
+  std::vector<perspecta::lasa::ShapeResult> rows;
   for (const auto& [shape, expected] : kTable) {
     const perspecta::lasa::ShapeResult r = perspecta::lasa::evaluate_shape(data / (shape + ".mat"), {0, 1, 2, 3, 4});
     EXPECT_EQ(r.modes, kModes.at(shape)) << shape;
@@ -58,15 +86,18 @@ TEST(LasaTable, FourShapesAtTheirMeasuredLevel) {
       // Table values are rounded to 0.01 mm.
       EXPECT_NEAR(1000 * r.rmse[v], want, std::max(0.006, 0.01 * want)) << shape << " " << names[v];
     }
+    rows.push_back(r);
   }
+  expect_summary(rows);
 }
 
 // The same four rows through the graph: configs/experiments/lasa_learning.yaml with
 // `--variants` naming these four of its sweep's values (the same runs as in the whole sweep),
-// run by `perspecta ab`; each shape's final evaluate.rmse_aligned per variant from its
-// report.json. Deterministic; the graph equals the tool at the table's rounding except
-// Multi_Models_2 multimodal_promp_from_start (1.139 mm against 1.15: 0.9 %, inside the 1 %
-// tolerance).
+// run by `perspecta ab`, read by `lasa_experiment`'s shapes_from_ab (core/ab): every column
+// (the eight variants' final evaluate.rmse_aligned), the mode count (multimodal_gmr's
+// learner.modes) and the summary rows. Deterministic; the graph equals the tool at the
+// table's rounding except Multi_Models_2 multimodal_promp_from_start (1.139 mm against 1.15:
+// 0.9 %, inside the 1 % tolerance).
 TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
   const fs::path data = perspecta::data_path("lasa-handwriting");
   if (!fs::is_directory(data)) GTEST_SKIP() << "needs " << data.string() << " (set PERSPECTA_DATA)";
@@ -80,22 +111,29 @@ TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
                           "/configs/experiments/lasa_learning.yaml --variants '" + values + "' --quiet --out " +
                           (dir / "ab").string() + " > " + (dir / "log.txt").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const perspecta::ab::SweepIndex index = perspecta::ab::read_sweep_index((dir / "ab").string());
-  ASSERT_EQ(index.runs.size(), kTable.size());
-  for (const perspecta::ab::SweepRun& run : index.runs) {
-    const std::string shape = fs::path(run.value).stem().string();
-    ASSERT_TRUE(kTable.count(shape)) << run.value;
-    std::ifstream rj(dir / "ab" / run.folder / "report" / "report.json");
-    const nlohmann::json report = nlohmann::json::parse(rj);
-    const auto& rmse = report["final_metrics"]["evaluate.rmse_aligned"]["values"];
-    int variants = 0;
-    for (const auto& [variant, want] : kTable.at(shape)) {
-      if (variant == "dtw_mean_from_start") continue;   // not a node: only in lasa_experiment
-      ASSERT_TRUE(rmse.contains(variant)) << shape << " " << variant;
-      EXPECT_NEAR(1000 * rmse[variant].get<double>(), want, std::max(0.006, 0.01 * want)) << shape << " " << variant;
-      ++variants;
+  const std::vector<perspecta::lasa::ShapeResult> rows = perspecta::lasa::shapes_from_ab(dir / "ab");
+  ASSERT_EQ(rows.size(), kTable.size());
+  const auto& names = perspecta::lasa::variant_names();
+  for (const perspecta::lasa::ShapeResult& r : rows) {
+    ASSERT_TRUE(kTable.count(r.shape)) << r.shape;
+    EXPECT_EQ(r.modes, kModes.at(r.shape)) << r.shape;
+    ASSERT_EQ(r.rmse.size(), names.size());
+    for (std::size_t v = 0; v < names.size(); ++v) {
+      const double want = kTable.at(r.shape).at(names[v]);
+      EXPECT_NEAR(1000 * r.rmse[v], want, std::max(0.006, 0.01 * want)) << r.shape << " " << names[v];
     }
-    EXPECT_EQ(variants, 7) << shape;
   }
+  expect_summary(rows);
   fs::remove_all(dir);
+}
+
+// A folder that is not a lasa_learning.yaml ab run is a clear error naming it.
+TEST(LasaTable, NotAnAbRunIsAClearError) {
+  const fs::path dir = fs::temp_directory_path() / ("perspecta-test-lasa-notab-" + std::to_string(::getpid()));
+  try {
+    perspecta::lasa::shapes_from_ab(dir);
+    FAIL() << "no error";
+  } catch (const perspecta::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("--from-ab " + dir.string() + ": no sweep.json"), std::string::npos) << e.what();
+  }
 }

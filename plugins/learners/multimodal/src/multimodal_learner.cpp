@@ -1,5 +1,9 @@
 #include "perspecta/learning/multimodal_learner.hpp"
 
+#include <algorithm>
+#include <string>
+
+
 #include "perspecta/errors.hpp"
 #include "perspecta/learning/trajectory_learner.hpp"
 
@@ -43,10 +47,28 @@ MultimodalResult learn_multimodal(std::vector<Demonstration> demos, const Multim
   return r;
 }
 
+Demonstration shifted_to_start(const Demonstration& d, const Eigen::RowVectorXd& start) {
+  if (start.size() != d.x.cols())
+    throw InvalidInput("shifted_to_start: the start has " + std::to_string(start.size()) + " columns, the trajectory " +
+                       std::to_string(d.x.cols()));
+  Demonstration out = d;
+  if (d.x.rows() == 0) return out;
+  const Eigen::RowVectorXd offset = start - d.x.row(0);
+  const Eigen::Index T = d.x.rows();
+  for (Eigen::Index i = 0; i < T; ++i)
+    out.x.row(i) += (1.0 - double(i) / double(std::max<Eigen::Index>(T - 1, 1))) * offset;
+  return out;
+}
+
 Demonstration reproduce_from_start(const MultimodalResult& r, const MultimodalOptions& o,
                                    const Eigen::RowVectorXd& start) {
   const int mode = nearest_start(r.generalised, start);
-  if (o.model != ModeModel::promp || o.start_sigma <= 0) return r.generalised[std::size_t(mode)];
+  if (o.model != ModeModel::promp || o.start_sigma <= 0) {
+    if (!o.shift_to_start) return r.generalised[std::size_t(mode)];
+    Demonstration d = shifted_to_start(r.generalised[std::size_t(mode)], start);
+    d.name = "mode " + std::to_string(mode) + " moved to the start";
+    return d;
+  }
   Demonstration d = promp_from_start(r.promp[std::size_t(mode)], start, o.start_sigma, o.promp.output_samples);
   d.name = "mode " + std::to_string(mode) + " from start";
   return d;

@@ -71,6 +71,29 @@ TEST(MultimodalLearner, ReproducesTheModeThatStartsNearest) {
   }
 }
 
+// shifted_to_start: the first sample moves to the start, the last stays, the weight in
+// between falls linearly (docs/learning.md, dtw_mean_from_start).
+TEST(MultimodalLearner, ShiftedToStartFadesTheOffsetToTheEnd) {
+  const Demonstration d = pattern(+1, 0, 101);
+  const Eigen::RowVectorXd start = d.x.row(0) + Eigen::RowVector2d(0.02, -0.01);
+  const Demonstration s = shifted_to_start(d, start);
+  EXPECT_LT((s.x.row(0) - start).norm(), 1e-12);
+  EXPECT_LT((s.x.row(100) - d.x.row(100)).norm(), 1e-12);
+  EXPECT_LT((s.x.row(50) - d.x.row(50) - 0.5 * Eigen::RowVector2d(0.02, -0.01)).norm(), 1e-12);
+  EXPECT_THROW(shifted_to_start(d, Eigen::RowVectorXd::Zero(3)), perspecta::InvalidInput);
+  // Through the learner: a single dtw_mean mode with shift_to_start starts at the start.
+  MultimodalOptions o;
+  o.model = ModeModel::dtw_mean;
+  o.modes.max_modes = 1;
+  o.shift_to_start = true;
+  const MultimodalResult r = learn_multimodal({pattern(+1, 0), pattern(+1, 1), pattern(+1, 2)}, o);
+  const Demonstration rep = reproduce_from_start(r, o, start);
+  EXPECT_LT((rep.x.row(0) - start).norm(), 1e-12);
+  EXPECT_LT((rep.x.row(rep.x.rows() - 1) - r.generalised[0].x.row(rep.x.rows() - 1)).norm(), 1e-12);
+  o.shift_to_start = false;
+  EXPECT_GT((reproduce_from_start(r, o, start).x.row(0) - start).norm(), 0.005);
+}
+
 TEST(MultimodalLearner, BadOptionsAreClearErrors) {
   MultimodalOptions o;
   o.modes.min_silhouette = 0.0;
@@ -97,6 +120,12 @@ TEST(MultimodalNode, EmitsModesReproductionsAndWritesModesYaml) {
   EXPECT_EQ(modes->trajectories.size(), 2u);
   ASSERT_EQ(reps->trajectories.size(), 1u);
   EXPECT_LT(std::abs(reps->trajectories[0].samples(0, 1) - starts->trajectories[0].samples(0, 1)), 1e-3);
+  const auto metrics = h.output<perspecta::Metrics>("metrics");
+  ASSERT_TRUE(metrics);
+  ASSERT_EQ(metrics->values.size(), 2u);
+  EXPECT_EQ(metrics->values[0], (std::pair<std::string, double>{"modes", 2.0}));
+  EXPECT_EQ(metrics->values[1].first, "silhouette");
+  EXPECT_GE(metrics->values[1].second, 0.5);   // the cut is made only from 0.5 on
   std::ifstream in(dir / "learner" / "modes.yaml");
   if (!in) in.open(dir / "modes.yaml");
   std::stringstream text;

@@ -1,9 +1,10 @@
 // learner.multimodal: the multi-modal front end as a node (thin adapter). Collects whole
 // demonstrations, clusters them into modes, learns one model per mode, and emits at the end
 // of the stream: `generalised` (the largest mode's trajectory), `modes` (every mode's),
-// `reproductions` (one per trajectory on `starts`: reproduced from its first sample) and
-// `aligned` (the demonstrations used). The modes and their members go to modes.yaml in the
-// node's run folder.
+// `reproductions` (one per trajectory on `starts`: reproduced from its first sample),
+// `aligned` (the demonstrations used) and `metrics` (the number of modes found and the
+// cut's mean silhouette, recorded by the runtime as whole-run metrics <node>.modes and
+// <node>.silhouette). The modes and their members go to modes.yaml in the node's run folder.
 #pragma once
 
 #include <fstream>
@@ -11,6 +12,7 @@
 
 #include "perspecta/learning/multimodal_learner.hpp"
 #include "perspecta/learning/trajectory_convert.hpp"
+#include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/trajectory.hpp"
 #include "perspecta/node.hpp"
 
@@ -32,6 +34,8 @@ class MultimodalLearner : public Node {
     s.output<TrajectorySet>("modes", "every mode's generalised trajectory, largest first (end of stream)");
     s.output<TrajectorySet>("reproductions", "one trajectory per start on 'starts' (end of stream)");
     s.output<TrajectorySet>("aligned", "the demonstrations as used for learning (end of stream)");
+    s.output<Metrics>("metrics", "modes (the number of modes found) and silhouette (the cut's mean silhouette; NaN "
+                                 "for one mode) at the end of the stream");
     s.param(model_, "model", "the model learned per mode", "gmr").choices({"dtw_mean", "gmr", "promp"});
     s.param(min_silhouette_, "min_silhouette", "split into modes only if the best cut's mean silhouette reaches this",
             0.5)
@@ -40,6 +44,10 @@ class MultimodalLearner : public Node {
     s.param(start_sigma_, "start_sigma",
             "promp: condition on the start with this standard deviation (column units; 0: the mode's mean)", 0.0)
         .range(0, 1e6);
+    s.param(shift_to_start_, "shift_to_start",
+            "reproductions not conditioned on the start (dtw_mean, gmr, promp with start_sigma 0): move the mode's "
+            "trajectory to the start, the offset fading linearly to 0 at its end (false: the mode as learned)",
+            false);
     s.param(components_, "components", "gmr: Gaussian components per mode", 8).range(1, 200);
     s.param(basis_, "basis", "promp: basis functions", 20).range(2, 1000);
     s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the longer sequence (-1: none)", -1.0)
@@ -69,6 +77,7 @@ class MultimodalLearner : public Node {
     o.promp.basis = basis_;
     o.promp.dtw_band = dtw_band_;
     o.start_sigma = start_sigma_;
+    o.shift_to_start = shift_to_start_;
     o.angle_columns = learning::angle_columns(dims);
     const learning::MultimodalResult r = learning::learn_multimodal(learning::to_demonstrations(demos_), o);
     TrajectorySet modes, reproductions, used;
@@ -89,6 +98,10 @@ class MultimodalLearner : public Node {
     c.emit("modes", std::move(modes));
     c.emit("reproductions", std::move(reproductions));
     c.emit("aligned", std::move(used));
+    Metrics m;
+    m.set("modes", double(r.generalised.size()));
+    m.set("silhouette", r.modes.silhouette);
+    c.emit("metrics", std::move(m));
   }
 
  private:
@@ -111,6 +124,7 @@ class MultimodalLearner : public Node {
 
   std::string model_ = "gmr";
   double min_silhouette_ = 0.5, start_sigma_ = 0.0, dtw_band_ = -1.0;
+  bool shift_to_start_ = false;
   int max_modes_ = 4, components_ = 8, basis_ = 20;
   std::vector<Trajectory> demos_, starts_;
   std::filesystem::path modes_file_;
