@@ -83,12 +83,12 @@ TEST(Experiments, Level2Fig7SidesWithExactAndNoisyHeads) {
   }
 }
 
-// Paper B tracking on the 5 synthetic demonstrations (docs/tracking.md, "Through perspecta
-// ab"): four variants of the config on the first 372 of its 930 frames (the trackers are
-// causal, so these frames are those of the full run; the docs list their figures beside
-// the full table). About 30 s of CPU, mostly the source's rendering.
+// Paper B tracking on the 5 synthetic demonstrations (docs/tracking.md, "Result"): five
+// variants of the config on the first 372 of its 930 frames (the trackers are causal, so
+// these frames are those of the full run; the docs list their figures beside the full
+// table). About 30 s of CPU, mostly the source's rendering.
 TEST(Experiments, TrackingOnTheDemonstrations) {
-  const auto report = run_ab("tracking_demos", "--variants weighted,unweighted,csrt,pose_on_truth --frames 372");
+  const auto report = run_ab("tracking_demos", "--variants weighted,unweighted,csrt,pose_on_truth,pose_on_truth_surface_axis --frames 372");
   ASSERT_FALSE(report.is_null());
   const auto stat = [&](const std::string& metric, const std::string& v, const std::string& what) {
     return report["metrics"]["evaluate." + metric]["per_variant"][v][what].get<double>();
@@ -109,6 +109,9 @@ TEST(Experiments, TrackingOnTheDemonstrations) {
   // The pose method alone on the true track (Eq. 6-8): 0.30 mm, 2.71°.
   EXPECT_NEAR(stat("position_error_mm", "pose_on_truth", "mean"), 0.298, 0.0005);
   EXPECT_NEAR(stat("orientation_error_deg", "pose_on_truth", "mean"), 2.713, 0.0005);
+  // The surface axis (axis: surface) is not better: 2.965° on the same frames.
+  EXPECT_NEAR(stat("orientation_error_deg", "pose_on_truth_surface_axis", "mean"), 2.965, 0.0005);
+  EXPECT_NEAR(stat("position_error_mm", "pose_on_truth_surface_axis", "mean"), 0.298, 0.0005);
 }
 
 // Paper B end to end at the source's default spatial variation (docs/learning.md,

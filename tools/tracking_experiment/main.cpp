@@ -4,8 +4,8 @@
 //   tracking_experiment --docs docs [--seed 1] [--demos 5]
 //
 // Every tracker and the pose estimator run as their nodes (through the test harness,
-// exactly as in configs/tracking_ab.yaml), each started from the demonstrator's selection
-// on the first frame of every demonstration.
+// with the parameters of configs/experiments/tracking_demos.yaml's variants), each started
+// from the demonstrator's selection on the first frame of every demonstration.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -77,25 +77,11 @@ struct Series6 {   // estimated and true pose per frame of one demonstration
   std::vector<Eigen::Vector3d> p, rpy, p_true, rpy_true;
 };
 
-double mean_of(const std::vector<double>& v) {
-  double s = 0;
-  int n = 0;
-  for (double x : v)
-    if (std::isfinite(x)) s += x, ++n;
-  return n ? s / n : NAN;
-}
-double median_of(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return NAN;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-double max_of(const std::vector<double>& v) {
-  double m = NAN;
-  for (double x : v)
-    if (std::isfinite(x)) m = std::isfinite(m) ? std::max(m, x) : x;
-  return m;
-}
+// Mean, median and maximum of the finite values: core/ab's describe (one implementation of
+// the statistics; the median interpolates between the middle two of an even count).
+double mean_of(const std::vector<double>& v) { return ab::describe(v).mean; }
+double median_of(const std::vector<double>& v) { return ab::describe(v).median; }
+double max_of(const std::vector<double>& v) { return ab::describe(v).max; }
 std::string num(double v, int prec = 1) {
   if (!std::isfinite(v)) return "–";
   std::ostringstream s;
@@ -163,12 +149,29 @@ std::string ab_section(const fs::path& dir) {
   if (std::isfinite(u))
     md << "; the unweighted tracker drifts by " << num(u, 1) << " px on average (lost on "
        << num(100.0 * mean("unweighted", "lost"), 1) << "% of the frames)";
+  // Every column on which KCF is worse than the weighted tracker (issue 15: worse is said).
+  if (rm.has_variant("kcf")) {
+    std::vector<std::string> worse;
+    const auto cmp = [&](const std::string& metric, const std::string& what, const std::string& unit, int prec) {
+      const double k = mean("kcf", metric), wt = mean("weighted", metric);
+      if (k > wt) worse.push_back(what + " " + num(k, prec) + unit + " against " + num(wt, prec) + unit);
+    };
+    cmp("centre_error_px", "mean centre error", " px", 2);
+    cmp("lost", "share of frames lost", "", 3);
+    cmp("position_error_mm", "position error", " mm", 2);
+    cmp("orientation_error_deg", "orientation error", "°", 2);
+    if (!worse.empty()) {
+      md << "; **KCF is worse than the weighted tracker** on ";
+      for (std::size_t i = 0; i < worse.size(); ++i)
+        md << (i ? (i + 1 == worse.size() ? " and " : ", ") : "") << worse[i];
+    }
+  }
   md << ".\n\nThe test (`Experiments.TrackingOnTheDemonstrations`) keeps within a minute of CPU by running the first "
      << kTestFrames << " frames of the same recording (`--frames " << kTestFrames
      << "`; the trackers are causal, so these frames are the same as in the full run) and asserts their figures:\n\n"
         "| variant (first " << kTestFrames << " frames) | centre error mean / max [px] | frames lost | position error "
         "mean [mm] | orientation error mean [deg] |\n|---|---|---|---|---|\n";
-  for (const char* v : {"weighted", "unweighted", "csrt", "pose_on_truth"}) {
+  for (const char* v : {"weighted", "unweighted", "csrt", "pose_on_truth", "pose_on_truth_surface_axis"}) {
     if (!rm.has_variant(v)) continue;
     const ab::Descriptive c = ab::describe(values(v, "centre_error_px", kTestFrames));
     double lost = 0;
@@ -185,6 +188,29 @@ std::string ab_section(const fs::path& dir) {
        << num(pi, 2) << "°).";
   md << "\n";
   return md.str();
+}
+
+// The pose method alone (pose_on_truth, pose_on_truth_surface_axis) of the ab run: position
+// and orientation errors, through core/ab.
+struct PoseOnTruth {
+  ab::Descriptive pos_image, ori_image, pos_surface, ori_surface;
+};
+PoseOnTruth pose_on_truth_from_ab(const fs::path& dir) {
+  for (const char* v : {"pose_on_truth", "pose_on_truth_surface_axis"})
+    if (!fs::is_directory(dir / "variants" / v))
+      throw InvalidInput("--ab " + dir.string() + ": no variants/" + v + " (a run of configs/experiments/tracking_demos.yaml)");
+  const ab::RunMetrics rm =
+      ab::load_run_directories({{"pose_on_truth", (dir / "variants" / "pose_on_truth").string()},
+                                {"pose_on_truth_surface_axis", (dir / "variants" / "pose_on_truth_surface_axis").string()}});
+  const auto d = [&](const std::string& v, const std::string& metric) {
+    std::vector<double> x;
+    const auto& m = rm.variant(v).metrics;
+    if (const auto it = m.find("evaluate." + metric); it != m.end())
+      for (const auto& [f, y] : it->second) x.push_back(y);
+    return ab::describe(x);
+  };
+  return {d("pose_on_truth", "position_error_mm"), d("pose_on_truth", "orientation_error_deg"),
+          d("pose_on_truth_surface_axis", "position_error_mm"), d("pose_on_truth_surface_axis", "orientation_error_deg")};
 }
 
 }  // namespace
@@ -505,7 +531,8 @@ int main(int argc, char** argv) {
     };
     std::ostringstream n;
     n << "Between the two draws the weighted tracker's mean centre error moves from " << num(tool_mean(0), 2)
-      << " px (the table above) to " << num(ab_mean("weighted"), 2) << " px; the unweighted tracker's drift moves from "
+      << " px (the tool's loop, the table above) to " << num(ab_mean("weighted"), 2)
+      << " px (the graph, \"Result\"); the unweighted tracker's drift moves from "
       << num(tool_mean(1), 1) << " to " << num(ab_mean("unweighted"), 1)
       << " px: how far the template drifts depends on when the background takes it over, so the drift's size is a "
          "property of the draw, the drift itself is not.\n";
@@ -530,7 +557,25 @@ int main(int argc, char** argv) {
         "colour noise. Each tracker starts from the demonstrator's selection on the first frame (the true box "
         "enlarged by 15% per side, so that it holds background as in the paper's Fig. 1b, and a click within "
         "±1 px of the marker).\n\n";
-  md << "## Result\n\n"
+  if (!ab_table.empty())
+    md << "## Result (through `perspecta ab`)\n\n"
+          "`perspecta ab configs/experiments/tracking_demos.yaml` runs the trackers and `pose.rgbd_object` as nodes of "
+          "one graph, on one recording of the source replayed into every variant (table from its run folder, through "
+          "core/ab; " << ab_frames(ab_dir) << " frames of 5 demonstrations; centre error: distance between the tracked "
+          "and the true box centre; lost: centre error above 10 px or the tracker reports failure; position and "
+          "orientation errors of `pose.rgbd_object` run on each variant's track, against the true T_K_O). "
+          "`pose_on_truth*` run the pose method alone on the true track (their centre and point columns are the "
+          "weighted tracker's). Asserted on its first " << kTestFrames << " frames (the second table) by "
+          "`Experiments.TrackingOnTheDemonstrations` (tests/integration/test_experiments.cpp); the whole run's "
+          "figures, kcf and the θ rows are not asserted.\n\n"
+       << ab_table << "\n";
+  md << (ab_table.empty() ? "## Result\n\n" : "### The tool's own loop: per demonstration and CPU time (not a graph)\n\n")
+     << (ab_table.empty() ? std::string()
+                          : "`tracking_experiment` also runs the four trackers itself (the same nodes through the test "
+                            "harness, seed " + std::to_string(seed) + ") for what no node of the graph emits: the worst "
+                            "centre error per demonstration (`eval.tracking` emits no demonstration index), the CPU "
+                            "time per frame (the runtime records wall latency) and the plots below. Not asserted; another "
+                            "draw than the graph's.\n\n")
      << "Over all " << demos << " demonstrations (centre error: distance between the tracked and the true box "
         "centre; lost: centre error above 10 px or the tracker reports failure; position and orientation "
         "errors of `pose.rgbd_object` run on each tracker's output, against the true T_K_O):\n\n"
@@ -575,35 +620,38 @@ int main(int argc, char** argv) {
         "template inherits the background of the last match, and once the object is lifted over the cluttered "
         "table the background pixels pull the match off the object. CSRT and KCF do not replace their model "
         "wholesale each frame. " << comparison << "\n\n"
-     << (ab_table.empty() ? std::string()
-                          : "### Through `perspecta ab` (the asserted figures)\n\n"
-                            "`perspecta ab configs/experiments/tracking_demos.yaml` runs the same trackers and "
-                            "`pose.rgbd_object` as nodes of one graph, on one recording of the source replayed into "
-                            "every variant (table from its run folder, through core/ab). The runtime seeds the "
-                            "source from the run's seed and the node's name, so its 5 demonstrations are another "
-                            "draw than this page's `--seed` (" + std::to_string(ab_frames(ab_dir)) +
-                                " frames): comparing the two tables shows how much each figure depends on the draw. "
-                                "`pose_on_truth*` run the pose method alone on the true track (their centre and "
-                                "point columns are the weighted tracker's). Asserted by `Experiments.Tracking*` "
-                                "(tests/integration/test_experiments.cpp).\n\n" +
-                                ab_table + "\n" + draw_note + "\n")
+     << draw_note << "\n"
      << "![A late frame of demonstration 1 with every tracker's box; below, the weighted tracker's templates and "
         "depth weight masks along the demonstration (paper Fig. 4b, c)](images/tracking_example.png)\n\n";
-  md << "## Pose (Eq. 6–8)\n\n"
-     << "`pose.rgbd_object` on the true track (the pose method alone, all frames of all demonstrations):\n\n"
-     << "| principal axis | position error mean / median [mm] | orientation error mean / median [deg] |\n"
-        "|---|---|---|\n"
-     << "| image (paper, Eq. 8; default) | " << num(mean_of(truth_pos_image)) << " / " << num(median_of(truth_pos_image))
-     << " | " << num(mean_of(truth_ori_image)) << " / " << num(median_of(truth_ori_image)) << " |\n"
-     << "| surface (`axis: surface`) | " << num(mean_of(truth_pos_surface)) << " / "
-     << num(median_of(truth_pos_surface)) << " | " << num(mean_of(truth_ori_surface)) << " / "
-     << num(median_of(truth_ori_surface)) << " |\n\n"
-     << (mean_of(truth_ori_surface) > mean_of(truth_ori_image) || median_of(truth_ori_surface) > median_of(truth_ori_image)
-             ? "The surface axis, meant to correct the foreshortened image axis, is **not better**: its orientation "
-               "error is " + num(mean_of(truth_ori_surface), 2) + "° / " + num(median_of(truth_ori_surface), 2) +
-                   "° (mean / median) against the image axis's " + num(mean_of(truth_ori_image), 2) + "° / " +
-                   num(median_of(truth_ori_image), 2) + "°.\n\n"
-             : std::string())
+  {
+    // From the graph when its run folder is given, else from the tool's loop.
+    PoseOnTruth pt;
+    if (!ab_dir.empty()) {
+      pt = pose_on_truth_from_ab(ab_dir);
+    } else {
+      pt = {ab::describe(truth_pos_image), ab::describe(truth_ori_image), ab::describe(truth_pos_surface),
+            ab::describe(truth_ori_surface)};
+    }
+    md << "## Pose (Eq. 6–8)\n\n"
+       << "`pose.rgbd_object` on the true track (the pose method alone, all frames of all demonstrations; "
+       << (ab_dir.empty() ? std::string("the tool's loop")
+                          : std::string("the graph's `pose_on_truth` and `pose_on_truth_surface_axis` variants, asserted "
+                                        "in part by `Experiments.TrackingOnTheDemonstrations`"))
+       << "):\n\n"
+       << "| principal axis | position error mean / median [mm] | orientation error mean / median [deg] |\n"
+          "|---|---|---|\n"
+       << "| image (paper, Eq. 8; default) | " << num(pt.pos_image.mean, 2) << " / " << num(pt.pos_image.median, 2)
+       << " | " << num(pt.ori_image.mean, 2) << " / " << num(pt.ori_image.median, 2) << " |\n"
+       << "| surface (`axis: surface`) | " << num(pt.pos_surface.mean, 2) << " / " << num(pt.pos_surface.median, 2)
+       << " | " << num(pt.ori_surface.mean, 2) << " / " << num(pt.ori_surface.median, 2) << " |\n\n"
+       << (pt.ori_surface.mean > pt.ori_image.mean || pt.ori_surface.median > pt.ori_image.median
+               ? "The surface axis, meant to correct the foreshortened image axis, is **not better**: its orientation "
+                 "error is " + num(pt.ori_surface.mean, 2) + "° / " + num(pt.ori_surface.median, 2) +
+                     "° (mean / median) against the image axis's " + num(pt.ori_image.mean, 2) + "° / " +
+                     num(pt.ori_image.median, 2) + "°.\n\n"
+               : std::string());
+  }
+  md
      << "![Position and roll-pitch-yaw of the object in demonstration 1, estimated from the weighted tracker's "
         "track (solid) and true (dashed), as in the paper's Fig. 5](images/tracking_pose.png)\n\n";
   md << "## How it is implemented\n\n"
@@ -648,9 +696,10 @@ int main(int argc, char** argv) {
         "variation-free task, 181 samples at 30 fps, T_K_O per sample; columns x y z roll pitch yaw as "
         "`TrajectoryLearner` builds them from `ObjectPose`), and per frame the source's `truth_pose` output.\n\n"
      << "## Reproduce\n\n"
-     << "```\ncmake --build build --target tracking_experiment\nbuild/bin/tracking_experiment --docs docs\n"
-        "perspecta ab configs/experiments/tracking_demos.yaml --out runs/tracking   # the asserted table\n"
-        "build/bin/tracking_experiment --docs docs --ab runs/tracking               # this page with it\n```\n\n"
+     << "```\ncmake --build build --target tracking_experiment perspecta\n"
+        "perspecta ab configs/experiments/tracking_demos.yaml --out runs/tracking   # the Result and Pose tables\n"
+        "build/bin/tracking_experiment --docs docs --ab runs/tracking               # this page (and its own loop)\n"
+        "```\n\n"
      << "Template size in these demonstrations: " << template_w << "x" << template_h
      << " px (the selection); CPU time per frame measured on this run's thread (the machine was shared; see "
         "docs/benchmarks/tracking.md for the benchmark at 40–80 px).\n\n"
