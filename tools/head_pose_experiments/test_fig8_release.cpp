@@ -123,6 +123,35 @@ const std::map<std::pair<std::string, int>, std::string> kOwnCells = {
     {{"distance normalised", 2}, "60 / 2.9 / 3.4"},
     {{"distance normalised_skeleton", 2}, "60 / 3.1 / 3.5"},
 };
+// The same forest at 1.6 m (Fig. 5 / Fig. 8 tables) and the distance table's 1.3-2.4 m
+// columns (cells 2 to 5); update with kOwnCells. Measured with the same forest (the docs'
+// tables of 07:35 reproduced by this test at 09:30).
+const std::map<std::pair<std::string, int>, std::string> kOwnCellsFar = {
+    {{"fig5 original", 2}, "33/60"},
+    {{"fig5 original", 3}, "18.0"},
+    {{"fig5 normalised", 2}, "60/60"},
+    {{"fig5 normalised", 3}, "2.7"},
+    {{"fig5 normalised", 4}, "3.2"},
+    {{"fig5 normalised_skeleton", 3}, "3.3"},   // worse than normalised's 2.7
+    {{"fig8 original", 7}, "19.2"},
+    {{"fig8 normalised", 7}, "3.1"},
+    {{"fig8 normalised_skeleton", 7}, "3.7"},
+    {{"fig8 original vs normalised", 3}, "17"},
+    {{"fig8 original vs normalised", 5}, "15.4 [13.2, 19.0]"},
+    {{"fig8 original vs normalised", 9}, "0.031 (0.031)"},
+    {{"distance original", 2}, "60 / 12.3 / 12.9"},
+    {{"distance original", 3}, "33 / 18.0 / 19.2"},
+    {{"distance original", 4}, "0 / – / –"},
+    {{"distance original", 5}, "0 / – / –"},
+    {{"distance normalised", 2}, "60 / 2.9 / 3.3"},
+    {{"distance normalised", 3}, "60 / 2.7 / 3.1"},
+    {{"distance normalised", 4}, "60 / 3.2 / 3.6"},
+    {{"distance normalised", 5}, "60 / 3.1 / 3.5"},
+    {{"distance normalised_skeleton", 2}, "60 / 3.3 / 3.8"},
+    {{"distance normalised_skeleton", 3}, "60 / 3.3 / 3.7"},
+    {{"distance normalised_skeleton", 4}, "60 / 4.0 / 4.5"},
+    {{"distance normalised_skeleton", 5}, "60 / 4.4 / 4.9"},
+};
 
 }  // namespace
 
@@ -208,6 +237,17 @@ TEST(Fig8OwnAb, OneMetreGraphWithTheProjectsForest) {
     GTEST_SKIP() << "needs " << perspecta::data_path("makehuman").string();
   auto rows = rows_of("own", "scene=scenes/fig8_focal_points_1.0m.yaml", "1.0", "own");
   expect_cells(rows, kOwnCells);
+}
+
+// The project's forest at 1.3-2.4 m: kOwnCellsFar (update it with the forest). Needs
+// ${PERSPECTA_DATA}/makehuman. About 12 s of CPU, 1-2 min wall on the loaded machine.
+TEST(Fig8OwnAb, FartherDistancesWithTheProjectsForest) {
+  if (!fs::is_directory(perspecta::data_path("makehuman")))
+    GTEST_SKIP() << "needs " << perspecta::data_path("makehuman").string();
+  auto rows = rows_of("own", "scene=scenes/fig8_focal_points_1.3m.yaml,scene=scenes/fig8_focal_points_1.6m.yaml,"
+                      "scene=scenes/fig8_focal_points_2.0m.yaml,scene=scenes/fig8_focal_points_2.4m.yaml",
+                      "1.6", "own-far");
+  expect_cells(rows, kOwnCellsFar);
 }
 
 // A folder that is not an ab run of the Fig. 8 graph is a clear error naming it (exit code 2).
