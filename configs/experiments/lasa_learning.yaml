@@ -18,7 +18,8 @@
 #   promp_from_start             one ProMP conditioned on each held-out demonstration's start
 #   multimodal_promp_from_start  modes, a ProMP per mode, the nearest mode conditioned on the start
 # The "from start" variants use the held-out start (where the robot is when it reproduces
-# the task), nothing else of the held-out demonstrations.
+# the task), nothing else of the held-out demonstrations; each held-out demonstration is
+# scored against the reproduction from its own start (eval.trajectory pairing: in_order).
 # The shapes are a sweep over the source's file: `perspecta ab` runs the graph once per shape
 # (each shape's demonstrations recorded once and replayed into every variant;
 # DIR/sweep/file=..._<Shape>.mat/, indexed by DIR/sweep.json). The variants' final
@@ -77,12 +78,12 @@ variants:
   dtw_mean_from_start:
     learner: { plugin: learner.multimodal, params: { model: dtw_mean, max_modes: 1, shift_to_start: true },
                inputs: { starts: demos.held_out } }
-    evaluate: { inputs: { candidates: learner.reproductions } }
+    evaluate: { inputs: { candidates: learner.reproductions }, params: { pairing: in_order } }
   promp_from_start:
     learner: { plugin: learner.multimodal, params: { model: promp, max_modes: 1, start_sigma: 0.0001 },
                inputs: { starts: demos.held_out } }
-    evaluate: { inputs: { candidates: learner.reproductions } }
+    evaluate: { inputs: { candidates: learner.reproductions }, params: { pairing: in_order } }
   multimodal_promp_from_start:
     learner: { plugin: learner.multimodal, params: { model: promp, start_sigma: 0.0001 },
                inputs: { starts: demos.held_out } }
-    evaluate: { inputs: { candidates: learner.reproductions } }
+    evaluate: { inputs: { candidates: learner.reproductions }, params: { pairing: in_order } }

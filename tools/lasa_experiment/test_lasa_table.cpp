@@ -95,9 +95,10 @@ TEST(LasaTable, FourShapesAtTheirMeasuredLevel) {
 // `--variants` naming these four of its sweep's values (the same runs as in the whole sweep),
 // run by `perspecta ab`, read by `lasa_experiment`'s shapes_from_ab (core/ab): every column
 // (the eight variants' final evaluate.rmse_aligned), the mode count (multimodal_gmr's
-// learner.modes) and the summary rows. Deterministic; the graph equals the tool at the
-// table's rounding except Multi_Models_2 multimodal_promp_from_start (1.139 mm against 1.15:
-// 0.9 %, inside the 1 % tolerance).
+// learner.modes) and the summary rows. Deterministic; the graph equals the tool's loop in
+// every cell (the "from start" variants pair reproduction i with held-out i, eval.trajectory
+// `pairing: in_order`; with nearest-start pairing Multi_Models_2 multimodal_promp_from_start
+// was 1.139 mm against 1.15).
 TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
   const fs::path data = perspecta::data_path("lasa-handwriting");
   if (!fs::is_directory(data)) GTEST_SKIP() << "needs " << data.string() << " (set PERSPECTA_DATA)";

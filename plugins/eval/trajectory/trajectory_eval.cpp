@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "perspecta/learning/trajectory_convert.hpp"
 #include "perspecta/learning/trajectory_metrics.hpp"
@@ -32,9 +33,13 @@ Metrics trajectory_metrics(const Trajectory& trajectory, const std::vector<Traje
 }
 
 Metrics trajectory_metrics(const std::vector<Trajectory>& candidates, const std::vector<Trajectory>& references,
-                           const std::vector<std::string>& columns, double dtw_band) {
+                           const std::vector<std::string>& columns, double dtw_band, bool in_order) {
   if (references.empty()) throw InvalidInput("eval.trajectory: no reference trajectory to compare with");
   if (candidates.empty()) throw InvalidInput("eval.trajectory: no trajectory to evaluate");
+  if (in_order && candidates.size() != references.size())
+    throw InvalidInput("eval.trajectory: pairing in_order needs one candidate per reference, got " +
+                       std::to_string(candidates.size()) + " candidates for " + std::to_string(references.size()) +
+                       " references");
   std::vector<learning::Demonstration> gs;
   for (const auto& t : candidates) gs.push_back(learning::to_demonstration(select(t, columns, "trajectory")));
   Metrics m;
@@ -43,7 +48,9 @@ Metrics trajectory_metrics(const std::vector<Trajectory>& candidates, const std:
   for (std::size_t i = 0; i < references.size(); ++i) {
     const learning::Demonstration r = learning::to_demonstration(select(references[i], columns, "reference"));
     if (r.x.rows() == 0) throw InvalidInput("eval.trajectory: reference '" + references[i].name + "' is empty");
-    const int chosen = gs.size() == 1 || r.x.cols() != gs[0].x.cols() ? 0 : learning::nearest_start(gs, r.x.row(0));
+    const int chosen = in_order ? int(i)
+                       : gs.size() == 1 || r.x.cols() != gs[0].x.cols() ? 0
+                                                                       : learning::nearest_start(gs, r.x.row(0));
     const learning::Demonstration& g = gs[std::size_t(chosen)];
     if (r.x.cols() != g.x.cols())
       throw InvalidInput("eval.trajectory: reference '" + references[i].name + "' has " + std::to_string(r.x.cols()) +
@@ -78,9 +85,15 @@ void TrajectoryEvaluator::setup(Spec& s) {
   s.optional_input<Trajectory>("reference_trajectory", "one reference, e.g. the true trajectory");
   s.optional_input<TrajectorySet>("candidates",
                                   "several trajectories (a multi-modal learner's modes or reproductions), used instead of `trajectory`; "
-                                  "each reference is compared with the one starting nearest its first sample");
+                                  "each reference is compared with the one starting nearest its first sample (or, with "
+                                  "pairing in_order, candidate i with reference i)");
   s.output<Metrics>("metrics", "the distances (in the units of the compared columns)");
   s.param(columns_, "columns", "columns compared, by name (empty: all)", std::vector<std::string>{});
+  s.param(pairing_, "pairing",
+          "candidates: nearest_start (each reference against the candidate starting nearest it: modes) or in_order "
+          "(candidate i against reference i: reproductions made from the references' starts, in their order)",
+          "nearest_start")
+      .choices({"nearest_start", "in_order"});
   s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the longer sequence (-1: none)", -1.0)
       .range(-1, 1);
 }
@@ -104,7 +117,8 @@ void TrajectoryEvaluator::finish(Context& c) {
   if (refs.empty())
     throw InvalidInput(c.node_name() + ": no reference reached the evaluator (connect `reference` or "
                                        "`reference_trajectory`)");
-  Metrics m = candidates_ ? trajectory_metrics(candidates_->trajectories, refs, columns_, dtw_band_)
+  Metrics m = candidates_ ? trajectory_metrics(candidates_->trajectories, refs, columns_, dtw_band_,
+                                               pairing_ == "in_order")
                           : trajectory_metrics(*trajectory_, refs, columns_, dtw_band_);
   m.index = index_;
   c.emit("metrics", std::move(m));

@@ -104,6 +104,25 @@ TEST(TrajectoryMetrics, CandidatesAreMatchedByTheirStart) {
   EXPECT_LT(value(m, "rmse_aligned"), 0.02);
 }
 
+// pairing in_order: candidate i against reference i, even where another candidate starts
+// nearer (reproductions made from the references' own starts).
+TEST(TrajectoryMetrics, InOrderPairsCandidateIWithReferenceI) {
+  const Trajectory near0 = curve(200, 0.0, 0, "rep a"), near1 = curve(200, 0.005, 0, "rep b");
+  const std::vector<Trajectory> refs{curve(200, 0.004, 0, "a"), curve(200, 0.005, 0, "b")};
+  const Metrics nearest = eval::trajectory_metrics(std::vector<Trajectory>{near0, near1}, refs, {"x", "y"}, -1);
+  EXPECT_EQ(value(nearest, "candidate/a"), 1.0);   // rep b starts nearer a
+  const Metrics ordered = eval::trajectory_metrics(std::vector<Trajectory>{near0, near1}, refs, {"x", "y"}, -1, true);
+  EXPECT_EQ(value(ordered, "candidate/a"), 0.0);
+  EXPECT_EQ(value(ordered, "candidate/b"), 1.0);
+  EXPECT_NEAR(value(ordered, "rmse_aligned/a"), 0.004, 1e-3);
+  try {
+    eval::trajectory_metrics(std::vector<Trajectory>{near0}, refs, {"x", "y"}, -1, true);
+    FAIL() << "in_order with 1 candidate for 2 references";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("1 candidates for 2 references"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TrajectoryEvaluator, EmptyCandidatesAreAClearError) {
   perspecta::testing::Harness h(std::make_unique<eval::TrajectoryEvaluator>());
   h.open();

@@ -22,9 +22,11 @@ namespace perspecta::eval {
 Metrics trajectory_metrics(const Trajectory& trajectory, const std::vector<Trajectory>& references,
                            const std::vector<std::string>& columns, double dtw_band);
 // Each reference against the candidate whose first sample is nearest the reference's
-// (the index is reported as "candidate/<reference name>" when there are several).
+// (the index is reported as "candidate/<reference name>" when there are several), or with
+// in_order candidate i against reference i (one candidate per reference, e.g. a learner's
+// reproductions from the references' starts; throws InvalidInput when the counts differ).
 Metrics trajectory_metrics(const std::vector<Trajectory>& candidates, const std::vector<Trajectory>& references,
-                           const std::vector<std::string>& columns, double dtw_band);
+                           const std::vector<std::string>& columns, double dtw_band, bool in_order = false);
 
 class TrajectoryEvaluator : public Node {
  public:
@@ -36,6 +38,7 @@ class TrajectoryEvaluator : public Node {
 
  private:
   std::vector<std::string> columns_;
+  std::string pairing_ = "nearest_start";
   double dtw_band_ = -1.0;
   std::shared_ptr<const Trajectory> trajectory_, reference_one_;
   std::shared_ptr<const TrajectorySet> references_, candidates_;
