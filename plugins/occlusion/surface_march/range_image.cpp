@@ -24,14 +24,19 @@ RangeImage::RangeImage(const RangeImageParams& p) : p_(p) {
   cx_ = width_ / 2.0;
   cy_ = height_ / 2.0;
   px_.assign(std::size_t(width_) * std::size_t(height_), Pixel{kNone, 0.0f});
-  tiles_w_ = (width_ + kTile - 1) / kTile;
-  tiles_h_ = (height_ + kTile - 1) / kTile;
-  tiles_.assign(std::size_t(tiles_w_) * std::size_t(tiles_h_), Tile{0.0f, 0.0f});
+  band_.assign(px_.size(), kNone);
+  for (int l = 0; l < kLevels; ++l) {
+    const int size = 1 << block_shift(l);
+    blocks_w_[l] = (width_ + size - 1) / size;
+    blocks_h_[l] = (height_ + size - 1) / size;
+    blocks_[l].assign(std::size_t(blocks_w_[l]) * std::size_t(blocks_h_[l]), Tile{kNone, 0.0f, true});
+  }
 }
 
 void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const Eigen::Isometry3d& T_K_cloud) {
   std::fill(px_.begin(), px_.end(), Pixel{kNone, 0.0f});
-  filled_ = 0;
+  std::fill(band_.begin(), band_.end(), kNone);
+  std::size_t filled = 0;   // a local: the member's increments would be stores per point
   const float bc = float(p_.band_const_m), bq = float(p_.band_quad_per_m);
   const bool identity = T_K_cloud.matrix().isIdentity(0.0);
   const Eigen::Matrix3f R = T_K_cloud.linear().cast<float>();
@@ -47,44 +52,84 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
     const float u = cx - f * p.y() * inv, v = cy - f * p.z() * inv;
     if (!(u >= 0.0f && u < w && v >= 0.0f && v < h)) continue;
     const std::size_t at = std::size_t(v) * std::size_t(width_) + std::size_t(u);
-    float &d = px_[at].depth, &b = px_[at].back;
+    float &d = px_[at].depth, &b = px_[at].back, &bd = band_[at];
     const float x = p.x();
-    if (d == kNone) {
-      ++filled_;
-      d = b = x;
-    } else if (x < d) {
-      // A nearer point: the span keeps what lies within its band.
-      const float band = bc + bq * x * x;
-      b = b - x <= band ? b : d - x <= band ? d : x;
-      d = x;
-    } else if (x - d <= bc + bq * d * d) {
-      b = std::max(b, x);
-    }
+    // The span's update without branches (the point's side of the nearest is noise: a
+    // branch on it mispredicts about every other point). The new nearest n = min(d, x);
+    // the new back is the farthest of {back, nearest, x} within band(n) of n. This is the
+    // sequential rule exactly: a first point (d = kNone, b = 0) gives n = b = x; a nearer
+    // one keeps b if b - x <= band(x), else d if d - x <= band(x), else x; a farther one
+    // gives max(b, x) if x - d <= band(d), else b (b - d <= band(d) holds by construction,
+    // with the same float expression). band(d) is kept beside the pixel (band_, set with
+    // d): the chain from one point of a pixel to the next is then a few selects, not the
+    // band's products (consecutive points often share a pixel: 1.1 ms of the demo frame's
+    // 2.8 ms when computed here, under load).
+    filled += d == kNone;
+    // band(n) = min(band(x), band(d)): the band's float expression is monotonic in the
+    // depth (bd is infinite while the pixel has no point).
+    const float n = std::min(x, d);
+    const float band = std::min(bc + bq * x * x, bd);
+    const float keep_x = x - n <= band ? x : 0.0f;
+    const float keep_d = d - n <= band ? d : 0.0f;   // d = kNone: inf - x > band
+    const float keep_b = b - n <= band ? b : 0.0f;
+    b = std::max(std::max(keep_x, keep_d), keep_b);
+    d = n;
+    bd = band;
   }
   // Single-pixel holes between two measured pixels (a cloud slightly sparser than the
   // pixels) take the farther neighbour: a hole is not a wall, and silhouettes do not grow.
+  // (A pixel filled in a pass has measured neighbours along it, so no fill of that pass
+  // depends on another: the passes are order-free, and written without branches.)
   const auto fill = [&](std::size_t i, std::size_t step) {
     float& d = px_[i].depth;
     const float a = px_[i - step].depth, b = px_[i + step].depth;
-    if (d == kNone && a != kNone && b != kNone) d = std::max(a, b), ++filled_;   // back stays kNone: no point
+    const bool hole = d == kNone && a != kNone && b != kNone;
+    d = hole ? std::max(a, b) : d;   // back stays 0: no point
+    filled += hole;
   };
   const std::size_t W = std::size_t(width_);
   for (std::size_t v = 0; v < std::size_t(height_); ++v)
     for (std::size_t u = 1; u + 1 < W; ++u) fill(v * W + u, 1);
   for (std::size_t v = 1; v + 1 < std::size_t(height_); ++v)
     for (std::size_t u = 0; u < W; ++u) fill(v * W + u, W);
-  // The tiles' nearest and farthest depth; a pixel without a measurement makes the
-  // nearest 0 (kNone is infinite: the farthest is then infinite too).
-  std::fill(tiles_.begin(), tiles_.end(), Tile{kNone, 0.0f});
+  filled_ = filled;
+  // The blocks' bounds: the finest level from the pixels (four at a time along a row, in
+  // registers), each coarser one from the 16 blocks of the next finer.
+  constexpr int kFine = kLevels - 1, kFineShift = block_shift(kFine), kFineSize = 1 << kFineShift;
+  std::vector<Tile>& fine = blocks_[kFine];
+  std::fill(fine.begin(), fine.end(), Tile{kNone, 0.0f, false});
+  const int fw = blocks_w_[kFine];
   for (int v = 0; v < height_; ++v) {
     const Pixel* row = &px_[std::size_t(v) * W];
-    Tile* tiles = &tiles_[std::size_t(v >> kTileShift) * std::size_t(tiles_w_)];
-    for (int u = 0; u < width_; ++u) {
-      Tile& t = tiles[u >> kTileShift];
-      const float d = row[u].depth;
-      t.nearest = d == kNone ? 0.0f : std::min(t.nearest, d);
-      t.farthest = std::max(t.farthest, d);
+    Tile* blocks = &fine[std::size_t(v >> kFineShift) * std::size_t(fw)];
+    for (int b = 0; b < fw; ++b) {
+      float nearest = kNone, farthest = 0.0f;
+      bool holes = false;
+      for (int u = b * kFineSize, u1 = std::min(width_, u + kFineSize); u < u1; ++u) {
+        const float d = row[u].depth;
+        const bool none = d == kNone;
+        holes = holes || none;
+        nearest = std::min(nearest, d);   // kNone is infinite: no change
+        farthest = std::max(farthest, none ? 0.0f : std::max(d, row[u].back));
+      }
+      Tile& t = blocks[b];
+      t.holes = t.holes || holes;
+      t.nearest = std::min(t.nearest, nearest);
+      t.farthest = std::max(t.farthest, farthest);
     }
+  }
+  for (int l = kFine - 1; l >= 0; --l) {
+    std::vector<Tile>& coarse = blocks_[l];
+    std::fill(coarse.begin(), coarse.end(), Tile{kNone, 0.0f, false});
+    const int per = block_shift(l) - block_shift(l + 1);
+    for (int bv = 0; bv < blocks_h_[l + 1]; ++bv)
+      for (int bu = 0; bu < blocks_w_[l + 1]; ++bu) {
+        const Tile& c = blocks_[l + 1][std::size_t(bv) * std::size_t(blocks_w_[l + 1]) + std::size_t(bu)];
+        Tile& t = coarse[std::size_t(bv >> per) * std::size_t(blocks_w_[l]) + std::size_t(bu >> per)];
+        t.holes = t.holes || c.holes;
+        t.nearest = std::min(t.nearest, c.nearest);
+        t.farthest = std::max(t.farthest, c.farthest);
+      }
   }
 }
 

@@ -72,7 +72,10 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   Side last = kNone;        // the last side the line was confidently on
   bool broken = true;       // the surface is not known continuous since that sample
   float prev_depth = RangeImage::kNone;
-  double prev_s = 0.0;      // 1/D - 1/x of the previous measured sample
+  // 1/D - 1/x of the previous measured sample, prev_s(), kept as its two terms: the
+  // division only where a crossing uses it.
+  double prev_D = std::numeric_limits<double>::infinity(), prev_inv = 0.0;
+  const auto prev_s = [&] { return 1.0 / prev_D - prev_inv; };
   int unobserved = 0;
   bool provisional = false;   // a blocking event inside the target's zone, not yet confirmed
   Eigen::Vector3d provisional_end = to;
@@ -93,12 +96,13 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   };
   const auto pixel_u = [&](int k) { return std::clamp(int(u0 + k * du), 0, w - 1); };
   const auto pixel_v = [&](int k) { return std::clamp(int(v0 + k * dv), 0, h - 1); };
-  constexpr int S = RangeImage::kTileShift, T = RangeImage::kTile;
-  // The noise band's front limit g(D) = D - τ(D); concave, so over a tile's depths
-  // [nearest, farthest] it is least at one of the two.
-  const auto front_limit = [&](double D) { return D - p.tau_const_m - p.tau_quad_per_m * D * D; };
+  // The noise band's front limit g(D) = D - τ(D); concave, so over a block's depths
+  // [nearest, farthest] it is least at one of the two. Its back limit D + τ(D) grows with D.
+  const auto tau_of = [&](double D) { return p.tau_const_m + p.tau_quad_per_m * D * D; };
+  const auto front_limit = [&](double D) { return D - tau_of(D); };
   const double inv_du = du != 0 ? 1.0 / du : 0.0, inv_dv = dv != 0 ? 1.0 / dv : 0.0;
-  int tried_u = -1, tried_v = -1;   // the tile of the last skipping attempt
+  int tried[RangeImage::kLevels][2];   // per level, the block of the last attempt
+  for (auto& t : tried) t[0] = t[1] = -1;
   const double k_zone = sigma_zone * n;   // samples past it lie in the target's zone
   // Through the measured surface: the points of a pixel span the depths [depth, back]
   // (within the noise band of the nearest); the line passes through that measured patch
@@ -135,10 +139,99 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   };
   double x_prev = depth_at(-1), x_cur = depth_at(0);   // the line's depth at samples k - 1, k
   int prev_u = pixel_u(0), prev_v = pixel_v(0);
+  // Samples j in [k0, k1] outside the target's zone (j <= k_zone).
+  const auto outside_zone = [&](int k0, int k1) {
+    const double lim = std::min(k_zone, double(k1));
+    return lim >= k0 ? int(std::floor(lim)) - k0 + 1 : 0;
+  };
+  // Tries to skip from sample k (its corners with k - 1 already judged) to the last sample
+  // in block b (2^shift pixels square) that holds pixel (iu, iv); on success the state is
+  // that after the run's last sample, k that sample (the loop goes on after it).
+  const auto skip = [&](const RangeImage::Tile& b, int shift, int& k, int& iu, int& iv) {
+    // The sides the run may be on, first from the line's depth at k - 1 alone (the run's
+    // depths over [k - 1, ke + 1] below include it): most attempts fail here, cheaply.
+    const bool none = b.nearest == RangeImage::kNone;   // no measurement in the block
+    double front = 0, back = 0;
+    if (!none) {
+      front = std::min(front_limit(b.nearest), front_limit(b.farthest));
+      back = double(b.farthest) + tau_of(b.farthest);
+      const bool may_front = last != kBehind && x_prev * (1 + 1e-6) < front;
+      const bool may_behind = last != kFront && x_prev * (1 - 1e-6) - back > p.thickness_m;
+      if (!may_front && !may_behind) return false;
+    }
+    const int bu = iu >> shift, bv = iv >> shift, B = 1 << shift;
+    double kf = n;   // the last sample in the block (or one before it): from its faces, checked
+    if (du > 0) kf = std::min(kf, ((bu + 1) * B - u0) * inv_du);
+    else if (du < 0) kf = std::min(kf, (bu * B - u0) * inv_du);
+    if (dv > 0) kf = std::min(kf, ((bv + 1) * B - v0) * inv_dv);
+    else if (dv < 0) kf = std::min(kf, (bv * B - v0) * inv_dv);
+    int ke = std::clamp(int(kf), k, n);
+    const auto inside = [&](int kk) { return (pixel_u(kk) >> shift) == bu && (pixel_v(kk) >> shift) == bv; };
+    while (ke > k && !inside(ke)) --ke;   // rounding at the block's face: at most a step or two
+    if (ke <= k) return false;
+    // x is monotonic along the line (and so is its rounding); the in-pixel test looks half
+    // a sample and the pixels of the run one sample beyond its ends: the line's depths over
+    // [k - 1, ke + 1] bound both.
+    const double xa = x_prev;   // depth_at(k - 1)
+    if (!none && dinv < 0 && last != kBehind && !(depth_at(ke + 1.0) * (1 + 1e-6) < front)) {
+      // A receding line in front of the block's depths up to some sample only: the run ends
+      // before the line's depth reaches the limit (1/x is linear in t: solved, then checked).
+      const double t_limit = (1.0 / (front / (1 + 1e-6)) - inv0) / dinv;   // depth_at(t) < limit for t < t_limit
+      if (t_limit < ke + 1.0) ke = std::max(k, int(std::ceil(t_limit)) - 2);
+      while (ke > k && !(depth_at(ke + 1.0) * (1 + 1e-6) < front)) --ke;
+      if (ke <= k) return false;
+    }
+    const double xb = depth_at(ke + 1.0);
+    const double reach = std::max(xa, xb), near = std::min(xa, xb);
+    Side run;   // the side every measured sample of the run is on
+    if (none) {
+      run = kNone;
+    } else if (last != kBehind && reach * (1 + 1e-6) < front) {
+      // In front of the noise band of every depth (rules 1-3 see only front samples) and of
+      // every pixel's nearest point (rule 4), also for a band of zero.
+      run = kFront;
+    } else if (last != kFront && near * (1 - 1e-6) - back > std::max(p.thickness_m, 0.5 * reach * reach * std::abs(dinv))) {
+      // Behind every depth by more than τ + the thickness prior (no solid) and more than the
+      // line's depth range in a pixel (no in-pixel meeting, rule 3); behind every span's
+      // back (rule 4). b.farthest bounds the depths and backs, D + τ(D) grows with D.
+      run = kBehind;
+    } else {
+      return false;
+    }
+    // The state after the run: that of its last measured sample, holes after it breaking
+    // the surface; holes count as unobserved, and so does every sample of a run behind.
+    int last_measured = -1;
+    if (b.holes || run == kNone) {
+      int holes = 0;
+      for (int kk = k; kk <= ke; ++kk)
+        if (img.depth(pixel_u(kk), pixel_v(kk)) == RangeImage::kNone) holes += kk <= k_zone;
+        else last_measured = kk;
+      if (run != kBehind) unobserved += holes;
+    } else {
+      last_measured = ke;
+    }
+    if (run == kBehind) unobserved += outside_zone(k, ke);
+    if (last_measured >= 0) {
+      const float raw = img.depth(pixel_u(last_measured), pixel_v(last_measured));
+      last = run;
+      prev_depth = raw;
+      prev_D = double(raw), prev_inv = inv0 + last_measured * dinv;
+      broken = last_measured != ke;
+      if (broken) prev_depth = RangeImage::kNone;
+    } else {
+      broken = true;
+      prev_depth = RangeImage::kNone;
+    }
+    k = ke;
+    iu = pixel_u(k), iv = pixel_v(k);
+    x_prev = depth_at(k), x_cur = xb;
+    prev_u = iu, prev_v = iv;
+    return true;
+  };
   for (int k = 0; k <= n; ++k) {
     double inv = inv0 + k * dinv;
     int iu = pixel_u(k), iv = pixel_v(k);
-    const double x = x_cur, x_next = depth_at(k + 1);
+    const double x = x_cur;
     // Outside the target's zone only: inside it the line touching a surface is the
     // target's own surface or a neighbour's, which the rules below tell apart.
     const bool judge_points = k - 1 < k_zone;
@@ -148,47 +241,26 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       if (t < 0) t = hit(iu, prev_v, k - 1, k, lo, hi);
       if (t >= 0 && t <= k_zone) return blocked(point(t / n), k);
     }
-    // Empty-space skipping: while the line is confidently in front (or nothing was seen
-    // yet) and nothing is provisional, a run of samples in one fully measured tile that
-    // all lie in front of the tile's every depth changes nothing but the state at its
-    // last sample: jump there (the result is the sample-by-sample one). Smoothing reads
-    // pixels outside the tile: no skipping then.
-    const int tu = iu >> S, tv = iv >> S;
-    if (p.skip_empty && radius == 0 && !provisional && last != kBehind && (tu != tried_u || tv != tried_v)) {
-      tried_u = tu, tried_v = tv;   // one attempt per tile
-      const RangeImage::Tile& tile = img.tile(iu, iv);
-      if (tile.nearest > 0) {
-        // The last sample in the tile (or one before it): from the tile's faces, checked.
-        double kf = n;
-        if (du > 0) kf = std::min(kf, ((tu + 1) * T - u0) * inv_du);
-        else if (du < 0) kf = std::min(kf, (tu * T - u0) * inv_du);
-        if (dv > 0) kf = std::min(kf, ((tv + 1) * T - v0) * inv_dv);
-        else if (dv < 0) kf = std::min(kf, (tv * T - v0) * inv_dv);
-        int ke = std::clamp(int(kf), k, n);
-        const auto inside = [&](int kk) { return (pixel_u(kk) >> S) == tu && (pixel_v(kk) >> S) == tv; };
-        while (ke > k && !inside(ke)) --ke;   // rounding at the tile's face: at most a step or two
-        if (ke > k) {
-          const double inv_e = inv0 + ke * dinv;
-          // x is monotonic along the line; the in-pixel test looks half a sample and the
-          // pixels of the run one sample beyond its ends: the line's farthest depth over
-          // [k - 1, ke + 1] bounds both.
-          const double reach = std::max(depth_at(k - 1.0), depth_at(ke + 1.0));
-          if (reach < std::min(front_limit(tile.nearest), front_limit(tile.farthest))) {
-            k = ke;
-            inv = inv_e;
-            iu = pixel_u(k), iv = pixel_v(k);
-            x_prev = depth_at(k), x_cur = depth_at(k + 1);
-            prev_u = iu, prev_v = iv;
-            const float raw = img.depth(iu, iv);
-            last = kFront;
-            broken = false;
-            prev_depth = raw;
-            prev_s = 1.0 / double(raw) - inv;
-            continue;
-          }
-        }
+    // Empty-space skipping (exact: the answers are the sample-by-sample ones). A run of
+    // samples inside one block of pixels (64 pixels square; where that fails, 16, then 4)
+    // changes nothing but the state at its last sample when every sample and every pixel
+    // it crosses is (a) in front of the noise band of every depth of the block, or (b)
+    // behind every depth and span of the block by more than the band and the thickness
+    // prior (deep in the camera's shadow: each sample is unobserved), or (c) the block has
+    // no measurement at all. Pixels without a measurement count as unobserved in front too
+    // (walked). Nothing is skipped while a blocking event is provisional; smoothing reads
+    // pixels outside the block: no skipping then.
+    if (p.skip_empty && radius == 0 && !provisional) {
+      bool skipped = false;
+      for (int l = 0; l < RangeImage::kLevels && !skipped; ++l) {
+        const int sh = RangeImage::block_shift(l);
+        if ((iu >> sh) == tried[l][0] && (iv >> sh) == tried[l][1]) continue;
+        tried[l][0] = iu >> sh, tried[l][1] = iv >> sh;   // one attempt per block
+        skipped = skip(img.block(l, iu, iv), sh, k, iu, iv);
       }
+      if (skipped) continue;
     }
+    const double x_next = depth_at(k + 1);
     if (judge_points) {   // the pixel of sample k, all of it
       const double t = hit(iu, iv, k - 1, k + 1, std::min(x_prev, x_next) * (1 - 1e-6), std::max(x_prev, x_next) * (1 + 1e-6));
       if (t >= 0 && t <= k_zone) return blocked(point(t / n), k);
@@ -252,14 +324,14 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
         // Crossed a continuous surface: blocked where the line meets it between the two
         // samples (1/D - 1/x is linear in the image for a flat patch: interpolated there).
         const double sp = 1.0 / D - inv;
-        const double a = k == 0 ? 0.0 : std::clamp(prev_s / (prev_s - sp), 0.0, 1.0);
+        const double a = k == 0 ? 0.0 : std::clamp(prev_s() / (prev_s() - sp), 0.0, 1.0);
         const Eigen::Vector3d at = point(std::max(0.0, (k - 1 + a) / n));
         if (event(at, (at - to).squaredNorm() <= zone2)) return blocked(at, k);
       }
       last = side;
       broken = false;
     }
-    prev_s = 1.0 / D - inv;
+    prev_D = D, prev_inv = inv;
   }
   r.samples = n + 1;
   r.unobserved_m = judged_m - (tb - ta) * length + double(unobserved) / (n + 1) * (tb - ta) * length;

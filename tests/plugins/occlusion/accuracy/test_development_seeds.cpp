@@ -7,11 +7,15 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "perspecta/eval/visibility_eval.hpp"
+#include "perspecta/occlusion/range_image.hpp"
+#include "perspecta/occlusion/surface_march.hpp"
 #include "perspecta/occlusion/surface_march_tracer.hpp"
+#include "perspecta/roles/occlusion_trace_params.hpp"
 #include "perspecta/synthetic/scene_generator.hpp"
 #include "perspecta/synthetic/synthetic_world_node.hpp"
 #include "perspecta/testing/harness.hpp"
@@ -92,4 +96,73 @@ TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
     EXPECT_EQ(c.fp, kMeasured[k].first) << variants[k].name;
     EXPECT_EQ(c.fn, kMeasured[k].second) << variants[k].name;
   }
+}
+
+// The surface march's empty-space skipping (blocks of 64, 16 and 4 pixels, in front, deep
+// behind, without measurement) gives the sample-by-sample answers on the development
+// scenes' real frames: every line of sight of the scenes' people and 400 more per head and
+// frame (to random measured points, the lengths of real queries, and to random points of
+// the cloud's box), field by field.
+TEST(OcclusionDevelopment, SurfaceMarchSkippingIsExactOnDevelopmentScenes) {
+  const std::filesystem::path dir = perspecta::testing::fresh_test_dir("occlusion", "skip_exact");
+  occlusion::SurfaceMarchParams fast, reference;
+  reference.skip_empty = false;
+  std::mt19937_64 rng(2026);
+  long lines = 0, blocked = 0, unknown = 0;
+  for (int s = 0; s < 5; ++s) {
+    const std::uint64_t seed = kFirstDevelopmentSeed + std::uint64_t(s);
+    const auto file = dir / ("cluttered_table_" + std::to_string(seed) + ".yaml");
+    std::ofstream(file) << synthetic::generate_table_scene(
+        seed, synthetic::SceneGeneratorOptions::defaults(synthetic::SceneKind::cluttered_table));
+    perspecta::testing::Harness camera(std::make_unique<synthetic::SyntheticWorldNode>(), "camera");
+    camera.param("scene", ParamValue(file.string())).param("noise", ParamValue(true)).seed(kNoiseSeed).open();
+    occlusion::RangeImage img;
+    while (camera.tick()) {
+      const auto cloud = camera.output<PointCloud>("cloud");
+      const auto truth = camera.output<SceneTruth>("truth");
+      const Eigen::Isometry3d T_K_cloud = cloud_from_K(*cloud, "test").inverse();
+      img.build(cloud->points.data(), cloud->points.size(), T_K_cloud);
+      std::vector<Eigen::Vector3d> measured;
+      Eigen::AlignedBox3d box;
+      for (const auto& p : cloud->points)
+        if (p.allFinite()) measured.push_back(T_K_cloud * p.cast<double>()), box.extend(measured.back());
+      ASSERT_GT(measured.size(), 1000u);
+      const Eigen::Isometry3d T_K_R = truth->heads.T_R_K.inverse();
+      std::uniform_real_distribution<double> one(0.0, 1.0);
+      const auto check = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double zone) {
+        const occlusion::MarchResult f = occlusion::march_line(img, a, b, fast, zone);
+        const occlusion::MarchResult r = occlusion::march_line(img, a, b, reference, zone);
+        ++lines;
+        blocked += !r.visible;
+        unknown += r.unknown;
+        ASSERT_EQ(f.visible, r.visible) << "seed " << seed << " line " << lines;
+        ASSERT_EQ(f.unknown, r.unknown) << "seed " << seed << " line " << lines;
+        ASSERT_EQ(f.end, r.end) << "seed " << seed << " line " << lines;
+        ASSERT_EQ(f.samples, r.samples) << "seed " << seed << " line " << lines;
+        ASSERT_EQ(f.unobserved_m, r.unobserved_m) << "seed " << seed << " line " << lines;
+      };
+      for (const auto& h : truth->heads.heads) {
+        const Eigen::Vector3d nose = h.nose_K();
+        for (const auto& o : truth->objects.objects) {
+          const Eigen::Vector3d to = T_K_R * o.position_R;
+          const Eigen::Vector3d u = (to - nose).normalized();
+          check(nose + 0.15 * u, to, std::max(0.03, o.radius + 0.02));
+        }
+        for (int i = 0; i < 200; ++i) {
+          const Eigen::Vector3d to = measured[rng() % measured.size()];
+          const Eigen::Vector3d u = (to - nose).normalized();
+          check(nose + 0.15 * u, to - 0.05 * u, 0.0);
+          const Eigen::Vector3d q = box.min() + (box.max() - box.min()).cwiseProduct(
+                                                    Eigen::Vector3d(one(rng), one(rng), one(rng)));
+          check(nose, q, 0.05);
+        }
+      }
+    }
+  }
+  std::printf("%ld lines, %ld blocked, %ld flagged unknown: the same with and without skipping\n", lines, blocked,
+              unknown);
+  EXPECT_GT(lines, 5000);
+  EXPECT_GT(blocked, lines / 10);
+  EXPECT_LT(blocked, lines - lines / 10);
+  EXPECT_GT(unknown, 100);
 }

@@ -260,3 +260,53 @@ TEST(SurfaceMarch, APixelSpansItsPointsWithinTheNoiseBand) {
   EXPECT_EQ(hole.filled(), 3u);
   EXPECT_EQ(filled, 1);
 }
+
+TEST(RangeImage, TheBranchFreeBuildKeepsTheSequentialSpans) {
+  // Many noisy points per pixel in a random order (two surfaces 3 cm apart, holes), against
+  // the one-pass rule written sample by sample: a first point opens the span; a nearer one
+  // keeps the back if within its band, else the old nearest if within, else itself; a
+  // farther one within the nearest's band widens the back.
+  PointCloud c;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<float> noise(0.0f, 0.006f);
+  std::uniform_real_distribution<float> y(-0.8f, 0.8f), z(-0.6f, 0.6f), pick(0.0f, 1.0f);
+  for (int i = 0; i < 200000; ++i) {
+    const float yy = y(rng), zz = z(rng);
+    if (std::abs(yy - 0.3f) < 0.05f) continue;   // a strip without points
+    c.points.emplace_back((pick(rng) < 0.3f ? 2.03f : 2.0f) + noise(rng), yy, zz);
+  }
+  c.points.emplace_back(std::nanf(""), 0.0f, 0.0f);
+  RangeImage img;
+  img.build(c.points.data(), c.points.size(), Eigen::Isometry3d::Identity());
+  const RangeImageParams p;
+  std::vector<RangeImage::Pixel> ref(std::size_t(img.width()) * std::size_t(img.height()), {RangeImage::kNone, 0.0f});
+  const float bc = float(p.band_const_m), bq = float(p.band_quad_per_m), f = float(img.focal());
+  for (const auto& q : c.points) {
+    if (!(q.x() > float(p.near_m))) continue;
+    const float u = float(img.cx()) - f * q.y() / q.x(), v = float(img.cy()) - f * q.z() / q.x();
+    if (!(u >= 0 && u < float(img.width()) && v >= 0 && v < float(img.height()))) continue;
+    RangeImage::Pixel& px = ref[std::size_t(v) * std::size_t(img.width()) + std::size_t(u)];
+    const float x = q.x();
+    if (px.depth == RangeImage::kNone) {
+      px.depth = px.back = x;
+    } else if (x < px.depth) {
+      const float band = bc + bq * x * x;
+      px.back = px.back - x <= band ? px.back : px.depth - x <= band ? px.depth : x;
+      px.depth = x;
+    } else if (x - px.depth <= bc + bq * px.depth * px.depth) {
+      px.back = std::max(px.back, x);
+    }
+  }
+  int pixels = 0, wide = 0, differ = 0;
+  for (int v = 0; v < img.height(); ++v)
+    for (int u = 0; u < img.width(); ++u) {
+      const RangeImage::Pixel& r = ref[std::size_t(v) * std::size_t(img.width()) + std::size_t(u)];
+      if (r.depth == RangeImage::kNone) continue;   // holes may be filled from neighbours
+      ++pixels;
+      wide += r.back > r.depth;
+      differ += img.pixel(u, v).depth != r.depth || img.pixel(u, v).back != r.back;
+    }
+  EXPECT_GT(pixels, 20000);
+  EXPECT_GT(wide, pixels / 4);   // the span rule is exercised
+  EXPECT_EQ(differ, 0);
+}

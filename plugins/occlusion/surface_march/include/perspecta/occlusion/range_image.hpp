@@ -67,15 +67,22 @@ class RangeImage {
   };
   Local local(int u, int v, int r, float band) const;
 
-  // Tiles of kTile x kTile pixels: the nearest and farthest depth in the tile of pixel
-  // (u, v); the nearest is 0 when a pixel of the tile has no measurement (the march skips a
-  // tile only when the line is in front of all of it).
-  static constexpr int kTileShift = 4, kTile = 1 << kTileShift;
+  // Bounds of the depths over square blocks of pixels, at three levels: blocks of 64, 16
+  // and 4 pixels square (level 0, 1, 2), each the union of 16 blocks of the next. For the
+  // measured pixels of the block (those with a depth, filled holes included): the nearest
+  // depth and the farthest of their depths and spans' backs; `holes`, whether a pixel of
+  // the block has no measurement. A block without any measurement has nearest kNone and
+  // farthest 0. The march skips a run of samples inside a block when the line stays in
+  // front of its nearest or behind its farthest (surface_march.cpp).
+  static constexpr int kLevels = 3;
+  static constexpr int block_shift(int level) { return 6 - 2 * level; }
   struct Tile {
     float nearest, farthest;
+    bool holes;
   };
-  const Tile& tile(int u, int v) const {
-    return tiles_[std::size_t(v >> kTileShift) * std::size_t(tiles_w_) + std::size_t(u >> kTileShift)];
+  const Tile& block(int level, int u, int v) const {
+    const int s = block_shift(level);
+    return blocks_[level][std::size_t(v >> s) * std::size_t(blocks_w_[level]) + std::size_t(u >> s)];
   }
 
  private:
@@ -83,9 +90,10 @@ class RangeImage {
   int width_ = 0, height_ = 0;
   double f_ = 0, cx_ = 0, cy_ = 0;
   std::vector<Pixel> px_;
+  std::vector<float> band_;   // build only: the noise band of each pixel's nearest depth
   std::size_t filled_ = 0;
-  int tiles_w_ = 0, tiles_h_ = 0;
-  std::vector<Tile> tiles_;
+  int blocks_w_[kLevels] = {}, blocks_h_[kLevels] = {};
+  std::vector<Tile> blocks_[kLevels];
 };
 
 }  // namespace perspecta::occlusion
