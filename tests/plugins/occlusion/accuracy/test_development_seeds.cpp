@@ -40,6 +40,16 @@ struct Variant {
   std::map<std::string, ParamValue> params;
 };
 
+// The camera (noise on, noise seed 3) on the generated cluttered table of `seed`.
+std::unique_ptr<perspecta::testing::Harness> development_camera(const std::filesystem::path& dir, std::uint64_t seed) {
+  const auto file = dir / ("cluttered_table_" + std::to_string(seed) + ".yaml");
+  std::ofstream(file) << synthetic::generate_table_scene(
+      seed, synthetic::SceneGeneratorOptions::defaults(synthetic::SceneKind::cluttered_table));
+  auto camera = std::make_unique<perspecta::testing::Harness>(std::make_unique<synthetic::SyntheticWorldNode>(), "camera");
+  camera->param("scene", ParamValue(file.string())).param("noise", ParamValue(true)).seed(kNoiseSeed).open();
+  return camera;
+}
+
 }  // namespace
 
 TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
@@ -57,11 +67,8 @@ TEST(OcclusionDevelopment, SurfaceMarchVariantsOnDevelopmentSeeds) {
   std::vector<eval::VisibilityCounts> counts(variants.size());
   for (int s = 0; s < kDevelopmentScenes; ++s) {
     const std::uint64_t seed = kFirstDevelopmentSeed + std::uint64_t(s);
-    const auto file = dir / ("cluttered_table_" + std::to_string(seed) + ".yaml");
-    std::ofstream(file) << synthetic::generate_table_scene(
-        seed, synthetic::SceneGeneratorOptions::defaults(synthetic::SceneKind::cluttered_table));
-    perspecta::testing::Harness camera(std::make_unique<synthetic::SyntheticWorldNode>(), "camera");
-    camera.param("scene", ParamValue(file.string())).param("noise", ParamValue(true)).seed(kNoiseSeed).open();
+    const auto camera_node = development_camera(dir, seed);
+    perspecta::testing::Harness& camera = *camera_node;
     std::vector<std::unique_ptr<perspecta::testing::Harness>> t;
     for (const Variant& v : variants) {
       t.push_back(std::make_unique<perspecta::testing::Harness>(std::make_unique<occlusion::SurfaceMarchTracer>(), "tracer"));
@@ -111,11 +118,8 @@ TEST(OcclusionDevelopment, SurfaceMarchSkippingIsExactOnDevelopmentScenes) {
   long lines = 0, blocked = 0, unknown = 0;
   for (int s = 0; s < 5; ++s) {
     const std::uint64_t seed = kFirstDevelopmentSeed + std::uint64_t(s);
-    const auto file = dir / ("cluttered_table_" + std::to_string(seed) + ".yaml");
-    std::ofstream(file) << synthetic::generate_table_scene(
-        seed, synthetic::SceneGeneratorOptions::defaults(synthetic::SceneKind::cluttered_table));
-    perspecta::testing::Harness camera(std::make_unique<synthetic::SyntheticWorldNode>(), "camera");
-    camera.param("scene", ParamValue(file.string())).param("noise", ParamValue(true)).seed(kNoiseSeed).open();
+    const auto camera_node = development_camera(dir, seed);
+    perspecta::testing::Harness& camera = *camera_node;
     occlusion::RangeImage img;
     while (camera.tick()) {
       const auto cloud = camera.output<PointCloud>("cloud");
