@@ -20,3 +20,11 @@ target_compile_definitions(test_occlusion_accuracy PRIVATE ${_defs})
 # Issue 12, step 1: the failures of the accuracy table's generated scenes, classified.
 perspecta_add_test(test_occlusion_failures SOURCES test_failure_analysis.cpp test_development_seeds.cpp
   LIBRARIES voxel_traversal_algo surface_march_algo synthetic_world_algo visibility_eval_algo)
+# Issue 12, step 3: the demo graph's S with either tracer, through the `perspecta` command.
+if(PERSPECTA_BUILD_CORE AND NOT PERSPECTA_PLUGINS)
+  perspecta_add_test(test_occlusion_markerless_tracers SOURCES test_markerless_tracers.cpp
+    LIBRARIES synthetic_world_algo)
+  target_compile_definitions(test_occlusion_markerless_tracers PRIVATE TEST_PLUGIN_DIR="")
+  target_link_libraries(test_occlusion_markerless_tracers PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+  add_dependencies(test_occlusion_markerless_tracers perspecta perspecta_all_plugins)
+endif()
