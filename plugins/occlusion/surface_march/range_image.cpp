@@ -62,8 +62,8 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
     // gives max(b, x) if x - d <= band(d), else b (b - d <= band(d) holds by construction,
     // with the same float expression). band(d) is kept beside the pixel (band_, set with
     // d): the chain from one point of a pixel to the next is then a few selects, not the
-    // band's products (consecutive points often share a pixel: 1.1 ms of the demo frame's
-    // 2.8 ms when computed here, under load).
+    // band's products (consecutive points often share a pixel; the demo frame's level-1
+    // step under load: 2.82 ms with the products here, 2.58 ms with band_).
     filled += d == kNone;
     // band(n) = min(band(x), band(d)): the band's float expression is monotonic in the
     // depth (bd is infinite while the pixel has no point).
