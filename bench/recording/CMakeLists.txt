@@ -1,10 +1,14 @@
 # Recording benchmarks (issue 18): streaming a 1 GB bag in bounded memory; the cost of sink.mcap
-# in the demo; what sink.foxglove costs the graph's thread per tick.
+# in the demo; what sink.mcap computes per tick (sink only); what sink.foxglove costs the graph's
+# thread per tick.
 if(TARGET foxglove_sink_algo)
   find_package(Boost 1.74 REQUIRED)
   perspecta_add_benchmark(bench_foxglove_live SOURCES bench_foxglove_live.cpp
     LIBRARIES foxglove_sink_algo Boost::headers nlohmann_json::nlohmann_json)
   target_include_directories(bench_foxglove_live PRIVATE ${CMAKE_SOURCE_DIR}/tests/plugins/sinks/foxglove)
+endif()
+if(TARGET mcap_sink_algo)
+  perspecta_add_benchmark(bench_mcap_sink SOURCES bench_mcap_sink.cpp LIBRARIES mcap_sink_algo)
 endif()
 if(NOT TARGET rosbag2_player_algo)
   return()

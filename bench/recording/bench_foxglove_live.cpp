@@ -9,6 +9,7 @@
 
 #include <thread>
 
+#include "demo_like_tick.hpp"
 #include "perspecta/messages.hpp"
 #include "perspecta/sinks/foxglove_channels.hpp"
 #include "perspecta/sinks/foxglove_server.hpp"
@@ -19,43 +20,11 @@ using perspecta::sinks::FoxgloveServer;
 
 namespace {
 
-sinks::FoxgloveTick demo_like_tick() {
-  auto f = std::make_shared<RgbdFrame>();
-  f->stamp = 1.0;
-  f->rgb = ColorImage(640, 480, 0);
-  for (std::size_t i = 0; i < f->rgb.data.size(); ++i) f->rgb.data[i] = static_cast<std::uint8_t>(i * 7);
-  f->depth = DepthImage(640, 480, 0.0f);
-  for (std::size_t i = 0; i < f->depth.data.size(); ++i) f->depth.data[i] = 1.0f + float(i % 640) / 640.0f;
-  f->intrinsics = {525, 525, 319.5, 239.5, 640, 480};
-  f->T_R_K = camera_mount(0.575, deg2rad(26));
-  auto heads = std::make_shared<HeadPoses>();
-  for (int id : {0, 1}) {
-    HeadPose h;
-    h.id = id;
-    h.centre_K = {2.0, id ? 0.4 : -0.4, 0.3};
-    h.T_K_H = pose_from_ypr(h.centre_K, kPi, 0.1, 0);
-    heads->heads.push_back(h);
-  }
-  auto objects = std::make_shared<Objects>();
-  objects->objects = {{1, "cup", {1.0, 0.2, 0.8}, 0.04, 1.0}, {2, "book", {1.2, -0.3, 0.8}, 0.1, 1.0}};
-  auto vis = std::make_shared<VisibilityMatrix>();
-  vis->heads = 2;
-  vis->objects = 2;
-  vis->traces = {{true, {1.9, 0.4, 0.3}, {1, 0.2, 0.3}, {1, 0.2, 0.3}}, {false, {1.9, -0.4, 0.3}, {1.2, -0.3, 0.3}, {1.5, 0, 0.1}}};
-  sinks::FoxgloveTick t;
-  t.frame = f;
-  t.cloud = std::make_shared<PointCloud>(cloud_from_frame(*f));
-  t.heads = heads;
-  t.objects = objects;
-  t.visibility = vis;
-  return t;
-}
-
 enum Client : int { kNone = 0, kReading = 1, kStalled = 2 };
 
 void BM_FoxgloveLiveTick(benchmark::State& state) {
   const auto mode = static_cast<Client>(state.range(0));
-  const sinks::FoxgloveTick tick = demo_like_tick();
+  const sinks::FoxgloveTick tick = perspecta::bench::demo_like_tick();
   FoxgloveServer::Options o;
   o.address = "127.0.0.1";
   o.port = 0;

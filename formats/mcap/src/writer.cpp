@@ -20,6 +20,7 @@ Writer::Writer(const std::string& path, const Header& header, WriterOptions opti
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw std::runtime_error("mcap writer: cannot create " + path + ": " + std::strerror(errno));
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+  if (options_.use_chunks && !options_.compression.empty()) compressor_ = std::make_unique<Compressor>(options_.compression);
   write(Bytes(kMagic, kMagic + 8));
   write_record(header);
 }
@@ -53,7 +54,9 @@ void Writer::write_record(const Record& record, std::uint64_t* length) {
 
 void Writer::put(const Record& record) {
   if (options_.use_chunks) {
-    append_record(chunk_, record);  // records inside chunks are never padded (as the suite's files)
+    scratch_.clear();
+    append_record(scratch_, record);  // records inside chunks are never padded (as the suite's files)
+    chunk_.insert(chunk_.end(), scratch_.begin(), scratch_.end());
   } else {
     write_record(record);
   }
@@ -80,6 +83,12 @@ void Writer::add_message(const Message& m) {
 
 void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
                          std::uint64_t publish_time, const std::uint8_t* data, std::size_t size) {
+  add_message(channel_id, sequence, log_time, publish_time, size,
+              [data, size](std::uint8_t* out) { if (size > 0) std::memcpy(out, data, size); });
+}
+
+void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
+                         std::uint64_t publish_time, std::size_t size, const std::function<void(std::uint8_t*)>& fill) {
   const auto channel = channels_.find(channel_id);
   if (channel == channels_.end()) {
     throw std::invalid_argument("mcap writer: message on unknown channel id " + std::to_string(channel_id));
@@ -104,9 +113,8 @@ void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::
   ++statistics_.message_count;
   ++statistics_.channel_message_counts[channel_id];
 
-  // The message record, encoded straight into the chunk (or the file) without a copy of `data`.
-  Bytes& out = options_.use_chunks ? chunk_ : scratch_;
-  if (!options_.use_chunks) scratch_.clear();
+  // The message record, encoded straight into the chunk (or the file): `fill` writes the data
+  // in place.
   if (options_.use_chunks) {
     if (!chunk_has_message_ || log_time < chunk_start_time_) chunk_start_time_ = log_time;
     if (!chunk_has_message_ || log_time > chunk_end_time_) chunk_end_time_ = log_time;
@@ -121,9 +129,15 @@ void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::
       index.records.emplace_back(log_time, chunk_.size());
     }
   }
-  const std::size_t start = out.size();
-  out.resize(start + kRecordPrefix + 22);  // the fields; the data are appended (one pass over them)
-  std::uint8_t* p = out.data() + start;
+  std::uint8_t* p = nullptr;
+  if (options_.use_chunks) {
+    const std::size_t start = chunk_.size();
+    chunk_.resize(start + kRecordPrefix + 22 + size);  // not zeroed: written below
+    p = chunk_.data() + start;
+  } else {
+    scratch_.resize(kRecordPrefix + 22 + size);
+    p = scratch_.data();
+  }
   auto le = [&p](std::uint64_t v, int bytes) {
     for (int i = 0; i < bytes; ++i) *p++ = static_cast<std::uint8_t>(v >> (8 * i));
   };
@@ -133,7 +147,7 @@ void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::
   le(sequence, 4);
   le(log_time, 8);
   le(publish_time, 8);
-  out.insert(out.end(), data, data + size);
+  fill(p);
   if (!options_.use_chunks) {
     write(scratch_);
   } else if (chunk_.size() > options_.chunk_size) {
@@ -151,27 +165,26 @@ void Writer::flush_chunk() {
   chunk.uncompressed_size = chunk_.size();
   chunk.uncompressed_crc = crc32(chunk_.data(), chunk_.size());
   chunk.compression = options_.compression;
-  Bytes compressed;
-  if (!options_.compression.empty()) compressed = compress(options_.compression, chunk_.data(), chunk_.size());
-  const Bytes& records = options_.compression.empty() ? chunk_ : compressed;
+  Compressor::Output records{chunk_.data(), chunk_.size()};
+  if (compressor_) records = compressor_->compress(chunk_.data(), chunk_.size());
   const std::uint64_t chunk_start = position_;
   std::uint64_t chunk_length = 0;
   ChunkIndex index;
   index.message_start_time = chunk.message_start_time;
   index.message_end_time = chunk.message_end_time;
   index.compression = chunk.compression;
-  index.compressed_size = records.size();
+  index.compressed_size = records.size;
   index.uncompressed_size = chunk.uncompressed_size;
   scratch_.clear();
   append_record(scratch_, chunk);  // chunks are never padded
   auto patch_u64 = [this](std::size_t at, std::uint64_t v) {
     for (int i = 0; i < 8; ++i) scratch_[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
   };
-  patch_u64(1, scratch_.size() - kRecordPrefix + records.size());  // the record's length
-  patch_u64(scratch_.size() - 8, records.size());                  // the records' byte count
+  patch_u64(1, scratch_.size() - kRecordPrefix + records.size);  // the record's length
+  patch_u64(scratch_.size() - 8, records.size);                  // the records' byte count
   write(scratch_);
-  write(records.data(), records.size());
-  chunk_length = scratch_.size() + records.size();
+  write(records.data, records.size);
+  chunk_length = scratch_.size() + records.size;
   index.chunk_start_offset = chunk_start;
   index.chunk_length = chunk_length;
   if (options_.use_message_index) {

@@ -39,7 +39,11 @@ double foxglove_stamp(const FoxgloveTick& t, std::int64_t tick) {
 
 namespace {
 
-std::string dump(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+JsonText dump(const nlohmann::json& j) {
+  JsonText t;
+  t.head = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return t;
+}
 
 }  // namespace
 
@@ -47,11 +51,11 @@ std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double sta
   std::vector<FoxgloveMessage> out;
   if (const auto& frame = t.frame) {
     if (!frame->rgb.empty()) {
-      out.push_back({"/camera/rgb", "foxglove.RawImage", [frame, stamp] { return raw_image(frame->rgb, stamp, "K_optical").text(); }});
+      out.push_back({"/camera/rgb", "foxglove.RawImage", [frame, stamp] { return raw_image(frame->rgb, stamp, "K_optical").json_text(); }});
     }
     if (!frame->depth.empty()) {
       out.push_back({"/camera/depth", "foxglove.RawImage",
-                     [frame, stamp] { return raw_depth_image(frame->depth, stamp, "K_optical").text(); }});
+                     [frame, stamp] { return raw_depth_image(frame->depth, stamp, "K_optical").json_text(); }});
     }
     out.push_back({"/camera/calibration", "foxglove.CameraCalibration",
                    [frame, stamp] { return dump(camera_calibration(frame->intrinsics, stamp)); }});
@@ -62,7 +66,7 @@ std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double sta
   }
   if (const auto& cloud = t.cloud) {
     out.push_back({"/cloud", "foxglove.PointCloud",
-                   [cloud, stamp, cloud_stride] { return point_cloud(*cloud, stamp, cloud_stride).text(); }});
+                   [cloud, stamp, cloud_stride] { return point_cloud(*cloud, stamp, cloud_stride).json_text(); }});
   }
   if (t.heads || t.objects || t.visibility) {
     out.push_back({"/scene", "foxglove.SceneUpdate", [heads = t.heads, objects = t.objects, visibility = t.visibility, stamp] {
@@ -72,7 +76,7 @@ std::vector<FoxgloveMessage> foxglove_messages(const FoxgloveTick& t, double sta
   if (const auto& views = t.views) {
     for (std::size_t k = 0; k < views->images.size() && k < views->names.size(); ++k) {
       out.push_back({"/views/" + views->names[k], "foxglove.RawImage",
-                     [views, k, stamp] { return raw_image(views->images[k], stamp, "K_optical").text(); }});
+                     [views, k, stamp] { return raw_image(views->images[k], stamp, "K_optical").json_text(); }});
     }
   }
   for (const auto& [topic, message] : t.as_json) {

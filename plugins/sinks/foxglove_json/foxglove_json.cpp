@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 
@@ -11,26 +12,58 @@ namespace perspecta::sinks {
 
 using nlohmann::json;
 
-void append_base64(std::string& out, const void* data, std::size_t size) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+namespace {
+
+constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+// The two base64 characters of every 12-bit value: two lookups per 3 bytes instead of four
+// (RFC 4648 §4: each 24-bit group is four 6-bit indexes into the alphabet).
+struct Base64Pairs {
+  char c[4096 * 2];
+  constexpr Base64Pairs() : c() {
+    for (int v = 0; v < 4096; ++v) {
+      c[2 * v] = kBase64[v >> 6];
+      c[2 * v + 1] = kBase64[v & 63];
+    }
+  }
+};
+constexpr Base64Pairs kBase64Pairs;
+
+inline void put_pair(char* out, std::uint32_t v12) { std::memcpy(out, kBase64Pairs.c + 2 * v12, 2); }
+
+}  // namespace
+
+void write_base64(char* out, const void* data, std::size_t size) {
   const auto* p = static_cast<const std::uint8_t*>(data);
-  std::size_t o = out.size();
-  out.resize(o + (size + 2) / 3 * 4);
   std::size_t i = 0;
-  for (; i + 3 <= size; i += 3, o += 4) {
-    const std::uint32_t v = (p[i] << 16) | (p[i + 1] << 8) | p[i + 2];
-    out[o] = k[v >> 18];
-    out[o + 1] = k[(v >> 12) & 63];
-    out[o + 2] = k[(v >> 6) & 63];
-    out[o + 3] = k[v & 63];
+  // 6 bytes -> 8 characters from one 8-byte load (its last two bytes unused).
+  for (; i + 8 <= size; i += 6, out += 8) {
+    std::uint64_t v;
+    std::memcpy(&v, p + i, 8);
+    v = __builtin_bswap64(v) >> 16;  // the 6 bytes as a big-endian 48-bit number
+    put_pair(out, std::uint32_t(v >> 36) & 0xFFF);
+    put_pair(out + 2, std::uint32_t(v >> 24) & 0xFFF);
+    put_pair(out + 4, std::uint32_t(v >> 12) & 0xFFF);
+    put_pair(out + 6, std::uint32_t(v) & 0xFFF);
+  }
+  for (; i + 3 <= size; i += 3, out += 4) {
+    const std::uint32_t v = (std::uint32_t(p[i]) << 16) | (std::uint32_t(p[i + 1]) << 8) | p[i + 2];
+    put_pair(out, v >> 12);
+    put_pair(out + 2, v & 0xFFF);
   }
   if (i < size) {
-    const std::uint32_t v = (p[i] << 16) | (i + 1 < size ? p[i + 1] << 8 : 0);
-    out[o] = k[v >> 18];
-    out[o + 1] = k[(v >> 12) & 63];
-    out[o + 2] = i + 1 < size ? k[(v >> 6) & 63] : '=';
-    out[o + 3] = '=';
+    const std::uint32_t v = (std::uint32_t(p[i]) << 16) | (i + 1 < size ? std::uint32_t(p[i + 1]) << 8 : 0);
+    out[0] = kBase64[v >> 18];
+    out[1] = kBase64[(v >> 12) & 63];
+    out[2] = i + 1 < size ? kBase64[(v >> 6) & 63] : '=';
+    out[3] = '=';
   }
+}
+
+void append_base64(std::string& out, const void* data, std::size_t size) {
+  const std::size_t o = out.size();
+  out.resize(o + base64_size(size));
+  write_base64(out.data() + o, data, size);
 }
 
 std::string base64(const void* data, std::size_t size) {
@@ -39,15 +72,51 @@ std::string base64(const void* data, std::size_t size) {
   return out;
 }
 
-std::string JsonWithData::text() const {
-  std::string out = fields.dump(-1, ' ', false, json::error_handler_t::replace);
-  out.pop_back();  // the closing brace
-  out.reserve(out.size() + size / 3 * 4 + 16);
-  if (out.size() > 1) out += ',';
-  out += "\"data\":\"";
-  append_base64(out, data, size);
-  out += "\"}";
+void JsonText::write(char* out) const {
+  std::memcpy(out, head.data(), head.size());
+  out += head.size();
+  if (data_size > 0) {
+    std::size_t written = 0;
+    blocks([&](const std::uint8_t* block, std::size_t n) {
+      // A block after a partial one, or more bytes than announced, would corrupt the text.
+      if (written % 3 != 0 || written + n > data_size) {
+        throw std::logic_error("JsonText: byte blocks of " + std::to_string(written + n) + " bytes after " +
+                               std::to_string(written) + " (announced " + std::to_string(data_size) +
+                               ", blocks but the last a multiple of 3)");
+      }
+      write_base64(out, block, n);
+      out += base64_size(n);
+      written += n;
+    });
+    if (written != data_size) {
+      throw std::logic_error("JsonText: " + std::to_string(written) + " bytes written of " + std::to_string(data_size));
+    }
+  }
+  std::memcpy(out, tail.data(), tail.size());
+}
+
+std::string JsonText::str() const {
+  std::string out(size(), '\0');
+  write(out.data());
   return out;
+}
+
+JsonText JsonWithData::json_text() const {
+  JsonText t;
+  t.head = fields.dump(-1, ' ', false, json::error_handler_t::replace);
+  t.head.pop_back();  // the closing brace
+  if (t.head.size() > 1) t.head += ',';
+  t.head += "\"data\":\"";
+  t.tail = "\"}";
+  t.data_size = size;
+  if (blocks) {
+    t.blocks = blocks;
+  } else {
+    t.blocks = [data = data, size = size](const std::function<void(const std::uint8_t*, std::size_t)>& emit) {
+      emit(data, size);
+    };
+  }
+  return t;
 }
 
 json foxglove_time(double seconds) {
@@ -114,20 +183,36 @@ json frame_transforms(const RgbdFrame* frame, const HeadPoses* heads, double sta
 JsonWithData point_cloud(const PointCloud& cloud, double stamp, int stride_points) {
   const bool colours = cloud.has_colors();
   const int stride = colours ? 16 : 12;
-  JsonWithData m;
-  std::vector<std::uint8_t>& data = m.owned;
   const std::size_t step = std::size_t(std::max(stride_points, 1));
-  data.reserve(cloud.size() / step * stride + stride);
-  for (std::size_t i = 0; i < cloud.size(); i += step) {
-    const Eigen::Vector3f& p = cloud.points[i];
-    if (!p.allFinite()) continue;  // organized clouds keep invalid pixels as NaN
-    const auto* b = reinterpret_cast<const std::uint8_t*>(p.data());
-    data.insert(data.end(), b, b + 12);
-    if (colours) {
-      const auto& c = cloud.colors[i];  // BGR -> r, g, b, a bytes
-      data.insert(data.end(), {c[2], c[1], c[0], 255});
+  std::size_t finite = 0;
+  for (std::size_t i = 0; i < cloud.size(); i += step) finite += cloud.points[i].allFinite();
+  JsonWithData m;
+  m.size = finite * std::size_t(stride);
+  // The points are packed (x, y, z float32, then r, g, b, a bytes) into a small buffer of 3 * 256
+  // points at a time, a multiple of 3 bytes, straight before their base64 is written.
+  m.blocks = [&cloud, colours, step, stride](const std::function<void(const std::uint8_t*, std::size_t)>& emit) {
+    constexpr std::size_t kPoints = 3 * 256;
+    std::uint8_t buffer[kPoints * 16];
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < cloud.size(); i += step) {
+      const Eigen::Vector3f& p = cloud.points[i];
+      if (!p.allFinite()) continue;  // organized clouds keep invalid pixels as NaN
+      std::uint8_t* b = buffer + n * std::size_t(stride);
+      std::memcpy(b, p.data(), 12);
+      if (colours) {
+        const auto& c = cloud.colors[i];  // BGR -> r, g, b, a bytes
+        b[12] = c[2];
+        b[13] = c[1];
+        b[14] = c[0];
+        b[15] = 255;
+      }
+      if (++n == kPoints) {
+        emit(buffer, n * std::size_t(stride));
+        n = 0;
+      }
     }
-  }
+    if (n > 0) emit(buffer, n * std::size_t(stride));
+  };
   json fields = json::array({{{"name", "x"}, {"offset", 0}, {"type", 7}},
                              {{"name", "y"}, {"offset", 4}, {"type", 7}},
                              {{"name", "z"}, {"offset", 8}, {"type", 7}}});
@@ -136,8 +221,6 @@ JsonWithData point_cloud(const PointCloud& cloud, double stamp, int stride_point
   }
   m.fields = {{"timestamp", foxglove_time(stamp)}, {"frame_id", cloud.frame}, {"pose", pose(Eigen::Vector3d::Zero())},
               {"point_stride", stride}, {"fields", fields}};
-  m.data = data.data();
-  m.size = data.size();
   return m;
 }
 

@@ -1,5 +1,6 @@
 #include "perspecta/sinks/mcap_sink.hpp"
 
+#include <cstring>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -69,17 +70,23 @@ void McapSink::open(Context& c) {
   if (threaded_) thread_ = std::thread([this] { writer_loop(); });
 }
 
-void McapSink::write_text(const std::string& topic, const std::string& schema, const std::string& text, double stamp) {
-  write_bytes(topic, schema, "jsonschema", "json", reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), stamp);
+void McapSink::write_json(const FoxgloveMessage& m, double stamp) {
+  // The text goes straight into the chunk: the base64 of megabytes is written once, in place.
+  const JsonText text = m.json();
+  write_bytes(m.topic, m.schema, "jsonschema", "json", text.size(),
+              [&text](std::uint8_t* out) { text.write(reinterpret_cast<char*>(out)); }, stamp);
 }
 
 void McapSink::write_cdr(const std::string& topic, const std::string& type, double stamp) {
-  write_bytes(topic, type, "ros2msg", "cdr", cdr_.bytes().data(), cdr_.size(), stamp);
+  const std::uint8_t* data = cdr_.bytes().data();
+  const std::size_t size = cdr_.size();
+  write_bytes(topic, type, "ros2msg", "cdr", size, [data, size](std::uint8_t* out) { std::memcpy(out, data, size); },
+              stamp);
 }
 
 void McapSink::write_bytes(const std::string& topic, const std::string& schema, const std::string& schema_encoding,
-                           const std::string& message_encoding, const std::uint8_t* data, std::size_t size,
-                           double stamp) {
+                           const std::string& message_encoding, std::size_t size,
+                           const std::function<void(std::uint8_t*)>& fill, double stamp) {
   auto channel = channel_of_topic_.find(topic);
   if (channel == channel_of_topic_.end()) {
     auto schema_id = schema_ids_.find(schema);
@@ -98,7 +105,7 @@ void McapSink::write_bytes(const std::string& topic, const std::string& schema, 
     schema_of_topic_[topic] = schema;
   }
   const auto ns = static_cast<std::uint64_t>(std::max(0.0, stamp) * 1e9 + 0.5);
-  writer_->add_message(channel->second, sequence_++, ns, ns, data, size);
+  writer_->add_message(channel->second, sequence_++, ns, ns, size, fill);
 }
 
 void McapSink::write_tick(const Tick& t) {
@@ -106,7 +113,7 @@ void McapSink::write_tick(const Tick& t) {
   const FoxgloveTick& in = t.in;
   if (encoding_ != "ros2") {
     // Foxglove JSON: the channel list sink.foxglove serves too.
-    for (const FoxgloveMessage& m : foxglove_messages(in, stamp, cloud_stride_)) write_text(m.topic, m.schema, m.text(), stamp);
+    for (const FoxgloveMessage& m : foxglove_messages(in, stamp, cloud_stride_)) write_json(m, stamp);
     return;
   }
   // ROS 2: TF and the calibration first, since a player (sensor.rosbag2) pairs the images of a
@@ -141,7 +148,7 @@ void McapSink::write_tick(const Tick& t) {
   for (const FoxgloveMessage& m : foxglove_messages(in, stamp, cloud_stride_)) {
     const bool as_cdr = m.topic == "/tf" || m.topic == "/camera/calibration" || m.topic == "/camera/rgb" ||
                         m.topic == "/camera/depth" || m.topic == "/cloud" || m.topic.rfind("/views/", 0) == 0;
-    if (!as_cdr) write_text(m.topic, m.schema, m.text(), stamp);
+    if (!as_cdr) write_json(m, stamp);
   }
 }
 

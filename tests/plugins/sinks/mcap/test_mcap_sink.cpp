@@ -2,6 +2,7 @@
 // message valid against @foxglove/schemas' JSON schemas.
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -96,6 +97,84 @@ TEST(FoxgloveJson, Base64AndTimeAreExact) {
   EXPECT_EQ(sinks::base64("foobar", 6), "Zm9vYmFy");
   EXPECT_EQ(sinks::foxglove_time(1.5), (nlohmann::json{{"sec", 1}, {"nsec", 500000000}}));
   EXPECT_EQ(sinks::foxglove_time(-3), (nlohmann::json{{"sec", 0}, {"nsec", 0}}));
+}
+
+namespace {
+
+// RFC 4648 §4, one character at a time: the reference for the table-driven encoder.
+std::string reference_base64(const std::uint8_t* p, std::size_t n) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < n; i += 3) {
+    const std::uint32_t v = (std::uint32_t(p[i]) << 16) | (i + 1 < n ? std::uint32_t(p[i + 1]) << 8 : 0) |
+                            (i + 2 < n ? p[i + 2] : 0);
+    out += k[v >> 18];
+    out += k[(v >> 12) & 63];
+    out += i + 1 < n ? k[(v >> 6) & 63] : '=';
+    out += i + 2 < n ? k[v & 63] : '=';
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(FoxgloveJson, Base64EqualsTheRfcEncodingForEveryLength) {
+  std::vector<std::uint8_t> bytes(300);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(i * 131 + (i >> 3) * 17);
+  for (std::size_t offset : {0u, 1u, 5u}) {
+    for (std::size_t n = 0; n + offset <= bytes.size(); ++n) {
+      ASSERT_EQ(sinks::base64(bytes.data() + offset, n), reference_base64(bytes.data() + offset, n)) << n;
+    }
+  }
+}
+
+TEST(FoxgloveJson, TextWrittenInPartsIsTheFieldsAndTheBase64OfTheBytes) {
+  // An organized cloud with NaN points and colours: the finite points, packed x y z r g b a.
+  PointCloud cloud;
+  cloud.width = 50;
+  cloud.height = 40;
+  for (int i = 0; i < 2000; ++i) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    cloud.points.push_back(i % 7 == 3 ? Eigen::Vector3f(nan, nan, nan) : Eigen::Vector3f(0.001f * i, -0.5f * i, 2.0f + i));
+    cloud.colors.push_back({std::uint8_t(i), std::uint8_t(i * 3), std::uint8_t(i * 5)});
+  }
+  for (const int stride : {1, 3}) {
+    SCOPED_TRACE(stride);
+    std::vector<std::uint8_t> packed;
+    for (std::size_t i = 0; i < cloud.size(); i += std::size_t(stride)) {
+      if (!cloud.points[i].allFinite()) continue;
+      const auto* b = reinterpret_cast<const std::uint8_t*>(cloud.points[i].data());
+      packed.insert(packed.end(), b, b + 12);
+      packed.insert(packed.end(), {cloud.colors[i][2], cloud.colors[i][1], cloud.colors[i][0], 255});
+    }
+    const sinks::JsonWithData m = sinks::point_cloud(cloud, 2.5, stride);
+    const auto j = nlohmann::json::parse(m.text());
+    EXPECT_EQ(j["data"], reference_base64(packed.data(), packed.size()));
+    nlohmann::json fields = j;
+    fields.erase("data");
+    EXPECT_EQ(fields, m.fields);
+    EXPECT_EQ(j["point_stride"], 16);
+    const sinks::JsonText t = m.json_text();
+    EXPECT_EQ(t.size(), m.text().size());
+  }
+  // An image's pixels, referenced: the same text as the DOM with "data" filled in.
+  ColorImage img(7, 5, 0);
+  for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = static_cast<std::uint8_t>(i * 29);
+  const sinks::JsonWithData im = sinks::raw_image(img, 1.0, "K_optical");
+  nlohmann::json dom = im.fields;
+  dom["data"] = reference_base64(img.data.data(), img.data.size());
+  EXPECT_EQ(nlohmann::json::parse(im.text()), dom);
+  // Blocks that break the multiple-of-3 rule, or more bytes than announced, are refused.
+  sinks::JsonText bad;
+  bad.data_size = 4;
+  bad.blocks = [](const std::function<void(const std::uint8_t*, std::size_t)>& emit) {
+    const std::uint8_t b[4] = {1, 2, 3, 4};
+    emit(b, 2);
+    emit(b, 2);
+  };
+  EXPECT_THROW(bad.str(), std::logic_error);
+  bad.data_size = 1;
+  EXPECT_THROW(bad.str(), std::logic_error);
 }
 
 TEST(McapSink, Ros2EncodingWritesABagThatTheRosbag2ReaderDecodes) {

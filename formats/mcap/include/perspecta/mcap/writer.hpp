@@ -6,7 +6,9 @@
 // feature, so the suite's expected record lists (offsets and CRCs included) apply to it.
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,6 +16,8 @@
 #include "perspecta/mcap/records.hpp"
 
 namespace perspecta::mcap {
+
+class Compressor;
 
 struct WriterOptions {
   bool use_chunks = true;
@@ -46,6 +50,11 @@ class Writer {
   void add_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
                    std::uint64_t publish_time, const std::uint8_t* data, std::size_t size);
   void add_message(const Message& message);
+  // A message of `size` bytes that `fill` writes straight into the chunk (or the record): a
+  // producer that encodes its message anyway (JSON, base64) writes it once, with no copy.
+  // `fill` must write exactly `size` bytes at the pointer it is given.
+  void add_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
+                   std::uint64_t publish_time, std::size_t size, const std::function<void(std::uint8_t*)>& fill);
   void add_attachment(const Attachment& attachment);
   void add_metadata(const Metadata& metadata);
   // Writes the last chunk, the summary and the footer; throws on a write error.
@@ -73,7 +82,20 @@ class Writer {
   std::vector<std::uint16_t> schema_order_, channel_order_;
   std::set<std::uint16_t> written_schemas_, written_channels_;
 
-  Bytes chunk_;
+  // A byte vector whose growth does not zero what the writer overwrites at once.
+  struct NoInit : std::allocator<std::uint8_t> {
+    template <class U>
+    struct rebind {
+      using other = NoInit;
+    };
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+      if constexpr (sizeof...(Args) > 0) ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+      else ::new (static_cast<void*>(p)) U;
+    }
+  };
+  std::vector<std::uint8_t, NoInit> chunk_;
+  std::unique_ptr<Compressor> compressor_;  // when chunks are compressed
   std::vector<std::uint16_t> chunk_index_order_;  // channels in the order the chunk met them
   std::map<std::uint16_t, MessageIndex> chunk_message_index_;
   std::uint64_t chunk_start_time_ = 0, chunk_end_time_ = 0;

@@ -11,6 +11,7 @@
 
 #include "perspecta/context.hpp"
 #include "perspecta/messages.hpp"
+#include "perspecta/sinks/foxglove_json.hpp"
 #include "perspecta/spec.hpp"
 
 namespace perspecta::sinks {
@@ -37,8 +38,11 @@ double foxglove_stamp(const FoxgloveTick& t, std::int64_t tick);
 
 struct FoxgloveMessage {
   std::string topic;
-  std::string schema;                 // "foxglove.RawImage", ... or the perspecta type name
-  std::function<std::string()> text;  // the JSON text, built on demand (holds its inputs)
+  std::string schema;  // "foxglove.RawImage", ... or the perspecta type name
+  // The JSON text in parts, built on demand (holds its inputs); the byte field of the parts
+  // refers to the inputs' pixels or points: use the parts while this message lives.
+  std::function<JsonText()> json;
+  std::string text() const { return json().str(); }
 };
 
 // The messages of a tick, in a fixed order: /camera/rgb, /camera/depth, /camera/calibration,

@@ -8,6 +8,7 @@
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -46,11 +47,13 @@ class McapSink : public Node {
   };
 
   void write_tick(const Tick& t);
-  void write_text(const std::string& topic, const std::string& schema, const std::string& text, double stamp);
+  void write_json(const FoxgloveMessage& m, double stamp);
   // The message the ros2:: encoder last wrote into cdr_.
   void write_cdr(const std::string& topic, const std::string& type, double stamp);
+  // A message of `size` bytes that `fill` writes in place (mcap::Writer::add_message).
   void write_bytes(const std::string& topic, const std::string& schema, const std::string& schema_encoding,
-                   const std::string& message_encoding, const std::uint8_t* data, std::size_t size, double stamp);
+                   const std::string& message_encoding, std::size_t size, const std::function<void(std::uint8_t*)>& fill,
+                   double stamp);
   void writer_loop();
   void stop_thread();
   void rethrow_writer_error(Context& c);
