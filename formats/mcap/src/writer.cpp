@@ -106,32 +106,12 @@ void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::
       chunk_message_index_[channel_id].channel_id = channel_id;
     }
   }
-  // Statistics and chunk times: min / max over log times.
-  if (!any_message_ || log_time < statistics_.message_start_time) statistics_.message_start_time = log_time;
-  if (!any_message_ || log_time > statistics_.message_end_time) statistics_.message_end_time = log_time;
-  any_message_ = true;
-  ++statistics_.message_count;
-  ++statistics_.channel_message_counts[channel_id];
-
   // The message record, encoded straight into the chunk (or the file): `fill` writes the data
-  // in place.
-  if (options_.use_chunks) {
-    if (!chunk_has_message_ || log_time < chunk_start_time_) chunk_start_time_ = log_time;
-    if (!chunk_has_message_ || log_time > chunk_end_time_) chunk_end_time_ = log_time;
-    chunk_has_message_ = true;
-    if (options_.use_message_index) {
-      auto& index = chunk_message_index_[channel_id];
-      if (index.records.empty() && std::find(chunk_index_order_.begin(), chunk_index_order_.end(), channel_id) ==
-                                       chunk_index_order_.end()) {
-        chunk_index_order_.push_back(channel_id);
-      }
-      index.channel_id = channel_id;
-      index.records.emplace_back(log_time, chunk_.size());
-    }
-  }
+  // in place. A fill that throws leaves the chunk as it was.
+  Bytes::size_type start = 0;
   std::uint8_t* p = nullptr;
   if (options_.use_chunks) {
-    const std::size_t start = chunk_.size();
+    start = chunk_.size();
     chunk_.resize(start + kRecordPrefix + 22 + size);  // not zeroed: written below
     p = chunk_.data() + start;
   } else {
@@ -147,7 +127,32 @@ void Writer::add_message(std::uint16_t channel_id, std::uint32_t sequence, std::
   le(sequence, 4);
   le(log_time, 8);
   le(publish_time, 8);
-  fill(p);
+  try {
+    fill(p);
+  } catch (...) {
+    if (options_.use_chunks) chunk_.resize(start);
+    throw;
+  }
+  // Statistics and chunk times: min / max over log times.
+  if (!any_message_ || log_time < statistics_.message_start_time) statistics_.message_start_time = log_time;
+  if (!any_message_ || log_time > statistics_.message_end_time) statistics_.message_end_time = log_time;
+  any_message_ = true;
+  ++statistics_.message_count;
+  ++statistics_.channel_message_counts[channel_id];
+  if (options_.use_chunks) {
+    if (!chunk_has_message_ || log_time < chunk_start_time_) chunk_start_time_ = log_time;
+    if (!chunk_has_message_ || log_time > chunk_end_time_) chunk_end_time_ = log_time;
+    chunk_has_message_ = true;
+    if (options_.use_message_index) {
+      auto& index = chunk_message_index_[channel_id];
+      if (index.records.empty() && std::find(chunk_index_order_.begin(), chunk_index_order_.end(), channel_id) ==
+                                       chunk_index_order_.end()) {
+        chunk_index_order_.push_back(channel_id);
+      }
+      index.channel_id = channel_id;
+      index.records.emplace_back(log_time, start);
+    }
+  }
   if (!options_.use_chunks) {
     write(scratch_);
   } else if (chunk_.size() > options_.chunk_size) {

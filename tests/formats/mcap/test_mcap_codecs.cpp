@@ -104,9 +104,27 @@ TEST(McapWriter, AMessageFilledInPlaceIsTheSameFileAsACopiedOne) {
       }
       w.close();
     }
+    // A fill that throws leaves no trace: the file with one refused message between the others is the same.
+    {
+      Writer w(filled + ".refused", {"", "perspecta"}, o);
+      w.add_channel({1, 0, "/a", "json", {}});
+      for (std::uint32_t i = 0; i < 4; ++i) {
+        const std::size_t n = payload.size() / (i + 1);
+        EXPECT_THROW(w.add_message(1, 99, 99, 99, 1000, [](std::uint8_t* out) {
+          out[0] = 1;
+          throw std::runtime_error("encoder failed");
+        }),
+                     std::runtime_error);
+        w.add_message(1, i, i, i, payload.data(), n);
+      }
+      w.close();
+    }
+    std::ifstream refused(filled + ".refused", std::ios::binary);
+    const std::string bytes_refused((std::istreambuf_iterator<char>(refused)), {});
     std::ifstream a(copied, std::ios::binary), b(filled, std::ios::binary);
     const std::string bytes_a((std::istreambuf_iterator<char>(a)), {}), bytes_b((std::istreambuf_iterator<char>(b)), {});
     EXPECT_EQ(bytes_a, bytes_b);
+    EXPECT_EQ(bytes_refused, bytes_a);
     StreamReader reader(filled);
     std::size_t messages = 0;
     while (auto r = reader.next()) {

@@ -52,7 +52,8 @@ class Writer {
   void add_message(const Message& message);
   // A message of `size` bytes that `fill` writes straight into the chunk (or the record): a
   // producer that encodes its message anyway (JSON, base64) writes it once, with no copy.
-  // `fill` must write exactly `size` bytes at the pointer it is given.
+  // `fill` must write exactly `size` bytes at the pointer it is given; when it throws, the
+  // message is not written (and the exception passes on).
   void add_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
                    std::uint64_t publish_time, std::size_t size, const std::function<void(std::uint8_t*)>& fill);
   void add_attachment(const Attachment& attachment);
