@@ -27,6 +27,11 @@ void NormaliseNode::configure(Spec& s) {
           "coarse (heads of an unnormalised first pass)",
           "head_tops")
       .choices({"head_tops", "fixed", "coarse"});
+  s.param(axis_, "axis",
+          "P's x axis: robot_x (R's, Eq. 3, the training views'), or line_of_sight (turned to the camera's "
+          "horizontal line of sight to the head; an addition to the paper)",
+          "robot_x")
+      .choices({"robot_x", "line_of_sight"});
   s.param(distance_m_, "distance_m", "distance of the head in front of P's origin (Eq. 3)", 1.0).range(0.3, 3.0);
   s.param(origin_R_, "origin_R_m", "anchor = fixed: P's origin in the robot frame R (metres)",
           std::vector<double>{0.6, 0.0, 0.5})
@@ -72,6 +77,7 @@ void NormaliseNode::open(Context& c) {
   p.mode = mode_ == "skeleton" ? NormaliseMode::skeleton : NormaliseMode::robot_frame;
   p.anchor = anchor_ == "fixed" ? AnchorMode::fixed : anchor_ == "coarse" ? AnchorMode::coarse : AnchorMode::head_tops;
   p.distance_m = distance_m_;
+  p.axis = axis_ == "line_of_sight" ? ViewAxis::line_of_sight : ViewAxis::robot_x;
   p.origin_R = Eigen::Vector3d(origin_R_[0], origin_R_[1], origin_R_[2]);
   p.crop_radius_m = crop_radius_m_;
   p.accept_radius_m = accept_radius_m_;

@@ -25,10 +25,13 @@ ViewpointNormaliser::ViewpointNormaliser(std::vector<Estimator> inners, Normalis
     throw InvalidInput("viewpoint normaliser: virtual camera has no pixels");
 }
 
-Eigen::Isometry3d ViewpointNormaliser::T_R_P(const Eigen::Vector3d& anchor_R) const {
+Eigen::Isometry3d ViewpointNormaliser::T_R_P(const Eigen::Vector3d& anchor_R, const Eigen::Vector3d& camera_R) const {
   // Eq. 3: x_{R->P*} = h_x - d, y = h_y, z = h_z; the axes stay those of R.
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = anchor_R - Eigen::Vector3d(params_.distance_m, 0, 0);
+  const Eigen::Vector2d los = (anchor_R - camera_R).head<2>();
+  if (params_.axis == ViewAxis::line_of_sight && los.norm() > 1e-6)   // turned by the anchor's azimuth
+    T.linear() = Eigen::AngleAxisd(std::atan2(los.y(), los.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = anchor_R - T.linear() * Eigen::Vector3d(params_.distance_m, 0, 0);
   return T;
 }
 
@@ -236,7 +239,7 @@ HeadPoses ViewpointNormaliser::estimate(const RgbdFrame& frame, const HeadPositi
   const auto pass = [&](std::size_t i, const Estimator& inner) {
     NormalisedView& v = passes[i];
     v.anchor_R = anchor_list[i];
-    const Eigen::Isometry3d T_P_K = T_R_P(v.anchor_R).inverse() * frame.T_R_K;   // Eq. 1
+    const Eigen::Isometry3d T_P_K = T_R_P(v.anchor_R, frame.T_R_K.translation()).inverse() * frame.T_R_K;   // Eq. 1
     v.T_K_P = T_P_K.inverse();
     v.frame = std::make_shared<const RgbdFrame>(render_from(frame, T_P_K, T_K_R * v.anchor_R));
     v.heads_P = inner(v.frame);

@@ -71,6 +71,39 @@ TEST(ViewpointNormaliser, FrameP_PutsTheHeadOneMetreAheadAndMapsBack) {
   EXPECT_TRUE(views[0].anchor_R.isApprox(head_R));
 }
 
+// axis line_of_sight: P turned by the anchor's azimuth from the camera; the head is still 1 m
+// ahead of P, the virtual camera sees it centred, and the inner estimate maps back into K.
+TEST(ViewpointNormaliser, LineOfSightAxisTurnsPToTheCameraAndMapsBack) {
+  const Eigen::Vector3d head_R(1.6, -0.8, 0.05);
+  auto frame = test::person_scene(kMount, head_R);
+  auto fake = std::make_shared<FakeInner>();
+  NormaliserParams p;
+  p.mode = NormaliseMode::skeleton;
+  p.axis = ViewAxis::line_of_sight;
+  ViewpointNormaliser n([fake](std::shared_ptr<const RgbdFrame> f) { return (*fake)(f); }, p);
+  HeadPositions skeleton;
+  skeleton.positions_K.push_back(kMount.inverse() * head_R);
+  const HeadPoses out = n.estimate(*frame, &skeleton);
+
+  const Eigen::Vector3d camera_R = kMount.translation();
+  const double azimuth = std::atan2(head_R.y() - camera_R.y(), head_R.x() - camera_R.x());
+  const Eigen::Isometry3d T_R_P = n.T_R_P(head_R, camera_R);
+  EXPECT_NEAR(ypr_from_rotation(T_R_P.linear())[0], azimuth, 1e-12);
+  EXPECT_TRUE((T_R_P.inverse() * head_R).isApprox(Eigen::Vector3d(1.0, 0, 0)));
+  // The robot_x axis (the default) keeps R's axes for the same anchor.
+  ViewpointNormaliser plain([](std::shared_ptr<const RgbdFrame>) { return HeadPoses{}; }, NormaliserParams{});
+  EXPECT_TRUE(plain.T_R_P(head_R, camera_R).linear().isIdentity());
+
+  ASSERT_EQ(fake->seen.size(), 1u);
+  EXPECT_NEAR(fake->seen[0]->depth.at(160, 160), 0.90, 0.01);   // the head's front, centred
+  // Eq. 4: the fake head (looking back along -x of P) is the head facing the camera.
+  ASSERT_EQ(out.heads.size(), 1u);
+  const Eigen::Isometry3d T_K_R = kMount.inverse();
+  EXPECT_LT((out.heads[0].centre_K - T_K_R * head_R).norm(), 1e-9);
+  const Eigen::Matrix3d expected = T_K_R.linear() * rotation_from_ypr(azimuth + kPi, 0, 0);
+  EXPECT_TRUE(out.heads[0].T_K_H.linear().isApprox(expected, 1e-9));
+}
+
 TEST(ViewpointNormaliser, HeadTopsFindTheHeadNotTheWallOrTable) {
   for (const Eigen::Vector3d& head_R : {Eigen::Vector3d(1.5, 0.0, 0.1), Eigen::Vector3d(2.4, -0.3, 0.0)}) {
     auto frame = test::person_scene(kMount, head_R);

@@ -24,6 +24,7 @@ class NormaliseNode final : public HeadPoseEstimator {
   ParamTable inner_params_;
   std::string mode_, anchor_;
   double distance_m_ = 1.0;
+  std::string axis_ = "robot_x";
   std::vector<double> origin_R_;
   double crop_radius_m_ = 0.6, accept_radius_m_ = 0.3;
   double min_head_height_m_ = -0.4, max_head_height_m_ = 1.5, max_range_m_ = 4.0;

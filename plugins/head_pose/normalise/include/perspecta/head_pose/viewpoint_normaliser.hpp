@@ -8,6 +8,11 @@
 // the inner estimator runs on it, and its heads are mapped back into K (Eq. 2 / Eq. 4).
 //
 // Frames: T_R_P = translation(anchor_R - (d, 0, 0)) (Eq. 3 with d = distance_m);
+// with `axis` line_of_sight (an addition to the paper), P is also turned about R's z axis by
+// the azimuth a of the anchor seen from the camera, T_R_P = translation(anchor_R) Rz(a)
+// translation(-d, 0, 0): the virtual camera looks at the head from the side the real camera
+// saw it from, so a head at the table's side, turned 60 deg from the camera's line of sight
+// but 90 deg from R's -x, appears turned 60 deg (the forest's training views reach 65 deg);
 // p_P = T_P_R T_R_K p_K. The paper writes T_{K->P} = T_{K->R} T_{R->P} (Eq. 1); with
 // column vectors and our T_a_b convention this is T_P_K = T_P_R T_R_K, the product that
 // moves K's points into P. Heads: T_K_H = T_K_P T_P_H, centre_K = T_K_P centre_P.
@@ -47,11 +52,13 @@ namespace perspecta::head_pose {
 
 enum class NormaliseMode { robot_frame, skeleton };
 enum class AnchorMode { fixed, head_tops, coarse };
+enum class ViewAxis { robot_x, line_of_sight };   // P's x axis: R's (Eq. 3), or the camera's horizontal line of sight
 
 struct NormaliserParams {
   NormaliseMode mode = NormaliseMode::robot_frame;
   AnchorMode anchor = AnchorMode::head_tops;
   double distance_m = 1.0;
+  ViewAxis axis = ViewAxis::robot_x;
   Eigen::Vector3d origin_R = Eigen::Vector3d(0.6, 0.0, 0.5);   // anchor = fixed: P's origin in R
   // The training camera's focal length; a 320x320 window around P's axis (the head is there:
   // 320 px are 0.56 m at 1 m, the accept radius either side; the rest of the 640x480 image
@@ -93,8 +100,10 @@ class ViewpointNormaliser {
   // Building blocks (public for tests).
   std::vector<Eigen::Vector3d> anchors(const RgbdFrame& frame, const HeadPositions* skeleton) const;
   std::vector<Eigen::Vector3d> head_tops(const RgbdFrame& frame) const;
-  // T_R_P for a head at anchor_R (Eq. 3) or P's fixed origin.
-  Eigen::Isometry3d T_R_P(const Eigen::Vector3d& anchor_R) const;
+  // T_R_P for a head at anchor_R (Eq. 3) or P's fixed origin, seen by a camera at camera_R
+  // (used by `axis` line_of_sight only).
+  Eigen::Isometry3d T_R_P(const Eigen::Vector3d& anchor_R,
+                          const Eigen::Vector3d& camera_R = Eigen::Vector3d::Zero()) const;
   // The frame seen from P (Eq. 1): the depth image of the virtual camera at P's origin.
   RgbdFrame render_from(const RgbdFrame& frame, const Eigen::Isometry3d& T_P_K, const Eigen::Vector3d& anchor_K) const;
 
