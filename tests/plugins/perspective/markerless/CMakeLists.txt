@@ -14,7 +14,13 @@ endfunction()
 
 markerless_test(test_perspective_markerless test_markerless_paper_scenes.cpp)
 if(TARGET synthetic_world_algo)
-  markerless_test(test_perspective_markerless_generated test_markerless_generated_scenes.cpp synthetic_world_algo)
+  markerless_test(test_perspective_markerless_generated test_markerless_generated_scenes.cpp synthetic_world_algo
+                  yaml-cpp)
+  # Why the estimated heads cost P: per head on the generator's development seeds 2001-2050.
+  if(TARGET eval_matching)
+    markerless_test(test_perspective_markerless_head_failures test_markerless_head_failures.cpp synthetic_world_algo
+                    yaml-cpp eval_matching)
+  endif()
 endif()
 # Fig. 8's focal points judged with the estimated head (issue 11 acceptance).
 markerless_test(test_perspective_markerless_fig8 test_markerless_fig8.cpp)

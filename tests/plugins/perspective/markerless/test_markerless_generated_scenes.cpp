@@ -14,25 +14,21 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "final_metrics.hpp"
-#include "perspecta/synthetic/scene_generator.hpp"
+#include "../../../core/cli_runner.hpp"
+#include "generated_runs.hpp"
 
 namespace fs = std::filesystem;
-using perspecta_test::run_perspecta;
-using perspecta_test::slurp;
 
 namespace {
-const fs::path kConfig = fs::path(PERSPECTA_SOURCE_DIR) / "configs" / "perspective_taking.yaml";
 constexpr int kScenes = 50, kFrames = 2;
-
-// eval.perception's whole-run counts, summed over the scenes.
-std::map<std::string, double> run_scene(const fs::path& scene, const fs::path& out) {
-  const auto r = run_perspecta("run " + kConfig.string() + " --set camera.scene=" + scene.string() + " --frames " +
-                                   std::to_string(kFrames) + " --quiet --out " + out.string(),
-                               false);
-  EXPECT_EQ(r.exit_code, 0) << scene << "\n" << r.err << r.out;
-  return perspecta_test::final_metrics(out);
-}
+// The config's four variants, on the same rendered frames of each scene (`perspecta ab`).
+const std::vector<std::string> kVariants = {"markerless", "true_heads", "true_objects", "truth",
+                                           "markerless_line_of_sight"};
+// Added to the copy: head_pose.normalise with P turned to the camera's line of sight (`axis`),
+// the remedy of the heads beyond the forest's training views found on the development seeds
+// 2001-2050 (test_markerless_head_failures.cpp); not the config's default.
+const std::vector<perspecta_test::ParamVariant> kExtra = {
+    {"markerless_line_of_sight", "markerless", "heads", "axis", "line_of_sight"}};
 
 // Levels: measured by this test (it prints the figures; the run is deterministic, the
 // margin only absorbs rounding), with session 4's models/heads.forest (run E's trees of
@@ -53,20 +49,40 @@ constexpr double kObjectRecall = 0.964;
 constexpr double kLabelAccuracy = 0.995;
 constexpr double kPersonPartFrames = 0.01;
 constexpr double kPAccuracy = 0.67;
+// P of the other variants (same run, same frames; measured 1000/1214 = 0.824, 867/1204 = 0.720,
+// 1029/1182 = 0.871 and 878/1236 = 0.710, less 0.005 for rounding): what the estimated objects
+// (true_heads), the estimated heads (true_objects) and the tracer and judge alone (truth) cost,
+// and the markerless graph with P turned to the line of sight (head angle error 12.27 -> 5.69 deg).
+// Session 5: the per-stage table of docs/perspective_taking.md; 50 scenes x 5 variants took 14.4 min
+// wall, 1.6 min CPU (user + sys) on the 2-core machine loaded by 7 engineers (load 18).
+const std::map<std::string, double> kVariantP = {
+    {"true_heads", 0.819}, {"true_objects", 0.715}, {"truth", 0.866}, {"markerless_line_of_sight", 0.705}};
 }  // namespace
 
 TEST(GeneratedScenes, MarkerlessOnFiftyUnseenScenes) {
   const auto dir = perspecta_test::temp_dir("generated");
-  std::map<std::string, double> sum;
+  std::map<std::string, std::map<std::string, double>> sums;   // variant -> eval.perception's counts
   for (int seed = 1; seed <= kScenes; ++seed) {
-    perspecta::synthetic::SceneGeneratorOptions o;
-    o.frames = kFrames;
-    const fs::path scene = dir / ("scene_" + std::to_string(seed) + ".yaml");
-    std::ofstream(scene) << perspecta::synthetic::generate_table_scene(std::uint64_t(seed), o);
-    for (const auto& [k, v] : run_scene(scene, dir / ("run_" + std::to_string(seed)))) sum[k] += v;
-    fs::remove_all(dir / ("run_" + std::to_string(seed)));
+    const auto g = perspecta_test::run_generated_scene(std::uint64_t(seed), kFrames, kVariants, dir, kExtra);
+    ASSERT_TRUE(g.ok) << "seed " << seed << ":\n" << g.log;
+    for (const auto& [variant, run] : g.variants) {
+      for (const auto& [k, v] : run.final) sums[variant][k] += v;
+      const auto a = run.final.find("head_angle_error_deg"), n = run.final.find("found_heads");
+      if (a != run.final.end() && n != run.final.end() && std::isfinite(a->second))
+        sums[variant]["angle_error_sum_deg"] += a->second * n->second;   // the run's mean, weighted by its heads
+    }
   }
   fs::remove_all(dir);
+  // The per-stage table (docs/perspective_taking.md, "Unseen generated scenes").
+  std::printf("| variant | heads found | head angle error (deg) | objects found | S | L | P (of entries) |\n");
+  for (const auto& variant : kVariants) {
+    auto& s = sums[variant];
+    std::printf("| %s | %.0f/%.0f | %.2f | %.0f/%.0f | %.3f | %.3f | %.3f (%.0f/%.0f) |\n", variant.c_str(),
+                s["found_heads"], s["true_heads"], s["angle_error_sum_deg"] / std::max(1.0, s["found_heads"]),
+                s["found_objects"], s["true_objects"], s["S_right"] / s["entries"], s["L_right"] / s["entries"],
+                s["P_right"] / s["entries"], s["P_right"], s["entries"]);
+  }
+  auto& sum = sums["markerless"];
   const double recall = sum["found_objects"] / sum["true_objects"];
   const double labels = sum["right_labels"] / sum["found_objects"];
   const double person = sum["person_part_frames"] / sum["frames"];
@@ -81,4 +97,6 @@ TEST(GeneratedScenes, MarkerlessOnFiftyUnseenScenes) {
   EXPECT_GE(labels, kLabelAccuracy);
   EXPECT_LE(person, kPersonPartFrames);
   EXPECT_GE(P, kPAccuracy);
+  for (const auto& [variant, level] : kVariantP)
+    EXPECT_GE(sums[variant]["P_right"] / sums[variant]["entries"], level) << variant;
 }
