@@ -251,13 +251,15 @@ TEST(HeadFailures, PerHeadOnDevelopmentSeeds) {
   print_table(rows);
   std::printf("\naxis line_of_sight:\n");
   print_table(rows_los);
-  // Measured (deterministic; session 5, models/heads.forest of session 4): robot_x loses 251
-  // entries of P to the head, 23 head-frames have an angle error >= 45 deg (all turned >= 47 deg
-  // from the camera's line of sight); line_of_sight loses 137 and has none.
+  // Measured (deterministic; session 5, models/heads.forest of session 4; 6-13 min wall, 1.3 min
+  // CPU on the loaded 2-core machine): robot_x P 938/1314 = 0.714, 251 entries lost to the head,
+  // 23 head-frames with an angle error >= 45 deg (all turned 71-100 deg from R's -x);
+  // line_of_sight P 1049/1314 = 0.798, 137 lost, no gross error.
   const Totals a = totals(rows), b = totals(rows_los);
   EXPECT_EQ(a.entries, 1314);
+  EXPECT_GE(a.p_right, 938);
   EXPECT_LE(a.lost_p, 251);
+  EXPECT_GE(b.p_right, 1049);
   EXPECT_LE(b.lost_p, 137);
   EXPECT_LE(b.gross, 0);
-  EXPECT_GT(b.p_right, a.p_right);
 }
