@@ -110,6 +110,26 @@ TEST(Demo, MarkerlessPerspectiveTakingScoresEveryStageAgainstTheTruth) {
 // README's demo: measured 2026-12-22 with session 4's forest (run E's trees, mode and
 // calibration): heads 60/60 (4.40 deg, yaw 2.63 deg), objects 180/180, S 1.000, L = P 0.844
 // (304/360; run E's mean: 8.0 deg, 0.803). Deterministic; the margin covers one entry.
+// head_pose.normalise with P turned to the camera's line of sight (`axis: line_of_sight`, not
+// the default; docs/perspective_taking.md "Unseen generated scenes"): worse on the demo's
+// first 10 frames, measured 2026-12-22 (deterministic): yaw error 3.4 deg, L = P 104/120 = 0.867
+// (robot_x: 2.0 deg, 0.908).
+TEST(Demo, LineOfSightAxisOnTheFirstTenFrames) {
+  const fs::path cfg = kConfigs / "perspective_taking.yaml";
+  const auto dir = perspecta_test::temp_dir("demo-los");
+  const auto r = run_perspecta("run " + cfg.string() + " --frames 10 --quiet --set heads.axis=line_of_sight --out " +
+                                   (dir / "run").string(),
+                               false);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  auto m = final_metrics(dir / "run");
+  EXPECT_EQ(m["entries"], 120.0);
+  EXPECT_GE(m["head_detection"], 1.0);
+  EXPECT_LE(m["head_yaw_error_deg"], 3.45);
+  EXPECT_GE(m["S_accuracy"], 1.0 - 1e-9);
+  EXPECT_GE(m["P_accuracy"], 104.0 / 120.0 - 1e-9);
+  EXPECT_LE(m["P_accuracy"], 109.0 / 120.0 + 1e-9);   // not better than robot_x's 0.908 (109/120)
+}
+
 TEST(Demo, AllThirtyFramesAsScriptsDemoRunsThem) {
   const fs::path cfg = kConfigs / "perspective_taking.yaml";
   const auto dir = perspecta_test::temp_dir("demo30");
