@@ -16,7 +16,12 @@ std::string param_default(const ParamSpec& p) {
 std::string param_constraints(const ParamSpec& p) {
   std::string s;
   auto add = [&](const std::string& x) { s += (s.empty() ? "" : "; ") + x; };
-  if (p.min() || p.max()) {
+  if ((p.min() || p.max()) && p.type() == ParamType::duration) {
+    const auto as = [](std::optional<double> ns) {
+      return ns ? format_duration(std::chrono::nanoseconds(std::int64_t(*ns))) : std::string("?");
+    };
+    add("range " + as(p.min()) + " .. " + as(p.max()));
+  } else if (p.min() || p.max()) {
     std::ostringstream os;
     os << "range " << (p.min() ? *p.min() : -1e308) << " .. " << (p.max() ? *p.max() : 1e308);
     add(os.str());

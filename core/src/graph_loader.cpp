@@ -635,6 +635,7 @@ Graph build_graph(const GraphConfig& cfg, PluginRegistry& registry, const std::v
     BindOptions options;
     options.owner = n.plugin;
     options.plugins = &plugins;
+    options.file = c.file;
     options.resolve_path = [&](const std::string& text, std::string* err) -> std::optional<std::string> {
       auto expanded = expand_variables(text, err);
       if (!expanded) return std::nullopt;

@@ -107,6 +107,61 @@ std::string path_problem(const ParamSpec& spec, const ParamValue& v) {
   return check_path_param(spec, *s);
 }
 
+// A table's value without the spec of what it is for (a table parameter that does not name a
+// nested plugin): integers, then numbers, true/false, else the text; lists of numbers or of
+// strings; maps are tables. A nested plugin's table is bound from the written values against
+// that plugin's spec instead (ParamBinder::bind), where each value gets its declared type.
+std::optional<ParamValue> guess_value(const ParamSource& v, std::string* why);
+
+std::optional<ParamTable> guess_table(const ParamSource& v, std::string* why) {
+  ParamTable t;
+  for (const auto& e : v.entries) {
+    auto value = guess_value(e.value, why);
+    if (!value) {
+      if (why) *why = "entry '" + e.key + "': " + *why;
+      return std::nullopt;
+    }
+    t.set(e.key, std::move(*value), e.value.mark.known() ? e.value.mark : e.key_mark);
+  }
+  return t;
+}
+
+std::optional<ParamValue> guess_value(const ParamSource& v, std::string* why) {
+  switch (v.kind) {
+    case ParamSource::Kind::scalar:
+      if (auto i = parse_int(v.text)) return ParamValue(*i);
+      if (auto d = parse_real(v.text)) return ParamValue(*d);
+      if (v.text == "true" || v.text == "false") return ParamValue(v.text == "true");
+      return ParamValue(v.text);
+    case ParamSource::Kind::list: {
+      std::vector<double> numbers;
+      std::vector<std::string> texts;
+      for (const auto& e : v.items) {
+        if (e.kind != ParamSource::Kind::scalar) {
+          if (why) *why = "expected a list of numbers or of strings, got a list holding " + shown(e);
+          return std::nullopt;
+        }
+        texts.push_back(e.text);
+        if (auto d = parse_real(e.text)) numbers.push_back(*d);
+      }
+      if (numbers.size() == texts.size()) return ParamValue(numbers);
+      return ParamValue(texts);
+    }
+    case ParamSource::Kind::table:
+      if (auto t = guess_table(v, why)) return ParamValue(std::move(*t));
+      return std::nullopt;
+    case ParamSource::Kind::null: break;
+  }
+  if (why) *why = "expected a value, got " + shown(v);
+  return std::nullopt;
+}
+
+// `m`, placed in `file` when it is a place in the file being read (origin "").
+ParamMark in_file(ParamMark m, const std::string& file) {
+  if (m.origin.empty() && m.line > 0) m.origin = file;
+  return m;
+}
+
 bool is_input_path(PathKind k) {
   return k == PathKind::input_file || k == PathKind::input_dir || k == PathKind::input_path;
 }
@@ -218,6 +273,15 @@ std::optional<ParamValue> convert_param(const ParamSpec& spec, const ParamSource
     case ParamType::string:
       if (!scalar) return fail("a string");
       return ParamValue(v.text);
+    case ParamType::enumeration: {
+      std::string names;
+      for (const auto& c : spec.allowed()) names += (names.empty() ? "" : ", ") + c;
+      if (!scalar) return fail("one of: " + names);
+      return ParamValue(v.text);   // the names are checked with the choices
+    }
+    case ParamType::duration:
+      if (auto d = scalar ? parse_duration(v.text) : std::nullopt) return ParamValue(*d);
+      return fail("a duration with a unit (ns, us, ms, s, min, h), like 33ms, 0.5s or 2min");
     case ParamType::real_list: {
       if (v.kind != ParamSource::Kind::list) return fail("a list of numbers like [1, 2.5]");
       std::vector<double> out;
@@ -239,9 +303,10 @@ std::optional<ParamValue> convert_param(const ParamSpec& spec, const ParamSource
     }
     case ParamType::table: {
       if (v.kind != ParamSource::Kind::table) return fail("a map of key: value");
-      ParamTable t;
-      for (const auto& e : v.entries) t[e.key] = e.value.to_text();
-      return ParamValue(t);
+      std::string why;
+      if (auto t = guess_table(v, &why)) return ParamValue(std::move(*t));
+      if (error) *error = why;
+      return std::nullopt;
     }
   }
   return fail(to_string(spec.type()));
@@ -375,16 +440,18 @@ BindResult ParamBinder::bind() const {
     ParamBinder nested(probe->spec(), nested_options);
     const Given* g = given(p.name());
     const ParamMark table_at = g ? place(*g) : ParamMark{};
-    std::vector<std::string> keys;
+    // Each given key and where its value was written.
+    std::vector<std::pair<std::string, ParamMark>> keys;
     if (g && g->source) {
       for (const auto& e : g->source->entries) {
         nested.set(e.key, e.value, e.key_mark);
-        keys.push_back(e.key);
+        keys.emplace_back(e.key, e.value.mark.known() ? e.value.mark : e.key_mark);
       }
     } else if (g && g->typed) {
-      for (const auto& [k, text] : std::get<ParamTable>(*g->typed)) {
-        nested.set(k, ParamSource::from_text(text, table_at), table_at);
-        keys.push_back(k);
+      for (const auto& e : std::get<ParamTable>(*g->typed)) {
+        const ParamMark at = e.mark.known() ? e.mark : table_at;
+        nested.set(e.key, e.value, at);
+        keys.emplace_back(e.key, at);
       }
     }
     BindResult nr = nested.bind();
@@ -398,9 +465,10 @@ BindResult ParamBinder::bind() const {
       r.values.erase(p.name());
       continue;
     }
-    // The nested node gets the resolved values (absolute paths) of what was given.
+    // The nested node gets the resolved values (typed, absolute paths) of what was given, each
+    // with its place in the file, for the host that binds them again (NodeHost::create_node).
     ParamTable table;
-    for (const auto& k : keys) table[k] = ParamSpec::format(nr.values.at(k));
+    for (const auto& [k, at] : keys) table.set(k, nr.values.at(k), in_file(at, options_.file));
     r.values[p.name()] = table;
   }
   return r;
@@ -412,7 +480,7 @@ void bind_table(NodeInstance& inst, const std::string& kind, const ParamTable& t
   options.owner = kind;
   options.plugins = plugins;
   ParamBinder b(inst.spec(), options);
-  for (const auto& [k, text] : table) b.set(k, ParamSource::from_text(text));
+  for (const auto& e : table) b.set(e.key, e.value, e.mark);
   const auto problems = inst.assign(b.bind());
   if (problems.empty()) return;
   std::string msg = who + " (" + kind + "): invalid parameters:";

@@ -19,9 +19,42 @@ const char* to_string(ParamType t) {
     case ParamType::real_list: return "list of numbers";
     case ParamType::string_list: return "list of strings";
     case ParamType::table: return "table";
+    case ParamType::enumeration: return "enum";
+    case ParamType::duration: return "duration";
   }
   return "?";
 }
+
+// ---- ParamTable ----
+
+ParamTable::ParamTable(std::initializer_list<ParamTableEntry> entries) {
+  for (const auto& e : entries) detail::table_put(entries_, e);
+}
+
+void detail::table_put(std::vector<ParamTableEntry>& entries, ParamTableEntry e) {
+  auto it = std::lower_bound(entries.begin(), entries.end(), e.key,
+                             [](const ParamTableEntry& a, const std::string& k) { return a.key < k; });
+  if (it != entries.end() && it->key == e.key) *it = std::move(e);
+  else entries.insert(it, std::move(e));
+}
+
+const ParamTableEntry* ParamTable::find(const std::string& key) const {
+  auto it = std::lower_bound(entries_.begin(), entries_.end(), key,
+                             [](const ParamTableEntry& a, const std::string& k) { return a.key < k; });
+  return it != entries_.end() && it->key == key ? &*it : nullptr;
+}
+
+std::vector<ParamTableEntry>::const_iterator ParamTable::begin() const { return entries_.begin(); }
+std::vector<ParamTableEntry>::const_iterator ParamTable::end() const { return entries_.end(); }
+
+bool ParamTable::operator==(const ParamTable& o) const {
+  if (entries_.size() != o.entries_.size()) return false;
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (entries_[i].key != o.entries_[i].key || !(entries_[i].value == o.entries_[i].value)) return false;
+  return true;
+}
+
+// ---- ParamSpec ----
 
 ParamSpec::ParamSpec(std::string name, ParamType type, std::string doc)
     : name_(std::move(name)), type_(type), doc_(std::move(doc)) {}
@@ -29,6 +62,11 @@ ParamSpec::ParamSpec(std::string name, ParamType type, std::string doc)
 ParamSpec& ParamSpec::range(double lo, double hi) {
   min_ = lo;
   max_ = hi;
+  return *this;
+}
+ParamSpec& ParamSpec::range(std::chrono::nanoseconds lo, std::chrono::nanoseconds hi) {
+  min_ = double(lo.count());
+  max_ = double(hi.count());
   return *this;
 }
 ParamSpec& ParamSpec::choices(std::vector<std::string> c) {
@@ -92,7 +130,50 @@ std::string join(const std::vector<std::string>& v) {
   return out;
 }
 
+// A duration against a range in nanoseconds (ParamSpec::range of durations), in words of durations.
+std::string check_duration(const ParamSpec& s, std::chrono::nanoseconds d) {
+  const auto as = [](double ns) { return format_duration(std::chrono::nanoseconds(std::int64_t(ns))); };
+  const std::string range = s.min() && s.max() ? " (range " + as(*s.min()) + " .. " + as(*s.max()) + ")" : "";
+  if (s.min() && double(d.count()) < *s.min()) return format_duration(d) + " is below the minimum " + as(*s.min()) + range;
+  if (s.max() && double(d.count()) > *s.max()) return format_duration(d) + " is above the maximum " + as(*s.max()) + range;
+  return {};
+}
+
+struct DurationUnit {
+  const char* name;
+  std::int64_t ns;
+};
+// Largest first (format_duration picks the first that holds a duration whole).
+constexpr DurationUnit kDurationUnits[] = {{"h", 3600'000'000'000}, {"min", 60'000'000'000}, {"s", 1'000'000'000},
+                                           {"ms", 1'000'000},       {"us", 1'000},           {"ns", 1}};
+
 }  // namespace
+
+std::optional<std::chrono::nanoseconds> parse_duration(const std::string& text) {
+  std::size_t unit_at = text.size();
+  while (unit_at > 0 && std::isalpha(static_cast<unsigned char>(text[unit_at - 1]))) --unit_at;
+  const std::string unit = text.substr(unit_at);
+  std::string number = text.substr(0, unit_at);
+  while (!number.empty() && number.back() == ' ') number.pop_back();
+  if (number.empty() || unit.empty() || std::isspace(static_cast<unsigned char>(number[0]))) return std::nullopt;
+  char* end = nullptr;
+  const double x = std::strtod(number.c_str(), &end);
+  if (!end || *end != '\0' || !std::isfinite(x)) return std::nullopt;
+  for (const auto& u : kDurationUnits)
+    if (unit == u.name) {
+      const double ns = std::round(x * double(u.ns));
+      if (std::fabs(ns) > 9.2e18) return std::nullopt;
+      return std::chrono::nanoseconds(std::int64_t(ns));
+    }
+  return std::nullopt;
+}
+
+std::string format_duration(std::chrono::nanoseconds d) {
+  const std::int64_t ns = d.count();
+  for (const auto& u : kDurationUnits)
+    if (ns % u.ns == 0) return std::to_string(ns / u.ns) + u.name;
+  return std::to_string(ns) + "ns";
+}
 
 std::optional<ParamValue> ParamSpec::coerce(const ParamValue& v) const {
   switch (type_) {
@@ -122,11 +203,23 @@ std::optional<ParamValue> ParamSpec::coerce(const ParamValue& v) const {
     case ParamType::table:
       if (std::holds_alternative<ParamTable>(v)) return v;
       return std::nullopt;
+    case ParamType::enumeration:
+      if (std::holds_alternative<std::string>(v)) return v;
+      return std::nullopt;
+    case ParamType::duration:
+      if (std::holds_alternative<std::chrono::nanoseconds>(v)) return v;
+      return std::nullopt;
   }
   return std::nullopt;
 }
 
 std::string ParamSpec::check(const ParamValue& v) const {
+  if (std::string e = check_declared(v); !e.empty() || !extra_check_) return e;
+  return extra_check_(v);
+}
+
+std::string ParamSpec::check_declared(const ParamValue& v) const {
+  if (auto d = std::get_if<std::chrono::nanoseconds>(&v)) return check_duration(*this, *d);
   if (auto i = std::get_if<std::int64_t>(&v)) return check_number(*this, double(*i));
   if (auto d = std::get_if<double>(&v)) return check_number(*this, *d);
   if (auto s = std::get_if<std::string>(&v)) {
@@ -172,6 +265,10 @@ std::string ParamSpec::check(const ParamValue& v) const {
 void ParamSpec::assign(const ParamValue& value) const {
   auto v = coerce(value);
   if (!v) throw InvalidInput("parameter '" + name_ + "': expected a " + to_string(type_) + ", got " + format(value));
+  if (setter_) {
+    setter_(*v);
+    return;
+  }
   std::visit(
       [&](auto target) {
         using P = decltype(target);
@@ -215,11 +312,13 @@ std::string ParamSpec::format(const ParamValue& v) {
           return s + "]";
         } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
           return "[" + join(x) + "]";
+        } else if constexpr (std::is_same_v<T, std::chrono::nanoseconds>) {
+          return format_duration(x);
         } else {
           std::string s = "{";
           bool first = true;
-          for (const auto& [k, val] : x) {
-            s += (first ? "" : ", ") + k + ": " + val;
+          for (const auto& e : x) {
+            s += (first ? "" : ", ") + e.key + ": " + format(e.value);
             first = false;
           }
           return s + "}";

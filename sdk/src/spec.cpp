@@ -1,6 +1,7 @@
 #include "perspecta/spec.hpp"
 
 #include "perspecta/errors.hpp"
+#include "perspecta/geometry.hpp"
 
 namespace perspecta {
 
@@ -70,6 +71,32 @@ ParamSpec& Spec::param(ParamTable& t, std::string name, std::string doc, ParamTa
   p.bind(&t, ParamValue(def));
   t = def;
   return p;
+}
+
+ParamSpec& Spec::param(Intrinsics& t, std::string name, std::string doc, const Intrinsics& def) {
+  auto& p = add_param(std::move(name), ParamType::real_list, std::move(doc));
+  p.bind_with(
+      [&t](const ParamValue& v) {
+        const auto& l = std::get<std::vector<double>>(v);
+        t.fx = l[0];
+        t.fy = l[1];
+        t.cx = l[2];
+        t.cy = l[3];
+      },
+      ParamValue(std::vector<double>{def.fx, def.fy, def.cx, def.cy}),
+      [](const ParamValue& v) -> std::string {
+        const auto& l = std::get<std::vector<double>>(v);
+        if (l[0] > 0 && l[1] > 0) return {};
+        return "the focal lengths fx, fy (the first two of [fx, fy, cx, cy]) must be positive, got " +
+               ParamSpec::format(ParamValue(std::vector<double>{l[0], l[1]}));
+      });
+  p.size(4);
+  t = def;
+  return p;
+}
+
+void Spec::throw_enum_default_unnamed(const std::string& name) {
+  throw RuntimeFailure("parameter '" + name + "': the default is not in the enum's names table");
 }
 
 const PortSpec* Spec::find_input(std::string_view name) const {

@@ -78,6 +78,49 @@ TEST(Describe, ShowsPortsTypesAndParametersWithDefaultsRangesAndDocs) {
   EXPECT_NE(r.out.find("added to the result"), std::string::npos) << r.out;
 }
 
+// Enums show their names as choices, durations their unit, vectors and intrinsics their size.
+TEST(Describe, ShowsEnumsDurationsVectorsAndIntrinsics) {
+  const auto r = run_perspecta("describe test.kinds");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("mode : enum = fast  [one of fast | exact]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("period : duration = 33ms  [range 1ms .. 1s]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("origin_m : list of numbers = [0.6, 0, 0.5]  [range -5 .. 5; 3 elements]"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("intrinsics : list of numbers = [525, 525, 319.5, 239.5]  [4 elements]"), std::string::npos)
+      << r.out;
+  const auto md = run_perspecta("describe --markdown");
+  ASSERT_EQ(md.exit_code, 0) << md.err;
+  EXPECT_NE(md.out.find("| `mode` | enum | `fast` | one of fast \\| exact | how |"), std::string::npos) << md.out;
+  EXPECT_NE(md.out.find("| `period` | duration | `33ms` | range 1ms .. 1s | between frames |"), std::string::npos)
+      << md.out;
+}
+
+// The loader's words for a bad value of each kind, at its place.
+TEST(Validate, BadValuesOfTheNewKindsAreLocatedAndSayWhatWasExpected) {
+  const std::string text =
+      "perspecta: 1\n"
+      "nodes:\n"
+      "  count:\n"
+      "    plugin: test.counter\n"
+      "  kinds:\n"
+      "    plugin: test.kinds\n"
+      "    inputs: { in: count.value }\n"
+      "    params: { mode: slow, period: 33, origin_m: [1, 2], intrinsics: [0, 1, 2, 3] }\n";
+  const auto config = perspecta_test::write_config("new-kinds", text);
+  const auto r = run_perspecta("validate " + config.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const std::string at = config.string() + ":8:";
+  EXPECT_NE(r.err.find(at + "21: nodes.kinds.params.mode: 'slow' is not one of: fast, exact"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(at + "35: nodes.kinds.params.period: expected a duration with a unit (ns, us, ms, s, min, "
+                             "h), like 33ms, 0.5s or 2min, got '33'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(at + "49: nodes.kinds.params.origin_m: expected a list of 3 numbers, got 2"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(at + "69: nodes.kinds.params.intrinsics: the focal lengths fx, fy"), std::string::npos) << r.err;
+}
+
 TEST(Describe, UnknownKindSuggestsTheClosest) {
   const auto r = run_perspecta("describe test.ad");
   EXPECT_EQ(r.exit_code, 2);

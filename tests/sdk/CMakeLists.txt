@@ -1,5 +1,5 @@
 perspecta_add_test(test_sdk SOURCES test_params.cpp test_harness.cpp test_messages.cpp test_ports.cpp
-                            test_dataset_player.cpp test_param_binder.cpp)
+                            test_dataset_player.cpp test_param_binder.cpp test_param_kinds.cpp)
 perspecta_add_test(test_sdk_data_text SOURCES test_data_text.cpp)
 # The optional OpenCV interop header, where OpenCV is installed.
 find_package(OpenCV QUIET COMPONENTS core)

@@ -253,7 +253,7 @@ TEST(ParamBinder, YamlScalarsConvertAsTheLoaderReadsThem) {
 // The harness binds through the same binder: a nested table's problem at open, named.
 TEST(ParamBinder, TheHarnessBindsNestedTablesOfProvidedKinds) {
   perspecta::testing::Harness h(std::make_unique<Outer>(), "outer");
-  h.param("inner_params", ParamValue(ParamTable{{"offset", "99"}, {"path", a_file()}}))
+  h.param("inner_params", ParamValue(ParamTable{{"offset", 99.0}, {"path", a_file()}}))
       .provide("test.knobs", [] { return std::make_unique<Knobs>(); });
   try {
     h.open();
@@ -265,3 +265,102 @@ TEST(ParamBinder, TheHarnessBindsNestedTablesOfProvidedKinds) {
 }
 
 }  // namespace
+
+// ---- nested tables are typed values with marks, never text (issue 14, step 1) ----
+
+// A nested node with a free text and a real: what a round trip through text would change.
+class Texts : public Node {
+ public:
+  void setup(Spec& s) override {
+    s.param(label_, "label", "any text", "");
+    s.param(gain_, "gain", "a real", 1.0);
+  }
+  void process(Context&) override {}
+  std::string label_;
+  double gain_ = 0;
+};
+
+class TextsOuter : public Node {
+ public:
+  void setup(Spec& s) override {
+    s.param(inner_, "inner", "the inner kind", "test.texts").nested_node("node");
+    s.param(inner_params_, "inner_params", "its parameters", ParamTable{}).nested_params("inner");
+  }
+  void process(Context&) override {}
+  std::string inner_;
+  ParamTable inner_params_;
+};
+
+class TextsOnly : public NestedPlugins {
+ public:
+  std::optional<std::string> role_of(const std::string& kind, std::string* why) const override {
+    if (kind == "test.texts") return std::string("node");
+    *why = "unknown plugin '" + kind + "'";
+    return std::nullopt;
+  }
+  std::unique_ptr<NodeInstance> probe(const std::string& kind) const override {
+    return kind == "test.texts" ? instance(new Texts()) : nullptr;
+  }
+};
+
+TEST(ParamBinder, ANestedTableKeepsEachValuesTypeAndWhereItWasWritten) {
+  auto* outer = new TextsOuter();
+  auto inst = instance(outer);
+  const TextsOnly plugins;
+  BindOptions options;
+  options.plugins = &plugins;
+  options.file = "/configs/graph.yaml";
+  ParamBinder b(inst->spec(), options);
+  // Text that reads as a list, and a real with more digits than a formatted number keeps.
+  b.set("inner_params",
+        ParamSource::table({{"label", at(6, 7), ParamSource::scalar("[not, a list]", at(6, 14))},
+                            {"gain", at(7, 7), ParamSource::scalar("0.12345678901234567", at(7, 13))}},
+                           at(5, 5)),
+        at(5, 3));
+  const BindResult r = b.bind();
+  ASSERT_TRUE(r.ok()) << r.problems.front().str();
+  ASSERT_TRUE(inst->assign(r).empty());
+  const ParamTable& t = outer->inner_params_;
+  ASSERT_EQ(t.size(), 2u);
+  ASSERT_TRUE(t.find("label") && t.find("gain"));
+  EXPECT_EQ(std::get<std::string>(t.find("label")->value), "[not, a list]");
+  EXPECT_EQ(std::get<double>(t.find("gain")->value), 0.12345678901234567);
+  EXPECT_EQ(t.find("gain")->mark.origin, "/configs/graph.yaml");
+  EXPECT_EQ(t.find("gain")->mark.line, 7);
+  EXPECT_EQ(t.find("gain")->mark.column, 13);
+
+  // The host binds the nested node from those values: they arrive as they were written.
+  auto* texts = new Texts();
+  auto nested = instance(texts);
+  bind_table(*nested, "test.texts", t, "outer.inner", &plugins);
+  EXPECT_EQ(texts->label_, "[not, a list]");
+  EXPECT_EQ(texts->gain_, 0.12345678901234567);
+}
+
+TEST(ParamBinder, AProblemTheHostFindsInANestedTableNamesFileLineAndColumn) {
+  ParamTable t;
+  t.set("gain", "lots", ParamMark{"/configs/graph.yaml", 7, 13}).set("label", "x");
+  auto nested = instance(new Texts());
+  try {
+    bind_table(*nested, "test.texts", t, "outer.inner");
+    ADD_FAILURE() << "a text for a real was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(),
+                 "outer.inner (test.texts): invalid parameters:\n"
+                 "  /configs/graph.yaml:7:13: gain: expected a number, got lots");
+  }
+}
+
+TEST(ParamTable, KeysAreUniqueSortedAndEqualityIgnoresMarks) {
+  ParamTable a{{"b", std::int64_t{2}}, {"a", std::string("x")}};
+  a.set("b", 3);   // replaces
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a.begin()->key, "a");
+  EXPECT_EQ(std::get<std::int64_t>(a.find("b")->value), 3);
+  ParamTable b;
+  b.set("a", "x", ParamMark{"f.yaml", 1, 2}).set("b", 3);
+  EXPECT_TRUE(a == b);
+  b.set("c", ParamTable{{"inner", 1.5}});
+  EXPECT_FALSE(a == b);
+  EXPECT_EQ(ParamSpec::format(ParamValue(b)), "{a: x, b: 3, c: {inner: 1.5}}");
+}

@@ -260,10 +260,10 @@ int main(int argc, char** argv) {
                  "--validate renders seed * 7919 + this (13; 29 = the calibration's renders, to choose settings on)");
   CLI11_PARSE(app, argc, argv);
   estimator.calibrate = !no_calibrate;
-  ParamTable forest_params = {{"angle_weight_floor_deg", std::to_string(estimator.angle_weight_floor_deg)},
-                              {"max_angle_spread_deg", std::to_string(estimator.max_angle_spread_deg)},
-                              {"angle_mode_radius_deg", std::to_string(estimator.angle_mode_radius_deg)},
-                              {"calibrate", estimator.calibrate ? "true" : "false"}};
+  ParamTable forest_params = {{"angle_weight_floor_deg", estimator.angle_weight_floor_deg},
+                              {"max_angle_spread_deg", estimator.max_angle_spread_deg},
+                              {"angle_mode_radius_deg", estimator.angle_mode_radius_deg},
+                              {"calibrate", estimator.calibrate}};
 
   try {
     const Preset p = kPresets.at(preset);

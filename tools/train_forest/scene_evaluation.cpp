@@ -28,7 +28,7 @@ std::vector<DistanceBand> evaluate_on_scene(const SceneEvaluationOptions& o) {
 
   testing::Harness h(std::make_unique<NormaliseNode>(), "heads");
   ParamTable inner = o.forest_params;
-  if (!o.forest.empty()) inner["forest"] = o.forest.string();
+  if (!o.forest.empty()) inner.set("forest", o.forest.string());
   h.param("inner_params", ParamValue(inner))
       .param("mode", o.mode.c_str())
       .provide("head_pose.forest", [] { return std::make_unique<ForestHeadPoseNode>(); })

@@ -25,14 +25,6 @@ namespace perspecta {
 
 class NodeInstance;
 
-// Where a value was written: a place in the file being read (origin ""), or another origin
-// such as "--set cam.size=[1]" (then line and column are 0).
-struct ParamMark {
-  std::string origin;
-  int line = 0, column = 0;   // 1-based; 0 = unknown
-  bool known() const { return line > 0 || !origin.empty(); }
-};
-
 // A parameter value as written, before it has a type: a scalar's text, a list or a table
 // (YAML's scalars, sequences and maps; or a --set text), every part with its mark.
 struct ParamSource {
@@ -91,6 +83,9 @@ struct BindOptions {
   std::function<std::optional<std::string>(const std::string& path, std::string* error)> resolve_path;
   // Checks nested plugin kinds and binds nested tables; unset: they are taken as given.
   const NestedPlugins* plugins = nullptr;
+  // The file being read: the values of a bound nested table carry it in their marks (origin),
+  // so a problem the nested node's host finds later (NodeHost::create_node) names file:line:col.
+  std::string file;
 };
 
 struct BindResult {
@@ -130,8 +125,8 @@ class ParamBinder {
 // expected ("expected an integer, got '2.5'").
 std::optional<ParamValue> convert_param(const ParamSpec& spec, const ParamSource& value, std::string* error);
 
-// Binds a nested node's table (NodeHost::create_node) through ParamBinder; throws
-// InvalidInput naming `who` and listing every problem.
+// Binds a nested node's table (NodeHost::create_node) through ParamBinder, from its typed
+// values; throws InvalidInput naming `who` and listing every problem, each at its value's mark.
 void bind_table(NodeInstance& inst, const std::string& kind, const ParamTable& table, const std::string& who,
                 const NestedPlugins* plugins = nullptr);
 

@@ -1,7 +1,7 @@
 # Plugins used only by the runtime's tests and benchmarks (not on the default plugin path).
 set(TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/tests/plugins)
 set(TEST_PLUGIN_DIR ${TEST_PLUGIN_DIR} PARENT_SCOPE)
-foreach(p counter add noise fail writer reader metric scale)
+foreach(p counter add noise fail writer reader metric scale kinds)
   perspecta_add_plugin(test_${p} SOURCES ${p}.cpp OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR})
 endforeach()
 perspecta_add_plugin(test_frame_source SOURCES frames.cpp OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR})

@@ -63,7 +63,7 @@ std::shared_ptr<const RgbdFrame> person_frame() {
 std::vector<HeadPoseCase> cases() {
   std::vector<HeadPoseCase> c;
   c.push_back({"tiny_forest", make_normalise,
-               {{"inner_params", ParamValue(ParamTable{{"forest", tiny_forest_file().string()}, {"head_threshold", "1"}})}},
+               {{"inner_params", ParamValue(ParamTable{{"forest", tiny_forest_file().string()}, {"head_threshold", 1.0}})}},
                {{"head_pose.forest", make_forest}},
                person_frame});
   if (fs::exists(data_path("fanelli-forest") / "trees"))
@@ -189,7 +189,7 @@ TEST(NormaliseNode, ParallelAnchorsGiveTheHeadsOfTheOneThreadRun) {
   const auto heads_with = [&](int threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     Harness h(make_normalise());
-    h.param("inner_params", ParamValue(ParamTable{{"forest", tiny_forest_file().string()}, {"head_threshold", "1"}}))
+    h.param("inner_params", ParamValue(ParamTable{{"forest", tiny_forest_file().string()}, {"head_threshold", 1.0}}))
         .provide("head_pose.forest", make_forest)
         .open();
     std::vector<HeadPoses> out;
