@@ -11,29 +11,12 @@
 #include "perspecta/core/graph.hpp"
 #include "perspecta/core/plugin_registry.hpp"
 #include "perspecta/param_binder.hpp"
+#include "described_defaults.hpp"
 
 namespace {
 
 using namespace perspecta;
 using perspecta::core::PluginRegistry;
-
-// name -> default text, from the "parameters:" part of `perspecta describe <kind>`
-// ("  name : type = default  [constraints]"); required parameters have none.
-std::map<std::string, std::string> described_defaults(const std::string& text) {
-  std::map<std::string, std::string> out;
-  std::istringstream in(text.substr(text.find("\nparameters:\n") + 13));
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("  ", 0) != 0 || line.rfind("      ", 0) == 0 || line == "  (none)") continue;
-    const std::size_t colon = line.find(" : "), eq = line.find(" = ");
-    if (colon == std::string::npos || eq == std::string::npos) continue;
-    std::string def = line.substr(eq + 3);
-    if (const std::size_t c = def.rfind("  ["); c != std::string::npos) def.resize(c);
-    if (def == "(required)") continue;
-    out[line.substr(2, colon - 2)] = def == "\"\"" ? "" : def;
-  }
-  return out;
-}
 
 std::string ports(const Spec& s) {
   std::string out;
@@ -57,7 +40,7 @@ TEST(DefaultsDeclaredOnce, EveryKindBindsTheSameWithItsDescribedDefaultsWrittenO
   std::size_t params = 0;
   for (const auto& kind : kinds) {
     SCOPED_TRACE(kind);
-    const auto defaults = described_defaults(core::describe_text(registry, kind));
+    const auto defaults = perspecta_test::described_defaults(core::describe_text(registry, kind));
 
     auto implicit = registry.create(kind, kind);
     BindOptions options;

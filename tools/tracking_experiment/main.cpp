@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
   }
   pose::RgbdObjectPoseEstimator truth_image, truth_surface([] {
     pose::RgbdPoseOptions o;
-    o.axis = "surface";
+    o.axis = pose::PoseAxis::surface;
     return o;
   }());
 

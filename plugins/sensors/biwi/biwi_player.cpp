@@ -19,8 +19,7 @@ void BiwiPlayer::configure(Spec& s) {
   s.param(nose_offset_H_, "nose_offset_H_m",
           "nose tip relative to the released head centre in head axes [gaze, left, up] (m); the default is "
           "measured on the released frames (docs/readers_and_sinks.md)",
-          std::vector<double>{0.064, 0.0, 0.005})
-      .size(3)
+          biwi_default_nose_offset_H())
       .range(-0.3, 0.3);
   declare_player_params(s, "position (in sorted order) of the first frame played", "stamp = frame number / fps");
 }
@@ -61,8 +60,7 @@ std::shared_ptr<RgbdFrame> BiwiPlayer::read_frame(Context& c, std::size_t i, std
     HeadPoses truth;
     truth.index = index;
     truth.T_R_K = T_R_K_;
-    const Eigen::Vector3d nose(nose_offset_H_[0], nose_offset_H_[1], nose_offset_H_[2]);
-    truth.heads.push_back(biwi_head_pose(read_biwi_pose(*files.pose), nose, 0));
+    truth.heads.push_back(biwi_head_pose(read_biwi_pose(*files.pose), nose_offset_H_, 0));
     c.emit("truth", std::move(truth));
   }
   return f;

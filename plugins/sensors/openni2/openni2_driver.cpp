@@ -7,18 +7,20 @@ void OpenNI2Driver::configure(Spec& s) {
       "Depth (and registered colour) from an OpenNI2 device (Kinect, Xtion) or an .oni recording. Recordings "
       "are read frame by frame (manual playback speed: no frame is dropped) and end the stream after their "
       "last frame; a live device streams until max_frames.");
-  s.param(uri_, "uri", "device URI (empty = the first device found)", "");
-  s.param(oni_file_, "oni_file", "an .oni recording to play instead of a device", "").input_file();
-  s.param(color_, "color", "open the colour stream as well", true);
-  s.param(registration_, "registration", "register depth to colour when the device supports it", true);
+  OpenNI2Options& o = options_;
+  const OpenNI2Options d;
+  s.param(o.uri, "uri", "device URI (empty = the first device found)", d.uri);
+  s.param(o.oni_file, "oni_file", "an .oni recording to play instead of a device", d.oni_file).input_file();
+  s.param(o.color, "color", "open the colour stream as well", d.color);
+  s.param(o.registration, "registration", "register depth to colour when the device supports it", d.registration);
   s.param(resolution_, "resolution", "[width, height] of the live depth and colour modes",
-          std::vector<double>{640, 480})
+          std::vector<double>{double(d.width), double(d.height)})
       .size(2)
       .range(1, 4096);
-  s.param(fps_, "fps", "frame rate of the live modes", 30).range(1, 240);
-  s.param(timeout_ms_, "timeout_ms", "longest wait for a frame (ms) before failing", 2000).range(1, 600000);
-  s.param(intrinsics_, "intrinsics", "[fx, fy, cx, cy] (pixels); empty = from the stream's field of view",
-          std::vector<double>{})
+  s.param(o.fps, "fps", "frame rate of the live modes", d.fps).range(1, 240);
+  s.param(o.timeout_ms, "timeout_ms", "longest wait for a frame (ms) before failing", d.timeout_ms).range(1, 600000);
+  s.param(o.intrinsics, "intrinsics", "[fx, fy, cx, cy] (pixels); empty = from the stream's field of view",
+          d.intrinsics)
       .range(0, 1e5);
   s.param(mount_height_m_, "mount_height_m", "height of the camera body K above the robot root R (m)", 0.0)
       .range(-100, 100);
@@ -30,16 +32,9 @@ void OpenNI2Driver::configure(Spec& s) {
 }
 
 void OpenNI2Driver::open(Context&) {
-  OpenNI2Options o;
-  o.uri = uri_;
-  o.oni_file = oni_file_;
-  o.color = color_;
-  o.registration = registration_;
+  OpenNI2Options o = options_;
   o.width = int(resolution_[0]);
   o.height = int(resolution_[1]);
-  o.fps = fps_;
-  o.timeout_ms = timeout_ms_;
-  o.intrinsics = intrinsics_;
   o.T_R_K = camera_mount(mount_height_m_, deg2rad(mount_tilt_deg_), mount_forward_m_);
   camera_.open(o);
   played_ = 0;

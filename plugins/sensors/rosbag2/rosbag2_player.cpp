@@ -11,20 +11,24 @@ void Rosbag2Player::configure(Spec& s) {
       "RGB-D frames paired by header stamp, with T_R_K and T_W_R from TF. CDR is decoded from the definitions "
       "the bag carries (built-in ones for the types above otherwise); other topics are listed and skipped.");
   s.param(bag_, "bag", "the bag folder, .mcap or .db3 file", "").required().input_path();
-  s.param(rgb_topic_, "rgb_topic", "colour image topic registered to depth (empty: depth only)",
-          "/camera/color/image_raw");
-  s.param(depth_topic_, "depth_topic", "depth image topic", "/camera/depth/image_raw");
-  s.param(info_topic_, "camera_info_topic", "CameraInfo topic of the depth image", "/camera/depth/camera_info");
-  s.param(tf_topic_, "tf_topic", "dynamic transforms", "/tf");
-  s.param(tf_static_topic_, "tf_static_topic", "static transforms", "/tf_static");
-  s.param(robot_frame_, "robot_frame", "TF frame of the robot root R", "base_link");
-  s.param(camera_frame_, "camera_frame", "TF frame of the depth camera (empty: the depth image's frame_id)", "");
-  s.param(camera_frame_is_optical_, "camera_frame_is_optical",
-          "the camera frame is optical (x right, y down, z forward), as ROS image frames are", true);
-  s.param(world_frame_, "world_frame", "TF frame of the world W for T_W_R (empty: no world pose)", "");
-  s.param(max_difference_s_, "max_difference_s", "largest colour / depth stamp difference paired (s)", 0.02)
+  AssemblerOptions& o = options_;
+  const AssemblerOptions d;
+  s.param(o.rgb_topic, "rgb_topic", "colour image topic registered to depth (empty: depth only)", d.rgb_topic);
+  s.param(o.depth_topic, "depth_topic", "depth image topic", d.depth_topic);
+  s.param(o.camera_info_topic, "camera_info_topic", "CameraInfo topic of the depth image", d.camera_info_topic);
+  s.param(o.tf_topic, "tf_topic", "dynamic transforms", d.tf_topic);
+  s.param(o.tf_static_topic, "tf_static_topic", "static transforms", d.tf_static_topic);
+  s.param(o.robot_frame, "robot_frame", "TF frame of the robot root R", d.robot_frame);
+  s.param(o.camera_frame, "camera_frame", "TF frame of the depth camera (empty: the depth image's frame_id)",
+          d.camera_frame);
+  s.param(o.camera_frame_is_optical, "camera_frame_is_optical",
+          "the camera frame is optical (x right, y down, z forward), as ROS image frames are",
+          d.camera_frame_is_optical);
+  s.param(o.world_frame, "world_frame", "TF frame of the world W for T_W_R (empty: no world pose)", d.world_frame);
+  s.param(o.max_difference_s, "max_difference_s", "largest colour / depth stamp difference paired (s)",
+          d.max_difference_s)
       .range(0, 10);
-  s.param(depth_scale_m_, "depth_scale_m", "metres per 16UC1 depth unit", 0.001).range(1e-9, 1e3);
+  s.param(o.depth_scale_m, "depth_scale_m", "metres per 16UC1 depth unit", d.depth_scale_m).range(1e-9, 1e3);
   s.param(max_frames_, "max_frames", "number of frames played (0 = all)", 0).range(0, 1e9);
   s.param(sequence_, "sequence", "sequence number written into every frame", 0).range(0, 1e6);
 }
@@ -36,8 +40,8 @@ void Rosbag2Player::open(Context& c) {
     throw InvalidInput(std::string("sensor.rosbag2: ") + e.what());
   }
   const std::pair<const std::string*, const char*> wanted[] = {
-      {&rgb_topic_, "sensor_msgs/msg/Image"}, {&depth_topic_, "sensor_msgs/msg/Image"},
-      {&info_topic_, "sensor_msgs/msg/CameraInfo"}};
+      {&options_.rgb_topic, "sensor_msgs/msg/Image"}, {&options_.depth_topic, "sensor_msgs/msg/Image"},
+      {&options_.camera_info_topic, "sensor_msgs/msg/CameraInfo"}};
   used_topics_.clear();
   for (const auto& [topic, type] : wanted) {
     if (topic->empty()) continue;
@@ -55,26 +59,14 @@ void Rosbag2Player::open(Context& c) {
   }
   for (std::size_t i = 0; i < reader_->topics().size(); ++i) {
     const auto& t = reader_->topics()[i];
-    if (t.name == tf_topic_ || t.name == tf_static_topic_) {
+    if (t.name == options_.tf_topic || t.name == options_.tf_static_topic) {
       used_topics_.insert(i);
     } else if (!used_topics_.count(i)) {
       c.log("sensor.rosbag2: skipping topic " + t.name + " (" + t.type +
             (reader_->has_definition(t.type) ? ")" : ", no message definition)"));
     }
   }
-  AssemblerOptions o;
-  o.rgb_topic = rgb_topic_;
-  o.depth_topic = depth_topic_;
-  o.camera_info_topic = info_topic_;
-  o.tf_topic = tf_topic_;
-  o.tf_static_topic = tf_static_topic_;
-  o.robot_frame = robot_frame_;
-  o.camera_frame = camera_frame_;
-  o.camera_frame_is_optical = camera_frame_is_optical_;
-  o.world_frame = world_frame_;
-  o.max_difference_s = max_difference_s_;
-  o.depth_scale_m = depth_scale_m_;
-  assembler_.emplace(o, bag_);
+  assembler_.emplace(options_, bag_);
   played_ = 0;
 }
 
@@ -95,7 +87,7 @@ std::shared_ptr<const RgbdFrame> Rosbag2Player::grab(Context&) {
     }
   }
   if (played_ == 0 && !assembler_->has_camera_info()) {
-    throw InvalidInput("sensor.rosbag2: " + bag_ + ": no CameraInfo on '" + info_topic_ + "' before the end of the bag");
+    throw InvalidInput("sensor.rosbag2: " + bag_ + ": no CameraInfo on '" + options_.camera_info_topic + "' before the end of the bag");
   }
   return nullptr;
 }

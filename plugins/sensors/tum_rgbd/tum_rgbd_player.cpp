@@ -8,26 +8,27 @@ void TumRgbdPlayer::configure(Spec& s) {
       "by nearest timestamp; the ground truth (pose of the colour camera's optical centre) becomes T_W_R "
       "with the camera mounted on the robot root as the mount_* parameters say.");
   s.param(folder_, "folder", "the TUM RGB-D folder", "").required().input_dir();
-  s.param(max_difference_s_, "max_difference_s", "largest colour/depth timestamp difference paired (s)", 0.02)
+  TumRgbdOptions& o = options_;
+  const TumRgbdOptions d;
+  s.param(o.max_difference_s, "max_difference_s", "largest colour/depth timestamp difference paired (s)",
+          d.max_difference_s)
       .range(1e-6, 10);
-  s.param(depth_scale_, "depth_scale", "depth PNG units per metre (5000 in the TUM benchmark)", 5000.0)
+  s.param(o.depth_scale, "depth_scale", "depth PNG units per metre (5000 in the TUM benchmark)", d.depth_scale)
       .range(1e-3, 1e6);
   declare_intrinsics(s, "[fx, fy, cx, cy] of the registered images (pixels)", {525.0, 525.0, 319.5, 239.5});
-  s.param(use_groundtruth_, "groundtruth", "use groundtruth.txt when present (T_W_R, has_world_pose)", true);
-  s.param(groundtruth_max_gap_s_, "groundtruth_max_gap_s",
-          "largest gap between the two ground-truth samples a frame is interpolated between (s)", 0.1)
+  s.param(o.use_groundtruth, "groundtruth", "use groundtruth.txt when present (T_W_R, has_world_pose)",
+          d.use_groundtruth);
+  s.param(o.groundtruth_max_gap_s, "groundtruth_max_gap_s",
+          "largest gap between the two ground-truth samples a frame is interpolated between (s)",
+          d.groundtruth_max_gap_s)
       .range(1e-6, 100);
   declare_player_params(s, "index of the first associated frame played");
 }
 
 std::size_t TumRgbdPlayer::open_dataset(Context&) {
-  TumRgbdOptions o;
-  o.max_difference_s = max_difference_s_;
-  o.depth_scale = depth_scale_;
+  TumRgbdOptions o = options_;   // with the player's intrinsics and mount (DatasetPlayer)
   o.intrinsics = intrinsics(o.intrinsics.width, o.intrinsics.height);
   o.T_R_K = mount_T_R_K();
-  o.use_groundtruth = use_groundtruth_;
-  o.groundtruth_max_gap_s = groundtruth_max_gap_s_;
   reader_.emplace(folder_, o);
   return reader_->size();
 }

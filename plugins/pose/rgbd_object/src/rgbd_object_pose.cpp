@@ -22,8 +22,6 @@ RgbdObjectPoseEstimator::RgbdObjectPoseEstimator(RgbdPoseOptions o) : opt_(std::
   if (opt_.zetas.empty()) throw InvalidInput("pose.rgbd_object: zetas must not be empty");
   for (double z : opt_.zetas)
     if (!(z >= 1 && z <= 200)) throw InvalidInput("pose.rgbd_object: every zeta must be in [1, 200] pixels");
-  if (opt_.axis != "image" && opt_.axis != "surface")
-    throw InvalidInput("pose.rgbd_object: axis '" + opt_.axis + "' is not one of image, surface");
   if (!(opt_.gaussian_sigma_px >= 0) || opt_.gaussian_sigma_px > 20)
     throw InvalidInput("pose.rgbd_object: gaussian_sigma_px must be in [0, 20]");
   if (opt_.gaussian_sigma_px > 0) {
@@ -210,7 +208,7 @@ RgbdPoseResult RgbdObjectPoseEstimator::estimate(const DepthImage& depth, const 
   oz.normalize();
 
   Eigen::Vector3d ox = Eigen::Vector3d::Zero();
-  if (opt_.axis == "surface") {
+  if (opt_.axis == PoseAxis::surface) {
     // Principal axis of the mask's 3-D points within the plane normal to o_z.
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();

@@ -11,31 +11,25 @@ void RgbdObjectPoseNode::setup(Spec& s) {
   s.input<RgbdFrame>("frame", "the RGB-D frame the track belongs to");
   s.input<ObjectTrack>("track", "the tracked object's box and feature point");
   s.output<ObjectPose>("pose", "T_K_O (origin at the feature, z the surface normal toward the camera) and rpy");
-  s.param(zetas_, "zetas", "pixel distances of Eq. 7 and 8, averaged (paper: 2 5 8 14 20)",
-          std::vector<double>{2, 5, 8, 14, 20})
-      .range(1, 200);
-  s.param(sigma_, "gaussian_sigma_px", "Gaussian filter of the depth (0: none)", 2.0).range(0, 20);
-  s.param(delta_near_, "delta_near_m", "weight mask: pixels up to this much nearer than z (metres)", 0.05).range(0, 2);
-  s.param(delta_far_, "delta_far_m", "weight mask: pixels up to this much farther than z (metres)", 0.05).range(0, 2);
-  s.param(margin_, "mask_margin", "weight mask region: the box enlarged by this fraction per side", 0.25).range(0, 2);
-  s.param(skip_outside_, "skip_outside_mask", "skip a zeta whose end points leave the object's depth band", true);
-  s.param(axis_, "axis",
+  RgbdPoseOptions& o = options_;
+  const RgbdPoseOptions d;   // the defaults, declared once in RgbdPoseOptions
+  s.param(o.zetas, "zetas", "pixel distances of Eq. 7 and 8, averaged (paper: 2 5 8 14 20)", d.zetas).range(1, 200);
+  s.param(o.gaussian_sigma_px, "gaussian_sigma_px", "Gaussian filter of the depth (0: none)", d.gaussian_sigma_px)
+      .range(0, 20);
+  s.param(o.delta_near_m, "delta_near_m", "weight mask: pixels up to this much nearer than z (metres)", d.delta_near_m)
+      .range(0, 2);
+  s.param(o.delta_far_m, "delta_far_m", "weight mask: pixels up to this much farther than z (metres)", d.delta_far_m)
+      .range(0, 2);
+  s.param(o.mask_margin, "mask_margin", "weight mask region: the box enlarged by this fraction per side", d.mask_margin)
+      .range(0, 2);
+  s.param(o.skip_outside_mask, "skip_outside_mask", "skip a zeta whose end points leave the object's depth band",
+          d.skip_outside_mask);
+  s.param(o.axis, "axis",
           "principal axis from the mask in the image (paper, Eq. 8) or from its back-projected surface points",
-          "image")
-      .choices({"image", "surface"});
+          d.axis, {{PoseAxis::image, "image"}, {PoseAxis::surface, "surface"}});
 }
 
-void RgbdObjectPoseNode::open(Context&) {
-  RgbdPoseOptions o;
-  o.zetas = zetas_;
-  o.gaussian_sigma_px = sigma_;
-  o.delta_near_m = delta_near_;
-  o.delta_far_m = delta_far_;
-  o.mask_margin = margin_;
-  o.skip_outside_mask = skip_outside_;
-  o.axis = axis_;
-  estimator_ = std::make_unique<RgbdObjectPoseEstimator>(o);
-}
+void RgbdObjectPoseNode::open(Context&) { estimator_ = std::make_unique<RgbdObjectPoseEstimator>(options_); }
 
 ObjectPose RgbdObjectPoseNode::to_pose(const RgbdFrame& frame, const ObjectTrack& track, const RgbdPoseResult& r) {
   ObjectPose p;

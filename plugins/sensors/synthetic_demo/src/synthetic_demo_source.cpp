@@ -18,9 +18,11 @@ void SyntheticDemoSource::configure(Spec& s) {
                         "enlarged by selection_margin and a click inside the marker (connect to a tracker's init)");
   s.param(demonstrations_, "demonstrations", "number of demonstrations (sequences)", 5).range(1, 50);
   s.param(first_, "first_demonstration", "index of the first demonstration (to render a subset)", 0).range(0, 1000);
-  s.param(clutter_, "clutter_objects", "textured boxes on the table", 16).range(0, 64);
-  s.param(noise_, "noise", "apply Kinect-like depth and colour noise", true);
-  s.param(supersample_, "supersample", "rays per pixel side (anti-aliasing)", 2).range(1, 4);
+  DemoWorldOptions& o = world_options_;
+  const DemoWorldOptions d;
+  s.param(o.clutter_objects, "clutter_objects", "textured boxes on the table", d.clutter_objects).range(0, 64);
+  s.param(o.noise, "noise", "apply Kinect-like depth and colour noise", d.noise);
+  s.param(o.supersample, "supersample", "rays per pixel side (anti-aliasing)", d.supersample).range(1, 4);
   s.param(selection_margin_, "selection_margin", "selection box = true box enlarged by this fraction per side", 0.15)
       .range(0.0, 1.0);
   s.param(spatial_variation_, "spatial_variation",
@@ -33,11 +35,7 @@ void SyntheticDemoSource::configure(Spec& s) {
 
 void SyntheticDemoSource::open(Context& c) {
   seed_ = c.seed();
-  DemoWorldOptions o;
-  o.clutter_objects = clutter_;
-  o.supersample = supersample_;
-  o.noise = noise_;
-  world_ = std::make_unique<DemoWorld>(seed_, o);
+  world_ = std::make_unique<DemoWorld>(seed_, world_options_);
   demos_.clear();
   for (int k = first_; k < first_ + demonstrations_; ++k) demos_.push_back(demo_trajectory(demo_variation(seed_, k, spatial_variation_)));
   demo_ = frame_ = 0;

@@ -13,12 +13,6 @@
 
 namespace perspecta::tracking {
 
-OpenCvTrackerKind opencv_tracker_kind(const std::string& name) {
-  if (name == "csrt") return OpenCvTrackerKind::csrt;
-  if (name == "kcf") return OpenCvTrackerKind::kcf;
-  throw InvalidInput("tracker.opencv: algorithm '" + name + "' is not one of csrt, kcf");
-}
-
 struct OpenCvTracker::Impl {
   OpenCvTrackerKind kind;
   OpenCvTrackerSettings settings;
@@ -202,7 +196,8 @@ void OpenCvTrackerNode::configure(Spec& s) {
       "OpenCV contrib's trackers as baselines: CSRT (discriminative correlation filter with channel and spatial "
       "reliability) or KCF (kernelised correlation filter). Colour only; the depth at the carried click point is "
       "reported as depth_m. score is 1 when OpenCV reports success, else 0.");
-  s.param(algorithm_, "algorithm", "which OpenCV tracker", "csrt").choices({"csrt", "kcf"});
+  s.param(algorithm_, "algorithm", "which OpenCV tracker", OpenCvTrackerKind::csrt,
+          {{OpenCvTrackerKind::csrt, "csrt"}, {OpenCvTrackerKind::kcf, "kcf"}});
   // Each default is the settings struct's (OpenCV's own); ranges are what OpenCV can run.
   KcfSettings& k = settings_.kcf;
   s.param(k.detect_thresh, "kcf_detect_thresh", "KCF: peak response below this loses the target", k.detect_thresh).range(0, 1);
@@ -262,12 +257,12 @@ void OpenCvTrackerNode::configure(Spec& s) {
 }
 
 void OpenCvTrackerNode::open(Context&) {
-  if (std::string e = check_settings(opencv_tracker_kind(algorithm_), settings_); !e.empty())
+  if (std::string e = check_settings(algorithm_, settings_); !e.empty())
     throw InvalidInput("tracker.opencv: " + e);
 }
 
 void OpenCvTrackerNode::initialise(const RgbdFrame& frame, const Rect& box, const Eigen::Vector2d& point) {
-  tracker_ = std::make_unique<OpenCvTracker>(opencv_tracker_kind(algorithm_), settings_);
+  tracker_ = std::make_unique<OpenCvTracker>(algorithm_, settings_);
   tracker_->initialise(frame.rgb, frame.depth, box, point);
 }
 

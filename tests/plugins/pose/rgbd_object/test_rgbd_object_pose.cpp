@@ -76,7 +76,7 @@ TEST_P(PlanarFace, RecoversPositionNormalAndAxis) {
   EXPECT_LT(rad2deg(rotation_angle_between(r.R_optical_O, T.linear())), frontal ? 1.5 : 8.0) << "image axis";
   // Measured on the back-projected surface, the axis is free of foreshortening.
   RgbdPoseOptions surface;
-  surface.axis = "surface";
+  surface.axis = PoseAxis::surface;
   const auto s = RgbdObjectPoseEstimator(surface).estimate(depth, kK, box, point);
   ASSERT_TRUE(s.valid) << s.reason;
   EXPECT_LT(rad2deg(rotation_angle_between(s.R_optical_O, T.linear())), 1.5) << "surface axis";

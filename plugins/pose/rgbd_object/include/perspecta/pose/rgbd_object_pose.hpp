@@ -37,16 +37,19 @@
 
 namespace perspecta::pose {
 
+// Where the principal axis is measured: in the image (paper: the mask's axis in the image,
+// lifted to 3-D by Eq. 8), or on the surface (the axis of the mask's back-projected points
+// within the surface plane, free of foreshortening; not in the paper).
+enum class PoseAxis { image, surface };
+
+// The node's parameters bind straight into these members, so each default is declared here only.
 struct RgbdPoseOptions {
   std::vector<double> zetas = {2, 5, 8, 14, 20};   // pixel distances of Eq. 7 and 8 (paper §VI)
   double gaussian_sigma_px = 2.0;                   // depth smoothing (0: none)
   double delta_near_m = 0.05, delta_far_m = 0.05;   // depth band of the weight mask (Eq. 3)
   double mask_margin = 0.25;                        // mask region: the box enlarged by this fraction per side
   bool skip_outside_mask = true;                    // drop a zeta whose end points leave the object
-  // Where the principal axis is measured: "image" (paper: the mask's axis in the image,
-  // lifted to 3-D by Eq. 8) or "surface" (the axis of the mask's back-projected points
-  // within the surface plane, free of foreshortening; not in the paper).
-  std::string axis = "image";
+  PoseAxis axis = PoseAxis::image;
 };
 
 struct RgbdPoseResult {

@@ -20,12 +20,11 @@ class RgbdObjectPoseNode final : public Node {
 
   // The pose message for one frame and track (shared with the tools).
   static ObjectPose to_pose(const RgbdFrame& frame, const ObjectTrack& track, const RgbdPoseResult& r);
+  // The options the estimator runs with (after open): what the parameters bound.
+  const RgbdPoseOptions& options() const { return options_; }
 
  private:
-  std::vector<double> zetas_;
-  double sigma_ = 2.0, delta_near_ = 0.05, delta_far_ = 0.05, margin_ = 0.25;
-  bool skip_outside_ = true;
-  std::string axis_ = "image";
+  RgbdPoseOptions options_;   // the parameters, bound in place (their defaults are the struct's)
   std::unique_ptr<RgbdObjectPoseEstimator> estimator_;
 };
 

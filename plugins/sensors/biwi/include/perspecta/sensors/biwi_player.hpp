@@ -20,7 +20,7 @@ class BiwiPlayer : public DatasetPlayer {
 
  private:
   std::string path_, calibration_;
-  std::vector<double> nose_offset_H_;
+  Eigen::Vector3d nose_offset_H_;
 
   std::vector<BiwiFrameFiles> frames_;
   Intrinsics K_;

@@ -13,14 +13,18 @@
 namespace perspecta::sensors {
 
 class IclNuimPlayer : public DatasetPlayer {
+ public:
+  // The options the reader runs with (the player adds its intrinsics and mount): what the parameters bound.
+  const IclNuimOptions& options() const { return options_; }
+
  protected:
   void configure(Spec& s) override;
   std::size_t open_dataset(Context& c) override;
   std::shared_ptr<RgbdFrame> read_frame(Context& c, std::size_t i, std::int64_t index) override;
 
  private:
-  std::string folder_, trajectory_;
-  double depth_scale_ = 1000.0;
+  std::string folder_;
+  IclNuimOptions options_;   // the parameters, bound in place (defaults: the struct's)
   std::optional<IclNuimReader> reader_;
 };
 

@@ -15,16 +15,16 @@ class OpenNI2Driver : public SensorDriver {
  public:
   void open(Context& c) override;
   void close() override;
+  // The camera's options (resolution and mount are added at open): what the parameters bound.
+  const OpenNI2Options& options() const { return options_; }
 
  protected:
   void configure(Spec& s) override;
   std::shared_ptr<const RgbdFrame> grab(Context& c) override;
 
  private:
-  std::string uri_, oni_file_;
-  bool color_ = true, registration_ = true;
-  std::vector<double> resolution_, intrinsics_;
-  int fps_ = 30, timeout_ms_ = 2000;
+  OpenNI2Options options_;   // the parameters, bound in place (defaults: the struct's)
+  std::vector<double> resolution_;
   double mount_height_m_ = 0, mount_tilt_deg_ = 0, mount_forward_m_ = 0;
   int max_frames_ = 0, sequence_ = 0;
   OpenNI2Camera camera_;

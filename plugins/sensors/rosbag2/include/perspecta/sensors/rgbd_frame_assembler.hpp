@@ -14,9 +14,10 @@
 namespace perspecta::sensors {
 
 struct AssemblerOptions {
-  std::string rgb_topic;  // empty: depth-only frames
-  std::string depth_topic;
-  std::string camera_info_topic;
+  // The defaults are sensor.rosbag2's (its parameters bind into these members).
+  std::string rgb_topic = "/camera/color/image_raw";   // empty: depth-only frames
+  std::string depth_topic = "/camera/depth/image_raw";
+  std::string camera_info_topic = "/camera/depth/camera_info";
   std::string tf_topic = "/tf", tf_static_topic = "/tf_static";
   std::string robot_frame = "base_link";  // R
   std::string camera_frame;               // empty: the depth image's header.frame_id

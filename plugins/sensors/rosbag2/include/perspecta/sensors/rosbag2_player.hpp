@@ -16,16 +16,16 @@ namespace perspecta::sensors {
 class Rosbag2Player : public SensorDriver {
  public:
   void open(Context& c) override;
+  // The frame assembler's options: what the parameters bound.
+  const AssemblerOptions& options() const { return options_; }
 
  protected:
   void configure(Spec& s) override;
   std::shared_ptr<const RgbdFrame> grab(Context& c) override;
 
  private:
-  std::string bag_, rgb_topic_, depth_topic_, info_topic_, tf_topic_, tf_static_topic_;
-  std::string robot_frame_, camera_frame_, world_frame_;
-  bool camera_frame_is_optical_ = true;
-  double max_difference_s_ = 0.02, depth_scale_m_ = 0.001;
+  std::string bag_;
+  AssemblerOptions options_;   // the parameters, bound in place (defaults: the struct's)
   int max_frames_ = 0, sequence_ = 0;
   std::unique_ptr<rosbag2::BagReader> reader_;
   std::optional<RgbdFrameAssembler> assembler_;

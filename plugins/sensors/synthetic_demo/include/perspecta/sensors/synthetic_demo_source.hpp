@@ -22,8 +22,8 @@ class SyntheticDemoSource final : public SensorDriver {
   std::shared_ptr<const RgbdFrame> grab(Context& c) override;
 
  private:
-  int demonstrations_ = 5, clutter_ = 16, supersample_ = 2, first_ = 0;
-  bool noise_ = true;
+  int demonstrations_ = 5, first_ = 0;
+  DemoWorldOptions world_options_;   // clutter_objects, supersample, noise: bound in place
   double selection_margin_ = 0.15, click_jitter_px_ = 1.0;
   double spatial_variation_ = 1.0;
   std::unique_ptr<DemoWorld> world_;

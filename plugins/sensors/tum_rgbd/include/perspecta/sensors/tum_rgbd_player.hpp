@@ -13,6 +13,10 @@
 namespace perspecta::sensors {
 
 class TumRgbdPlayer : public DatasetPlayer {
+ public:
+  // The options the reader runs with (the player adds its intrinsics and mount): what the parameters bound.
+  const TumRgbdOptions& options() const { return options_; }
+
  protected:
   void configure(Spec& s) override;
   std::size_t open_dataset(Context& c) override;
@@ -20,8 +24,7 @@ class TumRgbdPlayer : public DatasetPlayer {
 
  private:
   std::string folder_;
-  double max_difference_s_ = 0.02, depth_scale_ = 5000.0, groundtruth_max_gap_s_ = 0.1;
-  bool use_groundtruth_ = true;
+  TumRgbdOptions options_;   // the parameters, bound in place (defaults: the struct's)
   std::optional<TumRgbdReader> reader_;
 };
 

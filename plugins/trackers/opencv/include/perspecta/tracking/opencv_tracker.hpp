@@ -14,7 +14,6 @@
 namespace perspecta::tracking {
 
 enum class OpenCvTrackerKind { csrt, kcf };
-OpenCvTrackerKind opencv_tracker_kind(const std::string& name);   // "csrt" | "kcf", else InvalidInput
 
 // cv::TrackerKCF::Params, with OpenCV 4's defaults (a test compares them with OpenCV's own).
 struct KcfSettings {
@@ -105,7 +104,7 @@ class OpenCvTrackerNode final : public Tracker {
   void open(Context& c) override;
 
  private:
-  std::string algorithm_ = "csrt";
+  OpenCvTrackerKind algorithm_ = OpenCvTrackerKind::csrt;
   OpenCvTrackerSettings settings_;
   std::unique_ptr<OpenCvTracker> tracker_;
 };

@@ -12,21 +12,20 @@ namespace perspecta::tracking {
 
 class TemplateTrackerNode : public Tracker {
  public:
-  explicit TemplateTrackerNode(bool use_depth_weights) : use_depth_weights_(use_depth_weights) {}
+  explicit TemplateTrackerNode(bool use_depth_weights) { options_.use_depth_weights = use_depth_weights; }
 
   void initialise(const RgbdFrame& frame, const Rect& box, const Eigen::Vector2d& point) override;
   ObjectTrack update(const RgbdFrame& frame) override;
 
   const DynamicTemplateTracker* tracker() const { return tracker_ ? &*tracker_ : nullptr; }
+  // The options every initialise() runs with: what the parameters bound.
+  const TemplateTrackerOptions& options() const { return options_; }
 
  protected:
   void configure(Spec& s) override;
 
  private:
-  bool use_depth_weights_;
-  double theta_ = 2.0, delta_near_m_ = 0.05, delta_far_m_ = 0.05, min_score_ = 0.5, min_mask_fraction_ = 0.1;
-  bool subpixel_ = true, follow_marker_ = true;
-  int marker_search_px_ = 6;
+  TemplateTrackerOptions options_;   // the parameters, bound in place (defaults: the struct's)
   std::optional<DynamicTemplateTracker> tracker_;
 };
 
