@@ -154,27 +154,41 @@ TEST(ParamBinder, InputPathsAreResolvedByTheHostAndChecked) {
   EXPECT_EQ(r.problems[0].str(), "2:9: path: file not found: /nonexistent-root/x.bin");
 }
 
-// A node with a nested node of another kind and that node's parameter table.
-class Outer : public Node {
+// A nested node with a free text and a real: what a round trip through text would change.
+class Texts : public Node {
  public:
   void setup(Spec& s) override {
-    s.param(inner_, "inner", "the inner kind", "test.knobs").nested_node("node");
+    s.param(label_, "label", "any text", "");
+    s.param(gain_, "gain", "a real", 1.0);
+  }
+  void process(Context&) override {}
+  std::string label_;
+  double gain_ = 0;
+};
+
+// A node with a nested node of another kind (test.knobs unless told) and that node's parameter table.
+class Outer : public Node {
+ public:
+  explicit Outer(std::string inner_kind = "test.knobs") : inner_kind_(std::move(inner_kind)) {}
+  void setup(Spec& s) override {
+    s.param(inner_, "inner", "the inner kind", inner_kind_).nested_node("node");
     s.param(inner_params_, "inner_params", "its parameters", ParamTable{}).nested_params("inner");
   }
   void process(Context&) override {}
-  std::string inner_;
+  std::string inner_kind_, inner_;
   ParamTable inner_params_;
 };
 
 class KnobsOnly : public NestedPlugins {
  public:
   std::optional<std::string> role_of(const std::string& kind, std::string* why) const override {
-    if (kind == "test.knobs") return std::string("node");
+    if (kind == "test.knobs" || kind == "test.texts") return std::string("node");
     if (kind == "test.judge") return std::string("spatial_judge");
     *why = "unknown plugin '" + kind + "'";
     return std::nullopt;
   }
   std::unique_ptr<NodeInstance> probe(const std::string& kind) const override {
+    if (kind == "test.texts") return instance(new Texts());
     return kind == "test.knobs" ? instance(new Knobs()) : nullptr;
   }
 };
@@ -268,45 +282,10 @@ TEST(ParamBinder, TheHarnessBindsNestedTablesOfProvidedKinds) {
 
 // ---- nested tables are typed values with marks, never text (issue 14, step 1) ----
 
-// A nested node with a free text and a real: what a round trip through text would change.
-class Texts : public Node {
- public:
-  void setup(Spec& s) override {
-    s.param(label_, "label", "any text", "");
-    s.param(gain_, "gain", "a real", 1.0);
-  }
-  void process(Context&) override {}
-  std::string label_;
-  double gain_ = 0;
-};
-
-class TextsOuter : public Node {
- public:
-  void setup(Spec& s) override {
-    s.param(inner_, "inner", "the inner kind", "test.texts").nested_node("node");
-    s.param(inner_params_, "inner_params", "its parameters", ParamTable{}).nested_params("inner");
-  }
-  void process(Context&) override {}
-  std::string inner_;
-  ParamTable inner_params_;
-};
-
-class TextsOnly : public NestedPlugins {
- public:
-  std::optional<std::string> role_of(const std::string& kind, std::string* why) const override {
-    if (kind == "test.texts") return std::string("node");
-    *why = "unknown plugin '" + kind + "'";
-    return std::nullopt;
-  }
-  std::unique_ptr<NodeInstance> probe(const std::string& kind) const override {
-    return kind == "test.texts" ? instance(new Texts()) : nullptr;
-  }
-};
-
 TEST(ParamBinder, ANestedTableKeepsEachValuesTypeAndWhereItWasWritten) {
-  auto* outer = new TextsOuter();
+  auto* outer = new Outer("test.texts");
   auto inst = instance(outer);
-  const TextsOnly plugins;
+  const KnobsOnly plugins;
   BindOptions options;
   options.plugins = &plugins;
   options.file = "/configs/graph.yaml";
