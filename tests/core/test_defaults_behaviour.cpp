@@ -12,7 +12,9 @@
 #include "described_defaults.hpp"
 #include "perspecta/core/describe.hpp"
 #include "perspecta/core/plugin_registry.hpp"
+#include "perspecta/learning/gmr_node.hpp"
 #include "perspecta/learning/hmm_keypoints_node.hpp"
+#include "perspecta/learning/promp_node.hpp"
 #include "perspecta/node_instance.hpp"
 #include "perspecta/pose/rgbd_object_pose_node.hpp"
 #include "perspecta/sensors/icl_nuim_player.hpp"
@@ -152,6 +154,34 @@ std::vector<Case> cases() {
                },
                // Settled per demonstration set, or files: the node's own.
                {"angle_columns", "model_file", "save_model"}});
+  // learner.gmr and learner.promp: the phase parameters (learning/phase_params.hpp) too.
+  const auto phase = [](const auto& o, RunsWith r) {
+    r["alignment"] = std::string(o.alignment == learning::PhaseMethod::dtw_to_medoid ? "dtw_to_medoid" : "time_normalised");
+    r["dtw_band"] = o.dtw_band;
+    r["output_samples"] = integer(o.output_samples);
+    return r;
+  };
+  c.push_back({"learner.gmr",
+               [phase] {
+                 GmrLearner* n;
+                 auto inst = bound_with_defaults(n);
+                 const auto& o = n->options();
+                 return phase(o, {{"components", integer(o.gmm.components)},
+                                  {"em_iterations", integer(o.gmm.max_iterations)},
+                                  {"ridge", o.gmm.ridge}});
+               },
+               {}});
+  c.push_back({"learner.promp",
+               [phase] {
+                 PrompLearner* n;
+                 auto inst = bound_with_defaults(n);
+                 const auto& o = n->options();
+                 return phase(o, {{"basis", integer(o.basis)},
+                                  {"width", o.width},
+                                  {"ridge", o.ridge},
+                                  {"weight_prior", o.weight_prior}});
+               },
+               {}});
   c.push_back({"sensor.tum_rgbd",
                [] {
                  sensors::TumRgbdPlayer* n;

@@ -18,17 +18,12 @@ class PrompLearner : public TrajectoryLearner {
   }
 
   learning::PrompOptions options(const std::vector<std::string>& dims) const {
-    learning::PrompOptions o;
-    o.basis = basis_;
-    o.width = width_;
-    o.ridge = ridge_;
-    o.weight_prior = weight_prior_;
-    o.alignment = learning::parse_phase_method(phase_.alignment, "learner.promp");
-    o.dtw_band = phase_.dtw_band;
-    o.output_samples = phase_.output_samples;
+    learning::PrompOptions o = options_;
     o.angle_columns = learning::angle_columns(dims);
     return o;
   }
+  // The options every learn() starts from: what the parameters bound.
+  const learning::PrompOptions& options() const { return options_; }
 
  protected:
   void configure(Spec& s) override {
@@ -36,18 +31,19 @@ class PrompLearner : public TrajectoryLearner {
         "Generalised trajectory as the mean of a probabilistic movement primitive (Paraschos et al. 2013): "
         "normalised Gaussian basis functions of a common phase, one weight vector per demonstration by "
         "least squares, their Gaussian's mean.");
-    s.param(basis_, "basis", "Gaussian basis functions over the phase", 20).range(2, 1000);
-    s.param(width_, "width", "basis standard deviation, in centre spacings", 1.0).range(0.05, 20);
-    s.param(ridge_, "ridge", "ridge on the per-demonstration least squares (relative)", 1e-6).range(0, 1);
-    s.param(weight_prior_, "weight_prior", "added to the weight covariance's diagonal (fraction of its mean)", 1e-2)
+    learning::PrompOptions& o = options_;   // bound in place: each default is the struct's
+    const learning::PrompOptions d;
+    s.param(o.basis, "basis", "Gaussian basis functions over the phase", d.basis).range(2, 1000);
+    s.param(o.width, "width", "basis standard deviation, in centre spacings", d.width).range(0.05, 20);
+    s.param(o.ridge, "ridge", "ridge on the per-demonstration least squares (relative)", d.ridge).range(0, 1);
+    s.param(o.weight_prior, "weight_prior", "added to the weight covariance's diagonal (fraction of its mean)",
+            d.weight_prior)
         .range(1e-9, 100);
-    phase_.declare(s);
+    learning::declare_phase_params(s, o);
   }
 
  private:
-  int basis_ = 20;
-  double width_ = 1.0, ridge_ = 1e-6, weight_prior_ = 1e-2;
-  learning::PhaseParams phase_;
+  learning::PrompOptions options_;
 };
 
 }  // namespace perspecta
