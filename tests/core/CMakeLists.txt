@@ -2,7 +2,7 @@ add_subdirectory(plugins)
 add_subdirectory(ab)
 perspecta_add_test(test_core
   SOURCES test_validation.cpp test_plugins.cpp test_executor.cpp test_ab_command.cpp test_variants.cpp test_yaml_layer.cpp
-    test_defaults.cpp
+    test_defaults.cpp test_nested_params.cpp
   LIBRARIES perspecta_core)
 target_compile_definitions(test_core PRIVATE
   TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
@@ -10,7 +10,7 @@ target_compile_definitions(test_core PRIVATE
   TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
 add_dependencies(test_core perspecta perspecta_test_counter perspecta_test_add perspecta_test_noise
   perspecta_test_fail perspecta_test_writer perspecta_test_reader perspecta_test_metric
-  perspecta_test_scale perspecta_test_frame_source perspecta_test_frame_pass perspecta_test_frame_check perspecta_test_abi_mismatch test_no_descriptor)
+  perspecta_test_scale perspecta_test_kinds perspecta_test_frame_source perspecta_test_frame_pass perspecta_test_frame_check perspecta_test_abi_mismatch test_no_descriptor)
 
 # ab --jobs, ab --merge and GNU parallel (issue 13).
 perspecta_add_test(test_ab_jobs SOURCES test_ab_jobs.cpp LIBRARIES nlohmann_json::nlohmann_json)
@@ -19,3 +19,16 @@ target_compile_definitions(test_ab_jobs PRIVATE
   TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
 add_dependencies(test_ab_jobs perspecta perspecta_test_counter perspecta_test_add perspecta_test_noise perspecta_test_writer
   perspecta_test_metric)
+
+# Defaults declared once, by behaviour (issue 14, step 3): the kinds whose parameters bind
+# into their algorithm's options, built in, checked against their described defaults.
+perspecta_add_test(test_defaults_behaviour SOURCES test_defaults_behaviour.cpp
+  LIBRARIES perspecta_core rgbd_object_pose_algo template_tracking_algo hmm_keypoints_algo gmr_algo promp_algo
+            tum_rgbd_algo icl_nuim_algo rosbag2_player_algo)
+add_dependencies(test_defaults_behaviour perspecta_pose_rgbd_object perspecta_trackers_weighted_template perspecta_trackers_template
+  perspecta_learners_hmm_keypoints perspecta_learners_gmr perspecta_learners_promp perspecta_sensors_tum_rgbd perspecta_sensors_icl_nuim perspecta_sensors_rosbag2)
+if(TARGET openni2_algo)
+  target_link_libraries(test_defaults_behaviour PRIVATE openni2_algo)
+  target_compile_definitions(test_defaults_behaviour PRIVATE PERSPECTA_TEST_OPENNI2)
+  add_dependencies(test_defaults_behaviour perspecta_sensors_openni2)
+endif()
