@@ -11,6 +11,7 @@ add_library(perspecta_sdk SHARED
   src/param_binder.cpp
   src/params.cpp
   src/point_cloud.cpp
+  src/sink.cpp
   src/spec.cpp)
 add_library(perspecta::sdk ALIAS perspecta_sdk)
 target_include_directories(perspecta_sdk PUBLIC

@@ -90,6 +90,17 @@ bool Harness::tick() {
 }
 
 void Harness::finish() {
+  end_stream();
+  close();
+}
+
+void Harness::close() {
+  if (closed_ || !opened_) return;
+  closed_ = true;
+  inst_->close();
+}
+
+void Harness::end_stream() {
   if (!opened_) open();
   if (finished_) return;
   finished_ = true;
@@ -102,7 +113,6 @@ void Harness::finish() {
     inst_->clear_inputs();
   }
   inst_->finish();
-  inst_->close();
 }
 
 MessagePtr Harness::output_message(const std::string& port) const { return inst_->output(port); }

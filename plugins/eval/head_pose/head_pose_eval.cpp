@@ -101,7 +101,7 @@ Metrics head_pose_metrics(const std::vector<HeadPoseError>& errors, const HeadPo
   return m;
 }
 
-void HeadPoseEvaluator::setup(Spec& s) {
+void HeadPoseEvaluator::configure(Spec& s) {
   s.describe(
       "Head poses against ground truth per frame: detection (share of true heads found within radius_m), false "
       "positives, centre and nose-tip position errors (mm), yaw / pitch / roll errors in the robot frame and the "
@@ -109,7 +109,6 @@ void HeadPoseEvaluator::setup(Spec& s) {
   s.input<HeadPoses>("heads", "estimated head poses");
   s.optional_input<SceneTruth>("truth", "ground truth of a synthetic scene (its heads are used)");
   s.optional_input<HeadPoses>("truth_heads", "true head poses (e.g. a dataset reader's truth); wins over truth");
-  s.output<Metrics>("metrics", "per-frame metrics");
   s.param(radius_m_, "radius_m", "an estimated head counts for a true one when their centres are this close", 0.25)
       .range(0.01, 5);
   s.param(per_head_, "per_head", "also emit head<id>.<metric> for every true head", false);
@@ -119,7 +118,7 @@ void HeadPoseEvaluator::setup(Spec& s) {
           "");
 }
 
-void HeadPoseEvaluator::process(Context& c) {
+std::optional<Metrics> HeadPoseEvaluator::evaluate(Context& c) {
   auto est = c.get<HeadPoses>("heads");
   HeadPoses truth;
   if (auto th = c.get_if<HeadPoses>("truth_heads")) {
@@ -155,11 +154,11 @@ void HeadPoseEvaluator::process(Context& c) {
     sum_position_ += e.position_mm, sum_yaw_ += e.yaw_deg, sum_pitch_ += e.pitch_deg, sum_angle_ += e.angle_deg;
   }
   false_positives_ += std::int64_t(est->heads.size()) - std::int64_t(std::count_if(errors.begin(), errors.end(), [](const HeadPoseError& e) { return e.detected(); }));
-  c.emit("metrics", std::move(m));
+  return m;
 }
 
-void HeadPoseEvaluator::finish(Context& c) {
-  if (truths_ == 0) return;
+std::optional<Metrics> HeadPoseEvaluator::final_metrics(Context& c) {
+  if (truths_ == 0) return std::nullopt;
   const double n = double(std::max<std::int64_t>(1, detected_));
   char line[256];
   std::snprintf(line, sizeof line,
@@ -168,6 +167,7 @@ void HeadPoseEvaluator::finish(Context& c) {
                 static_cast<long long>(detected_), static_cast<long long>(truths_), 100.0 * double(detected_) / double(truths_),
                 static_cast<long long>(false_positives_), sum_position_ / n, sum_yaw_ / n, sum_pitch_ / n, sum_angle_ / n);
   c.log(line);
+  return std::nullopt;
 }
 
 }  // namespace perspecta::eval

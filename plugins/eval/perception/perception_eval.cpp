@@ -212,7 +212,7 @@ std::string summary(const PerceptionScore& s) {
   return b;
 }
 
-void PerceptionEvaluator::setup(Spec& s) {
+void PerceptionEvaluator::configure(Spec& s) {
   s.describe(
       "Scores the perception matrix P and the heads and objects it was built from against a synthetic scene's truth: "
       "heads paired by nose tip, objects by centre; S and L judged against the exact visibility and side of the true "
@@ -223,7 +223,6 @@ void PerceptionEvaluator::setup(Spec& s) {
   s.input<HeadPoses>("heads", "the heads P was built from");
   s.input<Objects>("objects", "the objects P was built from");
   s.input<SceneTruth>("truth", "ground truth with exact visibility and sides");
-  s.output<Metrics>("metrics", "per-frame figures of every stage; at the end the whole run's (final)");
   s.param(m_.head_radius_m, "head_radius_m", "largest nose-tip distance of a matched head (m)", 0.25).range(0.0, 5.0);
   s.param(m_.object_radius_m, "object_radius_m", "largest centre distance of a matched object (m)", 0.08)
       .range(0.0, 5.0);
@@ -234,18 +233,18 @@ void PerceptionEvaluator::setup(Spec& s) {
 
 void PerceptionEvaluator::open(Context&) { totals_ = {}; }
 
-void PerceptionEvaluator::process(Context& c) {
+std::optional<Metrics> PerceptionEvaluator::evaluate(Context& c) {
   auto truth = c.get<SceneTruth>("truth");
   const PerceptionScore s =
       score_perception(*c.get<PerceptionMatrix>("perception"), *c.get<HeadPoses>("heads"),
                        *c.get<Objects>("objects"), *truth, m_);
   totals_ += s;
-  c.emit("metrics", to_metrics(s, truth->index));
+  return to_metrics(s, truth->index);
 }
 
-void PerceptionEvaluator::finish(Context& c) {
+std::optional<Metrics> PerceptionEvaluator::final_metrics(Context& c) {
   c.log(summary(totals_));
-  c.emit("metrics", to_metrics(totals_, -1));   // whole-run figures (marked final)
+  return to_metrics(totals_, -1);   // whole-run figures (marked final)
 }
 
 }  // namespace perspecta::eval

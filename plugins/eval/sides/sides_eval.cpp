@@ -53,14 +53,13 @@ SideCounts compare_sides(const SideMatrix& est, const SideMatrix& truth, bool by
   return c;
 }
 
-void SidesEvaluator::setup(Spec& s) {
+void SidesEvaluator::configure(Spec& s) {
   s.describe(
       "Compares the side matrix L of a spatial judge with the synthetic scene's exact sides: accuracy, wrong "
       "judgements and the mean absolute azimuth error per frame (the confusion in the summary at the end).");
   s.input<SideMatrix>("sides", "L to evaluate");
   s.input<SceneTruth>("truth", "ground truth with exact sides");
   s.optional_input<HeadPoses>("heads", "the estimated heads behind L (needed for match: position)");
-  s.output<Metrics>("metrics", "per-frame accuracy, wrong judgements, azimuth error");
   s.param(match_, "match", "pair heads by id, or by nearest nose tip (needs the heads input)", "id")
       .choices({"id", "position"});
   s.param(radius_m_, "match_radius_m", "largest nose-tip distance for position matching (m)", 0.3).range(0.0, 5.0);
@@ -71,7 +70,7 @@ void SidesEvaluator::open(Context&) {
   frames_ = 0;
 }
 
-void SidesEvaluator::process(Context& c) {
+std::optional<Metrics> SidesEvaluator::evaluate(Context& c) {
   auto est = c.get<SideMatrix>("sides");
   auto truth = c.get<SceneTruth>("truth");
   SideCounts k;
@@ -96,10 +95,10 @@ void SidesEvaluator::process(Context& c) {
   m.set("wrong", double(k.total() - k.correct()));
   m.set("unmatched", double(k.unmatched));
   m.set("missed", double(k.missed));
-  c.emit("metrics", std::move(m));
+  return m;
 }
 
-void SidesEvaluator::finish(Context& c) {
+std::optional<Metrics> SidesEvaluator::final_metrics(Context& c) {
   std::ostringstream s;
   s << "sides over " << frames_ << " frames: accuracy " << totals_.accuracy() << " (" << totals_.correct() << "/"
     << totals_.total() << "), mean |azimuth error| " << totals_.mean_abs_azimuth_error_deg() << " deg, unmatched "
@@ -114,6 +113,7 @@ void SidesEvaluator::finish(Context& c) {
       }
   if (!any) s << " no mistakes";
   c.log(s.str());
+  return std::nullopt;
 }
 
 }  // namespace perspecta::eval

@@ -68,7 +68,7 @@ Metrics trajectory_metrics(const std::vector<Trajectory>& candidates, const std:
   return m;
 }
 
-void TrajectoryEvaluator::setup(Spec& s) {
+void TrajectoryEvaluator::configure(Spec& s) {
   s.describe(
       "Distances of a trajectory to references at the end of the stream: RMSE along the DTW alignment "
       "(rmse_aligned), mean DTW point distance (dtw_distance) and RMSE after linear time normalisation "
@@ -79,21 +79,21 @@ void TrajectoryEvaluator::setup(Spec& s) {
   s.optional_input<TrajectorySet>("candidates",
                                   "several trajectories (a multi-modal learner's modes or reproductions), used instead of `trajectory`; "
                                   "each reference is compared with the one starting nearest its first sample");
-  s.output<Metrics>("metrics", "the distances (in the units of the compared columns)");
   s.param(columns_, "columns", "columns compared, by name (empty: all)", std::vector<std::string>{});
   s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the longer sequence (-1: none)", -1.0)
       .range(-1, 1);
 }
 
-void TrajectoryEvaluator::process(Context& c) {
+std::optional<Metrics> TrajectoryEvaluator::evaluate(Context& c) {
   index_ = c.tick();
   if (auto t = c.get_if<Trajectory>("trajectory")) trajectory_ = t;
   if (auto r = c.get_if<TrajectorySet>("reference")) references_ = r;
   if (auto r = c.get_if<Trajectory>("reference_trajectory")) reference_one_ = r;
   if (auto k = c.get_if<TrajectorySet>("candidates")) candidates_ = k;
+  return std::nullopt;
 }
 
-void TrajectoryEvaluator::finish(Context& c) {
+std::optional<Metrics> TrajectoryEvaluator::final_metrics(Context& c) {
   if (!trajectory_ && !candidates_)
     throw InvalidInput(c.node_name() + ": no trajectory reached the evaluator (connect `trajectory` or `candidates`)");
   if (candidates_ && candidates_->trajectories.empty())
@@ -107,7 +107,7 @@ void TrajectoryEvaluator::finish(Context& c) {
   Metrics m = candidates_ ? trajectory_metrics(candidates_->trajectories, refs, columns_, dtw_band_)
                           : trajectory_metrics(*trajectory_, refs, columns_, dtw_band_);
   m.index = index_;
-  c.emit("metrics", std::move(m));
+  return m;
 }
 
 }  // namespace perspecta::eval

@@ -40,13 +40,12 @@ VisibilityCounts compare_visibility(const VisibilityMatrix& est, const Visibilit
   return c;
 }
 
-void VisibilityEvaluator::setup(Spec& s) {
+void VisibilityEvaluator::configure(Spec& s) {
   s.describe(
       "Compares the visibility matrix S of an occlusion tracer with the synthetic scene's exact visibility: "
       "accuracy, confusion counts (visible = positive), unmatched and missed pairs per frame.");
   s.input<VisibilityMatrix>("visibility", "S to evaluate");
   s.input<SceneTruth>("truth", "ground truth with exact visibility");
-  s.output<Metrics>("metrics", "per-frame accuracy and counts");
   s.param(match_, "match", "pair heads by id, or by nearest nose tip (estimated heads)", "id")
       .choices({"id", "position"});
   s.param(radius_m_, "match_radius_m", "largest nose-tip distance for position matching (m)", 0.3).range(0.0, 5.0);
@@ -57,7 +56,7 @@ void VisibilityEvaluator::open(Context&) {
   frames_ = 0;
 }
 
-void VisibilityEvaluator::process(Context& c) {
+std::optional<Metrics> VisibilityEvaluator::evaluate(Context& c) {
   auto est = c.get<VisibilityMatrix>("visibility");
   auto truth = c.get<SceneTruth>("truth");
   const VisibilityCounts k = compare_visibility(*est, truth->visibility, {match_ == "position", radius_m_});
@@ -73,15 +72,16 @@ void VisibilityEvaluator::process(Context& c) {
   m.set("false_occluded", double(k.fn));
   m.set("unmatched", double(k.unmatched));
   m.set("missed", double(k.missed));
-  c.emit("metrics", std::move(m));
+  return m;
 }
 
-void VisibilityEvaluator::finish(Context& c) {
+std::optional<Metrics> VisibilityEvaluator::final_metrics(Context& c) {
   std::ostringstream s;
   s << "visibility over " << frames_ << " frames: accuracy " << totals_.accuracy() << " (" << (totals_.tp + totals_.tn)
     << "/" << totals_.total() << "), false visible " << totals_.fp << ", false occluded " << totals_.fn
     << ", unmatched " << totals_.unmatched << ", missed " << totals_.missed;
   c.log(s.str());
+  return std::nullopt;
 }
 
 }  // namespace perspecta::eval

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "perspecta/roles/head_object_table.hpp"
+
 namespace perspecta::perspective {
 
 namespace {
@@ -39,14 +41,7 @@ std::vector<int> match(const std::vector<int>& wanted, const std::vector<int>& h
 PerceptionMatrix assemble_perception(const HeadPoses& heads, const Objects& objects, const VisibilityMatrix& S,
                                      const SideMatrix& L) {
   PerceptionMatrix P;
-  P.index = heads.index;
-  P.heads = int(heads.heads.size());
-  P.objects = int(objects.objects.size());
-  for (const auto& h : heads.heads) P.head_ids.push_back(h.id);
-  for (const auto& o : objects.objects) {
-    P.object_ids.push_back(o.id);
-    P.object_labels.push_back(o.label);
-  }
+  set_head_object_header(P, heads, objects);
   if (S.traces.size() != std::size_t(S.heads) * std::size_t(S.objects))
     throw RuntimeFailure("perspective.matrix: visibility has " + std::to_string(S.traces.size()) + " traces for " +
                          std::to_string(S.heads) + " heads x " + std::to_string(S.objects) + " objects");

@@ -24,7 +24,7 @@ void ImagesSink::setup(Spec& s) {
   s.optional_input<SceneTruth>("truth", "ground truth, drawn in white (overlay) / dark outlines (top-down)");
   s.optional_input<ImageMessage>("image", "an image written as it is");
   s.optional_input<ImageSet>("images", "images written as they are");
-  s.param(path_, "path", "output folder (default: the node's run folder)", "").output_path();
+  declare_output_folder(s);
   s.param(write_, "write", "pictures to write: overlay, depth, topdown, images",
           std::vector<std::string>{"overlay", "depth", "topdown", "images"})
       .choices({"overlay", "depth", "topdown", "images"});
@@ -52,11 +52,7 @@ void ImagesSink::open(Context& c) {
       (opt_.topdown_extent_m.size() != 4 || !(opt_.topdown_extent_m[1] > opt_.topdown_extent_m[0]) ||
        !(opt_.topdown_extent_m[3] > opt_.topdown_extent_m[2])))
     throw InvalidInput(c.node_name() + ": topdown_extent_m: expected [x_min, x_max, y_min, y_max] or []");
-  folder_ = path_.empty() ? c.output_dir() : fs::path(path_);
-  std::error_code ec;
-  fs::create_directories(folder_, ec);
-  if (ec || !fs::is_directory(folder_))
-    throw InvalidInput(c.node_name() + ": cannot create the folder " + folder_.string() + ": " + ec.message());
+  folder_ = output_folder(c);
 }
 
 void ImagesSink::process(Context& c) {

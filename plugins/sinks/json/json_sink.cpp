@@ -37,9 +37,7 @@ void JsonSink::setup(Spec& s) {
   for (const auto& p : json_sink_ports()) s.optional_input<AnyMessage>(p, "any message, written as it arrives");
   s.param(layout_, "layout", "combined (one file) or per_port (one file per input port)", "combined")
       .choices({"combined", "per_port"});
-  s.param(path_, "path", "output file (combined) or folder (per_port); default: records.jsonl / the node's run folder",
-          "")
-      .output_path();
+  declare_output_path(s, "output file (combined) or folder (per_port); default: records.jsonl / the node's run folder");
   s.param(ports_, "ports",
           "more input ports, by name (optional, any message type), after the ports above in record order; e.g. "
           "[left, right]",
@@ -51,17 +49,11 @@ void JsonSink::open(Context& c) {
   close();
   records_ = 0;
   if (layout_ == "combined") {
-    combined_file_ = path_.empty() ? c.output_dir() / "records.jsonl" : fs::path(path_);
-    std::error_code ec;
-    if (combined_file_.has_parent_path()) fs::create_directories(combined_file_.parent_path(), ec);
+    combined_file_ = output_file(c, "records.jsonl");
     combined_.open(combined_file_, std::ios::binary | std::ios::trunc);
     if (!combined_) throw InvalidInput(c.node_name() + ": cannot write " + combined_file_.string());
   } else {
-    folder_ = path_.empty() ? c.output_dir() : fs::path(path_);
-    std::error_code ec;
-    fs::create_directories(folder_, ec);
-    if (ec || !fs::is_directory(folder_))
-      throw InvalidInput(c.node_name() + ": cannot create the folder " + folder_.string() + ": " + ec.message());
+    folder_ = output_folder(c);
   }
 }
 

@@ -87,7 +87,7 @@ void PcdSink::setup(Spec& s) {
   s.optional_input<PointCloud>("cloud", "a cloud, e.g. a sensor's camera cloud (frame K)");
   s.optional_input<PointCloud>("map", "a second cloud, e.g. the accumulated map");
   s.optional_input<PointCloud>("view", "a third cloud, e.g. a person's mentally rotated view");
-  s.param(path_, "path", "output folder (default: the node's run folder)", "").output_path();
+  declare_output_folder(s);
   s.param(compressed_, "compressed", "write binary_compressed instead of binary", false);
   s.param(coordinates_, "coordinates",
           "body: as in the message; optical: camera optical axes (x right, y down, z forward)", "body")
@@ -95,11 +95,7 @@ void PcdSink::setup(Spec& s) {
 }
 
 void PcdSink::open(Context& c) {
-  folder_ = path_.empty() ? c.output_dir() : fs::path(path_);
-  std::error_code ec;
-  fs::create_directories(folder_, ec);
-  if (ec || !fs::is_directory(folder_))
-    throw InvalidInput(c.node_name() + ": cannot create the folder " + folder_.string() + ": " + ec.message());
+  folder_ = output_folder(c);
 }
 
 void PcdSink::process(Context& c) {

@@ -33,7 +33,7 @@ TrackingErrors tracking_errors(const ObjectTrack& track, const ObjectTrack& trut
   return e;
 }
 
-void TrackingEvaluator::setup(Spec& s) {
+void TrackingEvaluator::configure(Spec& s) {
   s.describe(
       "Tracking and pose errors per frame against ground truth: box centre error and marker point error (pixels), "
       "lost flag (track invalid or centre error above lost_px), and, when poses are connected, position error "
@@ -43,11 +43,10 @@ void TrackingEvaluator::setup(Spec& s) {
   s.input<ObjectTrack>("truth_track", "the true box and marker point");
   s.optional_input<ObjectPose>("pose", "the estimated object pose");
   s.optional_input<ObjectPose>("truth_pose", "the true object pose");
-  s.output<Metrics>("metrics", "centre_error_px, point_error_px, lost, position_error_mm, orientation_error_deg");
   s.param(lost_px_, "lost_px", "a centre error above this counts as lost (pixels)", 10.0).range(0, 1e4);
 }
 
-void TrackingEvaluator::process(Context& c) {
+std::optional<Metrics> TrackingEvaluator::evaluate(Context& c) {
   auto track = c.get<ObjectTrack>("track");
   auto truth = c.get<ObjectTrack>("truth_track");
   auto pose = c.get_if<ObjectPose>("pose");
@@ -64,7 +63,7 @@ void TrackingEvaluator::process(Context& c) {
   m.set("position_error_mm", e.position_error_mm);
   m.set("orientation_error_deg", e.orientation_error_deg);
   m.set("score", track->score);
-  c.emit("metrics", std::move(m));
+  return m;
 }
 
 }  // namespace perspecta::eval

@@ -10,12 +10,13 @@ namespace perspecta::sinks {
 void TrajectorySink::setup(Spec& s) {
   s.describe(
       "Writes the generalised trajectory (CSV: t and one column per dimension, or YAML) and a PNG plot of it over the "
-      "demonstrations (thin grey), held-out references (dashed) and a baseline into the run folder at the end.");
+      "demonstrations (thin grey), held-out references (dashed) and a baseline into its folder at the end.");
   s.optional_input<Trajectory>("trajectory", "the trajectory to write (e.g. a learner's `generalised`)");
   s.optional_input<TrajectorySet>("demonstrations", "demonstrations to plot underneath (e.g. a learner's `aligned`)");
   s.optional_input<TrajectorySet>("reference", "references to plot dashed (e.g. held-out demonstrations)");
   s.optional_input<Trajectory>("reference_trajectory", "one reference to plot dashed (e.g. the true trajectory)");
   s.optional_input<Trajectory>("baseline", "a second trajectory to compare (e.g. learner.dtw_mean)");
+  declare_output_folder(s);
   s.param(name_, "name", "file stem of the written files", "generalised");
   s.param(format_, "format", "trajectory file format", "csv").choices({"csv", "yaml", "both"});
   s.param(plot_, "plot", "write <name>.png", true);
@@ -31,6 +32,8 @@ void TrajectorySink::setup(Spec& s) {
           "also write every demonstration as demonstrations/<index>.csv (readable by demos.csv)", false);
 }
 
+void TrajectorySink::open(Context& c) { folder_ = output_folder(c); }
+
 void TrajectorySink::process(Context& c) {
   if (auto t = c.get_if<Trajectory>("trajectory")) result_ = t;
   if (auto d = c.get_if<TrajectorySet>("demonstrations")) demos_ = d;
@@ -45,7 +48,7 @@ void TrajectorySink::finish(Context& c) {
     throw InvalidInput(c.node_name() +
                        ": no trajectory reached the sink (connect `trajectory` to a learner's "
                        "`generalised` output)");
-  const std::filesystem::path dir = c.output_dir();
+  const std::filesystem::path& dir = folder_;
   if (format_ == "csv" || format_ == "both") {
     write_trajectory_csv(dir / (name_ + ".csv"), *result_);
     written_.push_back((dir / (name_ + ".csv")).string());

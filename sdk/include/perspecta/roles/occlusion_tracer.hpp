@@ -6,6 +6,7 @@
 #include "perspecta/messages/objects.hpp"
 #include "perspecta/messages/perception.hpp"
 #include "perspecta/messages/point_cloud.hpp"
+#include "perspecta/roles/head_object_table.hpp"
 #include "perspecta/node.hpp"
 
 namespace perspecta {
@@ -41,15 +42,8 @@ class OcclusionTracer : public Node {
   VisibilityMatrix trace_all(const PointCloud& cloud, const HeadPoses& heads, const Objects& objects) {
     prepare(cloud);
     VisibilityMatrix m;
-    m.index = heads.index;
-    m.heads = int(heads.heads.size());
-    m.objects = int(objects.objects.size());
+    set_head_object_header(m, heads, objects);
     const Eigen::Isometry3d T_K_R = heads.T_R_K.inverse();
-    for (const auto& h : heads.heads) m.head_ids.push_back(h.id);
-    for (const auto& o : objects.objects) {
-      m.object_ids.push_back(o.id);
-      m.object_labels.push_back(o.label);
-    }
     m.traces.resize(std::size_t(m.heads) * m.objects);
     for (int j = 0; j < m.heads; ++j) {
       for (int i = 0; i < m.objects; ++i) {

@@ -7,6 +7,7 @@
 #include "perspecta/messages/head_poses.hpp"
 #include "perspecta/messages/objects.hpp"
 #include "perspecta/messages/perception.hpp"
+#include "perspecta/roles/head_object_table.hpp"
 #include "perspecta/node.hpp"
 
 namespace perspecta {
@@ -30,14 +31,7 @@ class SpatialJudge : public Node {
 
   SideMatrix judge_all(const HeadPoses& heads, const Objects& objects) const {
     SideMatrix m;
-    m.index = heads.index;
-    m.heads = int(heads.heads.size());
-    m.objects = int(objects.objects.size());
-    for (const auto& h : heads.heads) m.head_ids.push_back(h.id);
-    for (const auto& o : objects.objects) {
-      m.object_ids.push_back(o.id);
-      m.object_labels.push_back(o.label);
-    }
+    set_head_object_header(m, heads, objects);
     for (int j = 0; j < m.heads; ++j) {
       // Eq. 14: o^H = T_H_R o^R, with T_H_R = (T_R_K T_K_H)^-1.
       const Eigen::Isometry3d T_H_R = heads.T_R_H(std::size_t(j)).inverse();

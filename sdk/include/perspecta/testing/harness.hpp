@@ -46,7 +46,12 @@ class Harness : public NodeHost {
   Harness& push(const std::string& port, MessagePtr message);
   // Runs process() once. Returns false if the node signalled the end of its stream.
   bool tick();
-  // Runs finish() (inputs pushed since the last tick are processed first), then close().
+  // The end of the stream: runs finish() (inputs pushed since the last tick are processed
+  // first) as the runtime's finish tick does, without closing the node.
+  void end_stream();
+  // Closes the node (once; after end_stream or instead of it).
+  void close();
+  // end_stream(), then close().
   void finish();
 
   template <class T>
@@ -76,7 +81,7 @@ class Harness : public NodeHost {
   std::uint64_t seed_ = 0;
   std::filesystem::path out_dir_;
   std::int64_t tick_ = 0;
-  bool opened_ = false, finished_ = false;
+  bool opened_ = false, finished_ = false, closed_ = false;
 };
 
 }  // namespace perspecta::testing

@@ -166,3 +166,26 @@ TEST(HeadPoseEval, HorizontalErrorOfTheFocalPointLookedAt) {
     EXPECT_NE(std::string(x.what()).find("focal_prefix 'focal_'"), std::string::npos) << x.what();
   }
 }
+
+// The evaluator role's conformance suite (perspecta/testing/conformance/evaluator.hpp).
+#include "perspecta/testing/conformance/evaluator.hpp"
+
+using perspecta::testing::conformance::EvaluatorConformance;
+
+namespace {
+void feed_head_poses(perspecta::testing::Harness& h, int t) {
+  auto est = std::make_shared<HeadPoses>();
+  est->index = t;
+  est->heads.push_back(head(0, {2.0, 0.0, 0.01 * t}, kPi));
+  est->heads.push_back(head(1, {3.5, 1.0, 0.0}, kPi));   // a false positive
+  auto st = std::make_shared<SceneTruth>();
+  st->index = t;
+  st->heads.heads.push_back(head(3, {2.0, 0.0, 0.0}, kPi - 0.1));
+  h.push("heads", est).push("truth", st);
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(HeadPose, EvaluatorConformance,
+                         ::testing::Values(perspecta::testing::conformance::EvaluatorCase{
+                             "head_pose", [] { return std::make_unique<HeadPoseEvaluator>(); }, feed_head_poses}),
+                         perspecta::testing::conformance::evaluator_case_name);

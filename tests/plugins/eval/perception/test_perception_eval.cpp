@@ -142,3 +142,26 @@ TEST(PerceptionEval, NodeEmitsPerFrameAndFinalFigures) {
   e.push("perception", bad).push("heads", h).push("objects", o).push("truth", std::make_shared<SceneTruth>(t));
   EXPECT_THROW(e.tick(), RuntimeFailure);
 }
+
+// The evaluator role's conformance suite (perspecta/testing/conformance/evaluator.hpp).
+#include "perspecta/testing/conformance/evaluator.hpp"
+
+using perspecta::testing::conformance::EvaluatorConformance;
+
+namespace {
+void feed_perception(perspecta::testing::Harness& e, int t) {
+  SceneTruth tr = truth();
+  tr.index = t;
+  auto h = std::make_shared<HeadPoses>(tr.heads);
+  auto o = std::make_shared<Objects>(tr.objects);
+  // Every other frame the third object's entries are judged without a true pair (wrong).
+  const std::vector<int> objects{0, 1, t % 2 ? -1 : 2};
+  auto P = std::make_shared<PerceptionMatrix>(perception(*h, *o, {0, 1}, objects, tr));
+  e.push("perception", P).push("heads", h).push("objects", o).push("truth", std::make_shared<SceneTruth>(tr));
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Perception, EvaluatorConformance,
+                         ::testing::Values(perspecta::testing::conformance::EvaluatorCase{
+                             "perception", [] { return std::make_unique<PerceptionEvaluator>(); }, feed_perception}),
+                         perspecta::testing::conformance::evaluator_case_name);

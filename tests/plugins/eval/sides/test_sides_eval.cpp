@@ -60,3 +60,24 @@ TEST(SidesEval, PositionMatchingNeedsTheHeads) {
   EXPECT_DOUBLE_EQ(v["accuracy"], 1.0);
   EXPECT_NEAR(v["mean_abs_azimuth_error_deg"], 2.0, 1e-9);
 }
+
+// The evaluator role's conformance suite (perspecta/testing/conformance/evaluator.hpp).
+#include "perspecta/testing/conformance/evaluator.hpp"
+
+using perspecta::testing::conformance::EvaluatorConformance;
+
+namespace {
+void feed_sides(perspecta::testing::Harness& h, int t) {
+  auto truth = std::make_shared<SceneTruth>();
+  truth->index = t;
+  truth->sides = sides({1}, {5, 6, 7}, {Side::left, Side::central, Side::right}, {30, 2, -40});
+  h.push("truth", truth);
+  h.push("sides", std::make_shared<SideMatrix>(sides({1}, {5, 6, 7}, {Side::left, Side::left, Side::right},
+                                                     {28.0 + t, 12, -41})));
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Sides, EvaluatorConformance,
+                         ::testing::Values(perspecta::testing::conformance::EvaluatorCase{
+                             "sides", [] { return std::make_unique<SidesEvaluator>(); }, feed_sides}),
+                         perspecta::testing::conformance::evaluator_case_name);

@@ -79,3 +79,20 @@ TEST(TrackingEvaluator, MismatchedFramesAreAnError) {
   h.push("track", track(0, 0, true, 1)).push("truth_track", track(0, 0, true, 2));
   EXPECT_THROW(h.tick(), RuntimeFailure);
 }
+
+// The evaluator role's conformance suite (perspecta/testing/conformance/evaluator.hpp).
+#include "perspecta/testing/conformance/evaluator.hpp"
+
+using perspecta::testing::conformance::EvaluatorConformance;
+
+namespace {
+void feed_tracking(perspecta::testing::Harness& h, int t) {
+  h.push("track", track(100 + 2 * t, 50, true, t)).push("truth_track", track(101 + t, 50, true, t));
+  h.push("pose", pose({0.5, 0.0, 1.0}, 10.0 + t)).push("truth_pose", pose({0.5, 0.01, 1.0}, 12.0));
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Tracking, EvaluatorConformance,
+                         ::testing::Values(perspecta::testing::conformance::EvaluatorCase{
+                             "tracking", [] { return std::make_unique<eval::TrackingEvaluator>(); }, feed_tracking}),
+                         perspecta::testing::conformance::evaluator_case_name);

@@ -113,3 +113,26 @@ TEST(TrajectoryEvaluator, EmptyCandidatesAreAClearError) {
   h.tick();
   EXPECT_THROW(h.finish(), InvalidInput);
 }
+
+// The evaluator role's conformance suite (perspecta/testing/conformance/evaluator.hpp): it
+// collects the trajectory and the references and reports at the end only.
+#include "perspecta/testing/conformance/evaluator.hpp"
+
+using perspecta::testing::conformance::EvaluatorConformance;
+
+namespace {
+void feed_trajectory(perspecta::testing::Harness& h, int t) {
+  if (t == 0) {
+    auto refs = std::make_shared<TrajectorySet>();
+    refs->trajectories = {curve(120, 0.01, 0, "held 5"), curve(130, -0.01, 0.2, "held 6")};
+    h.push("reference", refs);
+  }
+  h.push("trajectory", std::make_shared<Trajectory>(curve(110 + 5 * t, 0, 0.1)));
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Trajectory, EvaluatorConformance,
+                         ::testing::Values(perspecta::testing::conformance::EvaluatorCase{
+                             "trajectory", [] { return std::make_unique<eval::TrajectoryEvaluator>(); },
+                             feed_trajectory, {}, 3, false}),
+                         perspecta::testing::conformance::evaluator_case_name);

@@ -86,3 +86,23 @@ TEST(VisibilityEval, NodeEmitsMetricsPerFrame) {
   h.finish();
   EXPECT_EQ(static_cast<VisibilityEvaluator&>(h.node()).totals().total(), 3);
 }
+
+// The evaluator role's conformance suite (perspecta/testing/conformance/evaluator.hpp).
+#include "perspecta/testing/conformance/evaluator.hpp"
+
+using perspecta::testing::conformance::EvaluatorConformance;
+
+namespace {
+void feed_visibility(perspecta::testing::Harness& h, int t) {
+  auto truth = std::make_shared<SceneTruth>();
+  truth->index = t;
+  truth->visibility = matrix({1, 2}, {5, 6}, {true, false, t % 2 == 0, true});
+  h.push("truth", truth);
+  h.push("visibility", std::make_shared<VisibilityMatrix>(matrix({1, 2}, {5, 6}, {true, true, true, true})));
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Visibility, EvaluatorConformance,
+                         ::testing::Values(perspecta::testing::conformance::EvaluatorCase{
+                             "visibility", [] { return std::make_unique<VisibilityEvaluator>(); }, feed_visibility}),
+                         perspecta::testing::conformance::evaluator_case_name);

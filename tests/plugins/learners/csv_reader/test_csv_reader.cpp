@@ -125,3 +125,26 @@ TEST(CsvSource, ASelectedIndexBeyondTheDemonstrationsNamesTheSourceAndTheValidRa
         << m;
   }
 }
+
+// The source role's conformance suite (perspecta/testing/conformance/source.hpp): the
+// demonstrations of a folder are a stream of one item.
+#include "perspecta/testing/conformance/source.hpp"
+
+using perspecta::testing::conformance::SourceConformance;
+#include "perspecta/testing/temp_dir.hpp"
+
+namespace {
+std::string conformance_demos() {
+  const auto dir = perspecta::testing::fresh_test_dir("csv", "conformance");
+  for (int k = 0; k < 3; ++k)
+    std::ofstream(dir / ("demo_" + std::to_string(k) + ".csv")) << "t,x,y\n0,0," << k << "\n1,1,1\n2,2,2\n";
+  return dir.string();
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Csv, SourceConformance,
+                         ::testing::Values(perspecta::testing::conformance::SourceCase{
+                             "csv", [] { return std::make_unique<perspecta::CsvDemoSource>(); }, 1,
+                             {{"path", conformance_demos()},
+                              {"demonstrations", perspecta::ParamValue(std::vector<double>{2, 0})}}}),
+                         perspecta::testing::conformance::source_case_name);

@@ -19,3 +19,13 @@ TEST(SyntheticUnderlying, EmitsTheTaskOnceInTheLearnersColumns) {
   }
   EXPECT_FALSE(h.tick());
 }
+
+// The source role's conformance suite (perspecta/testing/conformance/source.hpp).
+#include "perspecta/testing/conformance/source.hpp"
+
+using perspecta::testing::conformance::SourceConformance;
+
+INSTANTIATE_TEST_SUITE_P(SyntheticUnderlying, SourceConformance,
+                         ::testing::Values(perspecta::testing::conformance::SourceCase{
+                             "underlying", [] { return std::make_unique<perspecta::SyntheticUnderlyingTrajectory>(); }}),
+                         perspecta::testing::conformance::source_case_name);

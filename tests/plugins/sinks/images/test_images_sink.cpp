@@ -276,3 +276,19 @@ TEST(ImagesSink, BadParametersAreRejected) {
 }
 
 }  // namespace
+
+// The sink role's conformance suite (perspecta/testing/conformance/sink.hpp).
+#include "../sink_test_messages.hpp"
+#include "perspecta/testing/conformance/sink.hpp"
+
+using perspecta::testing::conformance::SinkConformance;
+
+INSTANTIATE_TEST_SUITE_P(Images, SinkConformance,
+                         ::testing::Values(perspecta::testing::conformance::SinkCase{
+                             "images", [] { return std::make_unique<ImagesSink>(); },
+                             [](perspecta::testing::Harness& h, int t) {
+                               const perspecta_test::SinkTick m = perspecta_test::sink_tick(t);
+                               h.push("frame", m.frame).push("heads", m.heads).push("objects", m.objects);
+                               h.push("images", m.views);
+                             }}),
+                         perspecta::testing::conformance::sink_case_name);

@@ -215,3 +215,26 @@ TEST(JsonSink, BadPortNamesAreRejectedNamingTheEntry) {
 }
 
 }  // namespace
+
+// The sink role's conformance suite (perspecta/testing/conformance/sink.hpp), both layouts.
+#include "../sink_test_messages.hpp"
+#include "perspecta/testing/conformance/sink.hpp"
+
+using perspecta::testing::conformance::SinkConformance;
+
+namespace {
+void feed_json(perspecta::testing::Harness& h, int t) {
+  const perspecta_test::SinkTick m = perspecta_test::sink_tick(t);
+  h.push("heads", m.heads).push("objects", m.objects).push("metrics", m.metrics);
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(
+    Json, SinkConformance,
+    ::testing::Values(perspecta::testing::conformance::SinkCase{"combined", [] { return std::make_unique<JsonSink>(); },
+                                                                feed_json,
+                                                                perspecta::testing::conformance::SinkOutput::file},
+                      perspecta::testing::conformance::SinkCase{
+                          "per_port", [] { return std::make_unique<JsonSink>(); }, feed_json,
+                          perspecta::testing::conformance::SinkOutput::folder, {{"layout", std::string("per_port")}}}),
+    perspecta::testing::conformance::sink_case_name);

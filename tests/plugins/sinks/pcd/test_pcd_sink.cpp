@@ -121,3 +121,17 @@ TEST(PcdSink, UnwritableFolderIsRejected) {
 }
 
 }  // namespace
+
+// The sink role's conformance suite (perspecta/testing/conformance/sink.hpp).
+#include "../sink_test_messages.hpp"
+#include "perspecta/testing/conformance/sink.hpp"
+
+using perspecta::testing::conformance::SinkConformance;
+
+INSTANTIATE_TEST_SUITE_P(Pcd, SinkConformance,
+                         ::testing::Values(perspecta::testing::conformance::SinkCase{
+                             "pcd", [] { return std::make_unique<PcdSink>(); },
+                             [](perspecta::testing::Harness& h, int t) {
+                               h.push("cloud", perspecta_test::sink_tick(t).cloud);
+                             }}),
+                         perspecta::testing::conformance::sink_case_name);

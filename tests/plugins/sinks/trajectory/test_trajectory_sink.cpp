@@ -146,3 +146,19 @@ TEST(TrajectorySink, NothingToWriteIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("no trajectory"), std::string::npos) << e.what();
   }
 }
+
+// The sink role's conformance suite (perspecta/testing/conformance/sink.hpp): a batch sink
+// that writes its files at the end of the stream.
+#include "perspecta/testing/conformance/sink.hpp"
+
+using perspecta::testing::conformance::SinkConformance;
+
+INSTANTIATE_TEST_SUITE_P(Trajectory, SinkConformance,
+                         ::testing::Values(perspecta::testing::conformance::SinkCase{
+                             "trajectory", [] { return std::make_unique<sinks::TrajectorySink>(); },
+                             [](perspecta::testing::Harness& h, int t) {
+                               h.push("trajectory", std::make_shared<Trajectory>(curve(t, 40)));
+                             },
+                             perspecta::testing::conformance::SinkOutput::folder,
+                             {{"width", std::int64_t(300)}, {"height", std::int64_t(240)}}}),
+                         perspecta::testing::conformance::sink_case_name);

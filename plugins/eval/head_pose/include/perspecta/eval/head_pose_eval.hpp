@@ -20,7 +20,7 @@
 #include "perspecta/messages/head_poses.hpp"
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/scene_truth.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/evaluator.hpp"
 
 namespace perspecta::eval {
 
@@ -49,12 +49,14 @@ double focal_horizontal_error_deg(const HeadPose& estimate, const Eigen::Isometr
                                   const Eigen::Isometry3d& truth_T_R_K, const Objects& objects,
                                   const std::string& prefix);
 
-class HeadPoseEvaluator : public Node {
+class HeadPoseEvaluator : public Evaluator {
  public:
-  static constexpr const char* kRole = "evaluator";
-  void setup(Spec& s) override;
-  void process(Context& c) override;
-  void finish(Context& c) override;
+  HeadPoseEvaluator() : Evaluator("per-frame metrics") {}
+
+ protected:
+  void configure(Spec& s) override;
+  std::optional<Metrics> evaluate(Context& c) override;
+  std::optional<Metrics> final_metrics(Context& c) override;
 
  private:
   double radius_m_ = 0.25;

@@ -15,7 +15,7 @@
 #include "perspecta/messages/objects.hpp"
 #include "perspecta/messages/perception.hpp"
 #include "perspecta/messages/scene_truth.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/evaluator.hpp"
 
 namespace perspecta::eval {
 
@@ -58,13 +58,16 @@ struct PerceptionScore {
 PerceptionScore score_perception(const PerceptionMatrix& P, const HeadPoses& heads, const Objects& objects,
                                  const SceneTruth& truth, const PerceptionMatching& matching = {});
 
-class PerceptionEvaluator : public Node {
+class PerceptionEvaluator : public Evaluator {
  public:
-  void setup(Spec& s) override;
+  PerceptionEvaluator() : Evaluator("per-frame figures of every stage; at the end the whole run's (final)") {}
   void open(Context& c) override;
-  void process(Context& c) override;
-  void finish(Context& c) override;
   const PerceptionScore& totals() const { return totals_; }
+
+ protected:
+  void configure(Spec& s) override;
+  std::optional<Metrics> evaluate(Context& c) override;
+  std::optional<Metrics> final_metrics(Context& c) override;
 
  private:
   PerceptionMatching m_;

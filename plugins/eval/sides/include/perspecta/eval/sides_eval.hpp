@@ -9,7 +9,7 @@
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/perception.hpp"
 #include "perspecta/messages/scene_truth.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/evaluator.hpp"
 
 namespace perspecta::eval {
 
@@ -33,13 +33,16 @@ SideCounts compare_sides(const SideMatrix& estimate, const SideMatrix& truth, bo
                          const std::vector<Eigen::Vector3d>& est_noses = {},
                          const std::vector<Eigen::Vector3d>& true_noses = {}, double radius_m = 0.3);
 
-class SidesEvaluator : public Node {
+class SidesEvaluator : public Evaluator {
  public:
-  void setup(Spec& s) override;
+  SidesEvaluator() : Evaluator("per-frame accuracy, wrong judgements, azimuth error") {}
   void open(Context& c) override;
-  void process(Context& c) override;
-  void finish(Context& c) override;
   const SideCounts& totals() const { return totals_; }
+
+ protected:
+  void configure(Spec& s) override;
+  std::optional<Metrics> evaluate(Context& c) override;
+  std::optional<Metrics> final_metrics(Context& c) override;
 
  private:
   std::string match_ = "id";

@@ -5,7 +5,7 @@
 
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/tracking.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/evaluator.hpp"
 
 namespace perspecta::eval {
 
@@ -25,11 +25,14 @@ TrackingErrors tracking_errors(const ObjectTrack& track, const ObjectTrack& trut
 double rotation_error_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
 // eval.tracking: emits Metrics per frame.
-class TrackingEvaluator final : public Node {
+class TrackingEvaluator final : public Evaluator {
  public:
-  static constexpr const char* kRole = "evaluator";
-  void setup(Spec& s) override;
-  void process(Context& c) override;
+  TrackingEvaluator()
+      : Evaluator("centre_error_px, point_error_px, lost, position_error_mm, orientation_error_deg") {}
+
+ protected:
+  void configure(Spec& s) override;
+  std::optional<Metrics> evaluate(Context& c) override;
 
  private:
   double lost_px_ = 10.0;

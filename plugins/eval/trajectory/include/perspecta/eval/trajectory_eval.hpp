@@ -14,7 +14,7 @@
 
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/trajectory.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/evaluator.hpp"
 
 namespace perspecta::eval {
 
@@ -26,13 +26,15 @@ Metrics trajectory_metrics(const Trajectory& trajectory, const std::vector<Traje
 Metrics trajectory_metrics(const std::vector<Trajectory>& candidates, const std::vector<Trajectory>& references,
                            const std::vector<std::string>& columns, double dtw_band);
 
-class TrajectoryEvaluator : public Node {
+class TrajectoryEvaluator : public Evaluator {
  public:
-  static constexpr const char* kRole = "evaluator";
+  TrajectoryEvaluator() : Evaluator("the distances (in the units of the compared columns)") {}
 
-  void setup(Spec& s) override;
-  void process(Context& c) override;
-  void finish(Context& c) override;
+ protected:
+  void configure(Spec& s) override;
+  // Collects the latest trajectory and references; the figures come at the end.
+  std::optional<Metrics> evaluate(Context& c) override;
+  std::optional<Metrics> final_metrics(Context& c) override;
 
  private:
   std::vector<std::string> columns_;

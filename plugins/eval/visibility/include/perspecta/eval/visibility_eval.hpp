@@ -7,7 +7,7 @@
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/perception.hpp"
 #include "perspecta/messages/scene_truth.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/evaluator.hpp"
 
 namespace perspecta::eval {
 
@@ -26,13 +26,16 @@ struct VisibilityCounts {
 VisibilityCounts compare_visibility(const VisibilityMatrix& estimate, const VisibilityMatrix& truth,
                                     const HeadMatching& matching = {});
 
-class VisibilityEvaluator : public Node {
+class VisibilityEvaluator : public Evaluator {
  public:
-  void setup(Spec& s) override;
+  VisibilityEvaluator() : Evaluator("per-frame accuracy and counts") {}
   void open(Context& c) override;
-  void process(Context& c) override;
-  void finish(Context& c) override;
   const VisibilityCounts& totals() const { return totals_; }
+
+ protected:
+  void configure(Spec& s) override;
+  std::optional<Metrics> evaluate(Context& c) override;
+  std::optional<Metrics> final_metrics(Context& c) override;
 
  private:
   std::string match_ = "id";

@@ -1,6 +1,7 @@
-// The base of a source of recorded demonstrations (demos.csv, demos.lasa): on the first tick it
-// emits the selected demonstrations (`demonstrations`: indices, in the order given; empty = all)
-// and the others (`held_out`, e.g. for evaluation), then ends the stream.
+// The base of a source of recorded demonstrations (demos.csv, demos.lasa), a stream of one item
+// (roles/source.hpp): on the first tick it emits the selected demonstrations (`demonstrations`:
+// indices, in the order given; empty = all) and the others (`held_out`, e.g. for evaluation),
+// then ends the stream.
 #pragma once
 
 #include <set>
@@ -8,19 +9,15 @@
 #include <vector>
 
 #include "perspecta/messages/trajectory.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/source.hpp"
 
 namespace perspecta::learning {
 
-class DemonstrationSource : public Node {
- public:
-  static constexpr const char* kRole = "source";
-
-  void process(Context& c) override {
-    if (emitted_) {
-      c.end_of_stream();
-      return;
-    }
+class DemonstrationSource : public Source {
+ protected:
+  // The stream's one item: the selected demonstrations and the others.
+  bool produce(Context& c, std::int64_t index) override {
+    if (index > 0) return false;
     std::set<std::size_t> chosen;
     for (double v : indices_) chosen.insert(std::size_t(v));
     TrajectorySet selected, held;
@@ -35,10 +32,9 @@ class DemonstrationSource : public Node {
     }
     c.emit("demonstrations", std::move(selected));
     c.emit("held_out", std::move(held));
-    emitted_ = true;
+    return true;
   }
 
- protected:
   // From setup: the two outputs and the selection parameter.
   void declare_demonstrations(Spec& s, const char* selected_doc, const char* held_out_doc, const char* indices_doc) {
     s.output<TrajectorySet>("demonstrations", selected_doc);
@@ -50,7 +46,7 @@ class DemonstrationSource : public Node {
   // checks that each selected index is one of them.
   void set_demonstrations(Context& c, std::vector<Trajectory> all, const std::string& source) {
     all_ = std::move(all);
-    emitted_ = false;
+    restart_stream();
     for (double v : indices_) {
       const auto i = std::size_t(v);
       if (double(i) == v && i < all_.size()) continue;
@@ -64,7 +60,6 @@ class DemonstrationSource : public Node {
  private:
   std::vector<double> indices_;
   std::vector<Trajectory> all_;
-  bool emitted_ = false;
 };
 
 }  // namespace perspecta::learning

@@ -4,14 +4,13 @@
 #pragma once
 
 #include "perspecta/messages/trajectory.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/source.hpp"
 #include "perspecta/sensors/demo_trajectory.hpp"
 
 namespace perspecta {
 
-class SyntheticUnderlyingTrajectory : public Node {
+class SyntheticUnderlyingTrajectory : public Source {
  public:
-  static constexpr const char* kRole = "source";
 
   void setup(Spec& s) override {
     s.describe(
@@ -20,11 +19,9 @@ class SyntheticUnderlyingTrajectory : public Node {
     s.output<Trajectory>("trajectory", "the true underlying trajectory");
   }
 
-  void process(Context& c) override {
-    if (emitted_) {
-      c.end_of_stream();
-      return;
-    }
+  // The stream's one item.
+  bool produce(Context& c, std::int64_t index) override {
+    if (index > 0) return false;
     const std::vector<sensors::DemoSample> samples = sensors::underlying_trajectory();
     Trajectory t;
     t.name = "true underlying trajectory";
@@ -37,11 +34,8 @@ class SyntheticUnderlyingTrajectory : public Node {
       t.samples.row(Eigen::Index(i)) << p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z();
     }
     c.emit("trajectory", std::move(t));
-    emitted_ = true;
+    return true;
   }
-
- private:
-  bool emitted_ = false;
 };
 
 }  // namespace perspecta

@@ -9,16 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "perspecta/node.hpp"
+#include "perspecta/roles/sink.hpp"
 #include "perspecta/ports.hpp"
 #include "perspecta/messages.hpp"
 #include "perspecta/sinks/foxglove_server.hpp"
 
 namespace perspecta::sinks {
 
-class FoxgloveSink : public Node {
+class FoxgloveSink : public Sink {
  public:
-  static constexpr const char* kRole = "sink";
   static constexpr Out<Metrics> kStats{"stats", "the bound port, clients, and per client the frames sent and dropped"};
 
   void setup(Spec& s) override;

@@ -5,21 +5,18 @@
 #include <string>
 #include <vector>
 
-#include "perspecta/node.hpp"
+#include "perspecta/roles/sink.hpp"
 #include "perspecta/sinks/scene_drawing.hpp"
 
 namespace perspecta::sinks {
 
-class ImagesSink : public Node {
+class ImagesSink : public Sink {
  public:
-  static constexpr const char* kRole = "sink";
-
   void setup(Spec& s) override;
   void open(Context& c) override;
   void process(Context& c) override;
 
  private:
-  std::string path_;
   std::vector<std::string> write_;
   DrawingOptions opt_;
   std::filesystem::path folder_;

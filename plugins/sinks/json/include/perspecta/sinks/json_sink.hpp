@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "perspecta/node.hpp"
+#include "perspecta/roles/sink.hpp"
 
 namespace perspecta::sinks {
 
@@ -21,10 +21,8 @@ const std::vector<std::string>& json_sink_ports();
 // order; the message's own keys sorted; numbers as Message::to_json gives them).
 std::string json_record(std::int64_t tick, const std::string& port, const Message& m, bool with_port = true);
 
-class JsonSink : public Node {
+class JsonSink : public Sink {
  public:
-  static constexpr const char* kRole = "sink";
-
   void setup(Spec& s) override;
   void open(Context& c) override;
   void process(Context& c) override;
@@ -35,7 +33,6 @@ class JsonSink : public Node {
   std::ofstream& stream_for(const std::string& port);
 
   std::string layout_ = "combined";
-  std::string path_;
   std::vector<std::string> ports_;
   std::filesystem::path folder_, combined_file_;
   std::ofstream combined_;

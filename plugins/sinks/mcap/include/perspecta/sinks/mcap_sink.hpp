@@ -18,15 +18,14 @@
 
 #include "perspecta/mcap/writer.hpp"
 #include "perspecta/messages.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/sink.hpp"
 #include "perspecta/sinks/foxglove_channels.hpp"
 #include "perspecta/sinks/ros2_messages.hpp"
 
 namespace perspecta::sinks {
 
-class McapSink : public Node {
+class McapSink : public Sink {
  public:
-  static constexpr const char* kRole = "sink";
   ~McapSink() override;
 
   void setup(Spec& s) override;

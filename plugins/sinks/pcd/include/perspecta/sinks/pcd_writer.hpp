@@ -5,7 +5,7 @@
 #include <string>
 
 #include "perspecta/messages/point_cloud.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/sink.hpp"
 
 namespace perspecta::sinks {
 
@@ -19,16 +19,14 @@ enum class PcdCoordinates { body, optical };
 void write_pcd(const std::filesystem::path& file, const PointCloud& cloud, bool compressed, PcdCoordinates coordinates);
 
 // sink.pcd: one PCD file per input and tick: <port>_<tick, 6 digits>.pcd.
-class PcdSink : public Node {
+class PcdSink : public Sink {
  public:
-  static constexpr const char* kRole = "sink";
-
   void setup(Spec& s) override;
   void open(Context& c) override;
   void process(Context& c) override;
 
  private:
-  std::string path_, coordinates_ = "body";
+  std::string coordinates_ = "body";
   bool compressed_ = false;
   std::filesystem::path folder_;
 };

@@ -10,15 +10,16 @@
 #include <vector>
 
 #include "perspecta/messages/trajectory.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/sink.hpp"
 
 namespace perspecta::sinks {
 
-class TrajectorySink : public Node {
+class TrajectorySink : public Sink {
  public:
-  static constexpr const char* kRole = "sink";
 
   void setup(Spec& s) override;
+  // Resolves (creates) the output folder, so that a bad `path` fails before the first tick.
+  void open(Context& c) override;
   void process(Context& c) override;
   void finish(Context& c) override;
 
@@ -32,6 +33,7 @@ class TrajectorySink : public Node {
   std::shared_ptr<const Trajectory> result_, baseline_, truth_;
   std::shared_ptr<const TrajectorySet> demos_, references_;
   std::vector<std::string> written_;
+  std::filesystem::path folder_;
 };
 
 }  // namespace perspecta::sinks

@@ -7,13 +7,12 @@
 
 #include "perspecta/dds/bridge_params.hpp"
 #include "perspecta/dds/bridge_writer.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/sink.hpp"
 
 namespace perspecta::dds {
 
-class DdsPublish : public Node {
+class DdsPublish : public Sink {
  public:
-  static constexpr const char* kRole = "sink";
 
   void setup(Spec& s) override;
   void open(Context& c) override;
