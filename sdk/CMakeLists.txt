@@ -12,6 +12,7 @@ add_library(perspecta_sdk SHARED
   src/params.cpp
   src/point_cloud.cpp
   src/sink.cpp
+  src/tick.cpp
   src/spec.cpp)
 add_library(perspecta::sdk ALIAS perspecta_sdk)
 target_include_directories(perspecta_sdk PUBLIC

@@ -17,6 +17,8 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include "perspecta/host/context_access.hpp"
+#include "perspecta/host/tick.hpp"
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/version.hpp"
 
@@ -61,9 +63,9 @@ std::string git_revision() {
   return out.empty() ? "unknown" : out;
 }
 
-double cpu_seconds(clockid_t clock) {
+double process_cpu_seconds() {
   timespec ts{};
-  clock_gettime(clock, &ts);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
@@ -93,7 +95,7 @@ class RegistryHost : public NodeHost {
     auto inst = g_.registry->create(kind, name);
     const RegistryPlugins plugins(*g_.registry);
     bind_table(*inst, kind, params, name, &plugins);
-    inst->context().configure(name, splitmix64(seed_ ^ std::hash<std::string>{}(name)), dir_, this);
+    inst->configure(splitmix64(seed_ ^ std::hash<std::string>{}(name)), dir_, this);
     inst->open();
     return inst;
   }
@@ -141,78 +143,44 @@ Executor::Executor(Graph& graph, RunOptions options) : g_(graph), opt_(std::move
     for (std::size_t k = 0; k < N; ++k) active_[k] = g_.nodes[k].source;
 }
 
+// One node's tick goes through the SDK's tick driver (perspecta/host/tick.hpp), the same
+// code the test harness and nested nodes run: it decides whether the node runs, times it,
+// ends a source's stream and catches its failure. Here: the inputs from the upstream outputs,
+// the driver's verdict into the run's records.
 void Executor::run_node(std::size_t k, std::int64_t tick, bool finishing) {
   auto& node = g_.nodes[k];
   sampled_[k] = 0;
   if (!active_[k] || !node.instance) return;
-  Context& ctx = node.instance->context();
-  ctx.begin_tick(tick, finishing);
-  ctx.clear_outputs();
-  try {
-    if (node.source && opt_.replay) {
-      // Replayed sources: the recorded messages, not the node.
-      if (!finishing && std::size_t(tick) < opt_.replay->size()) {
-        const auto& rec = (*opt_.replay)[std::size_t(tick)];
-        auto it = rec.outputs.find(node.name);
-        if (it != rec.outputs.end())
-          for (std::size_t s = 0; s < it->second.size() && s < ctx.outputs().size(); ++s)
-            ctx.outputs()[s].message = it->second[s];
-      }
-      if (std::size_t(tick) >= opt_.replay->size()) ended_[k] = true;
-      return;
+  if (node.source && opt_.replay) {
+    // Replayed sources: the recorded messages, not the node.
+    Context& ctx = node.instance->context();
+    host::ContextAccess::begin_tick(ctx, tick, finishing);
+    host::ContextAccess::clear_outputs(ctx);
+    if (!finishing && std::size_t(tick) < opt_.replay->size()) {
+      const auto& rec = (*opt_.replay)[std::size_t(tick)];
+      auto it = rec.outputs.find(node.name);
+      auto& outs = host::ContextAccess::outputs(ctx);
+      if (it != rec.outputs.end())
+        for (std::size_t s = 0; s < it->second.size() && s < outs.size(); ++s) outs[s].message = it->second[s];
     }
-    for (auto& in : ctx.inputs()) in.message.reset();
-    bool any = false;
-    for (const auto& e : node.inputs) {
-      MessagePtr m = g_.nodes[e.from_node].instance->context().outputs()[e.from_slot].message;
-      ctx.inputs()[e.to_slot].message = m;
-      any = any || m;
-    }
-    bool ready = true;
-    const auto& ins = node.instance->spec().inputs();
-    for (std::size_t s = 0; s < ins.size(); ++s)
-      if (ins[s].required && !ctx.inputs()[s].message) ready = false;
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
-    const double p0 = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID);
-    const auto sample = [&] {
-      last_wall_s_[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      last_thread_cpu_s_[k] = cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - c0;
-      last_process_cpu_s_[k] = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - p0;
-      sampled_[k] = 1;
-      samples_[k].push_back(last_wall_s_[k]);
-      cpu_samples_[k].push_back(last_thread_cpu_s_[k]);
-    };
-    if (finishing) {
-      // Only a process() call in the finish tick counts as a timing sample.
-      if (any && ready) {
-        node.instance->node().process(ctx);
-        sample();
-      }
-      node.instance->finish();
-      return;
-    } else if (node.source) {
-      if (ended_[k]) return;
-      node.instance->node().process(ctx);
-      if (ctx.stream_ended()) {
-        ended_[k] = true;
-        ctx.clear_outputs();
-      }
-    } else if (any && ready) {
-      node.instance->node().process(ctx);
-    } else {
-      return;
-    }
-    sample();
-  } catch (const InvalidInput& e) {
-    errors_[k] = e.what();
-    error_kind_[k] = 1;
-  } catch (const std::exception& e) {
-    errors_[k] = e.what();
-    error_kind_[k] = 2;
-  } catch (...) {
-    errors_[k] = "unknown exception";
-    error_kind_[k] = 2;
+    if (std::size_t(tick) >= opt_.replay->size()) ended_[k] = true;
+    return;
+  }
+  for (const auto& e : node.inputs)
+    node.instance->set_input_slot(e.to_slot, g_.nodes[e.from_node].instance->outputs()[e.from_slot].message);
+  const host::TickResult r = host::run_tick(*node.instance, {tick, finishing, node.source});
+  if (r.ended) ended_[k] = true;
+  if (r.ran) {
+    last_wall_s_[k] = r.wall_s;
+    last_thread_cpu_s_[k] = r.thread_cpu_s;
+    last_process_cpu_s_[k] = r.process_cpu_s;
+    sampled_[k] = 1;
+    samples_[k].push_back(r.wall_s);
+    cpu_samples_[k].push_back(r.thread_cpu_s);
+  }
+  if (!r.ok()) {
+    errors_[k] = r.error;
+    error_kind_[k] = r.failure == host::TickResult::Failure::invalid_input ? 1 : 2;
   }
 }
 
@@ -366,7 +334,7 @@ void Executor::run_tick(std::int64_t tick, bool finishing, RunResult& r) {
   for (std::size_t k = 0; k < g_.nodes.size(); ++k) {
     auto& node = g_.nodes[k];
     if (!node.instance || !active_[k]) continue;
-    const auto& outs = node.instance->context().outputs();
+    const auto& outs = node.instance->outputs();
     for (std::size_t s = 0; s < outs.size(); ++s) {
       const MessagePtr& m = outs[s].message;
       if (!m) continue;
@@ -391,7 +359,7 @@ void Executor::run_tick(std::int64_t tick, bool finishing, RunResult& r) {
       auto& node = g_.nodes[k];
       if (!node.source || !node.instance) continue;
       std::vector<MessagePtr> slots;
-      for (const auto& s : node.instance->context().outputs()) slots.push_back(s.message);
+      for (const auto& s : node.instance->outputs()) slots.push_back(s.message);
       rec.outputs[node.name] = std::move(slots);
     }
     opt_.record->push_back(std::move(rec));
@@ -428,8 +396,7 @@ RunResult Executor::run() {
   for (std::size_t k : g_.order) {
     auto& node = g_.nodes[k];
     if (!node.instance || !active_[k]) continue;
-    node.instance->context().configure(node.name, splitmix64(opt_.seed ^ std::hash<std::string>{}(node.name)),
-                                       opt_.out_dir, &host);
+    node.instance->configure(splitmix64(opt_.seed ^ std::hash<std::string>{}(node.name)), opt_.out_dir, &host);
   }
   // Open in topological order; a failure stops before any tick.
   for (std::size_t k : g_.order) {
@@ -453,7 +420,7 @@ RunResult Executor::run() {
   const bool tty = opt_.progress;
   if (r.ok) {
     const auto loop_start = std::chrono::steady_clock::now();
-    const double loop_cpu_start = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID);
+    const double loop_cpu_start = process_cpu_seconds();
     std::int64_t tick = 0;
     for (;; ++tick) {
       if (opt_.frames && tick >= *opt_.frames) break;
@@ -478,7 +445,7 @@ RunResult Executor::run() {
     if (r.ok && !opt_.sources_only) run_tick(r.ticks, true, r);
     flush_jsonl();
     r.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-    r.loop_cpu_seconds = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - loop_cpu_start;
+    r.loop_cpu_seconds = process_cpu_seconds() - loop_cpu_start;
   }
   // Close every opened node, even after a failure.
   for (std::size_t k : g_.order) {

@@ -54,20 +54,4 @@ void Context::log(std::string_view message) const {
   std::cout << "[" << node_name_ << "] " << message << "\n" << std::flush;
 }
 
-void Context::configure(std::string node_name, std::uint64_t seed, std::filesystem::path run_dir, NodeHost* host) {
-  node_name_ = std::move(node_name);
-  seed_ = seed;
-  run_dir_ = std::move(run_dir);
-  host_ = host;
-}
-
-void Context::begin_tick(std::int64_t tick, bool finishing) {
-  tick_ = tick;
-  finishing_ = finishing;
-}
-
-void Context::clear_outputs() {
-  for (auto& s : outputs_) s.message.reset();
-}
-
 }  // namespace perspecta

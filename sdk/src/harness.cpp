@@ -40,6 +40,11 @@ class ProvidedPlugins : public NestedPlugins {
 Harness::Harness(std::unique_ptr<Node> node, std::string name)
     : inst_(make_instance(std::move(node), name)), name_(std::move(name)) {}
 
+Harness::Harness(std::unique_ptr<NodeInstance> instance) : inst_(std::move(instance)) {
+  if (!inst_) throw RuntimeFailure("harness: null node instance");
+  name_ = inst_->name();
+}
+
 Harness::~Harness() = default;
 
 Harness& Harness::param(const std::string& name, ParamValue value) {
@@ -61,7 +66,7 @@ Harness& Harness::provide(const std::string& kind, Factory factory) {
 
 Harness& Harness::open() {
   if (out_dir_.empty()) out_dir_ = fresh_temp_dir();
-  inst_->context().configure(name_, seed_, out_dir_, this);
+  inst_->configure(seed_, out_dir_, this);
   const ProvidedPlugins plugins(factories_);
   BindOptions options;
   options.plugins = &plugins;
@@ -79,14 +84,18 @@ Harness& Harness::open() {
 
 Harness& Harness::push(const std::string& port, MessagePtr message) {
   inst_->set_input(port, std::move(message));
+  pushed_ = true;
   return *this;
 }
 
 bool Harness::tick() {
   if (!opened_) open();
-  inst_->context().begin_tick(tick_++, false);
-  inst_->process();
-  return !inst_->context().stream_ended();
+  last_ = host::run_tick(*inst_, {tick_++, false, !pushed_});
+  if (last_.exception) std::rethrow_exception(last_.exception);
+  if (!last_.ran && !last_.missing.empty())
+    throw RuntimeFailure(name_ + ": input '" + last_.missing +
+                         "' has no message this tick (a graph does not run the node on such a tick)");
+  return !last_.ended;
 }
 
 void Harness::finish() {
@@ -104,15 +113,8 @@ void Harness::end_stream() {
   if (!opened_) open();
   if (finished_) return;
   finished_ = true;
-  bool pending = false;
-  for (const auto& s : inst_->context().inputs()) pending = pending || s.message;
-  inst_->context().clear_outputs();
-  inst_->context().begin_tick(tick_, true);
-  if (pending) {
-    inst_->node().process(inst_->context());
-    inst_->clear_inputs();
-  }
-  inst_->finish();
+  last_ = host::run_tick(*inst_, {tick_, true, !pushed_});
+  if (last_.exception) std::rethrow_exception(last_.exception);
 }
 
 MessagePtr Harness::output_message(const std::string& port) const { return inst_->output(port); }
@@ -125,7 +127,7 @@ std::unique_ptr<EmbeddedNode> Harness::create_node(const std::string& kind, cons
   auto inst = make_instance(it->second(), name);
   const ProvidedPlugins plugins(factories_);
   bind_table(*inst, kind, params, name, &plugins);
-  inst->context().configure(name, seed_, out_dir_, this);
+  inst->configure(seed_, out_dir_, this);
   inst->open();
   return inst;
 }

@@ -1,6 +1,9 @@
-#include "perspecta/node_instance.hpp"
+#include "perspecta/host/node_instance.hpp"
 
 #include <fstream>
+
+#include "perspecta/host/context_access.hpp"
+#include "perspecta/host/tick.hpp"
 
 namespace perspecta {
 
@@ -8,8 +11,9 @@ NodeInstance::NodeInstance(std::unique_ptr<Node, Deleter> node, std::string name
                            std::shared_ptr<const void> keep_alive)
     : keep_alive_(std::move(keep_alive)), node_(std::move(node)), name_(std::move(name)) {
   node_->setup(spec_);
-  for (const auto& p : spec_.inputs()) ctx_.inputs().push_back({p.name, p.type, nullptr});
-  for (const auto& p : spec_.outputs()) ctx_.outputs().push_back({p.name, p.type, nullptr});
+  for (const auto& p : spec_.inputs()) host::ContextAccess::inputs(ctx_).push_back({p.name, p.type, nullptr});
+  for (const auto& p : spec_.outputs()) host::ContextAccess::outputs(ctx_).push_back({p.name, p.type, nullptr});
+  host::ContextAccess::configure(ctx_, name_, 0, {}, nullptr);
   declared_inputs_ = spec_.inputs().size();
 }
 
@@ -77,7 +81,8 @@ std::vector<std::string> NodeInstance::bind(const std::map<std::string, ParamVal
 
 void NodeInstance::add_named_inputs(const BindResult& bound, std::vector<ParamProblem>& problems) {
   spec_.inputs_.erase(spec_.inputs_.begin() + std::ptrdiff_t(declared_inputs_), spec_.inputs_.end());
-  ctx_.inputs().erase(ctx_.inputs().begin() + std::ptrdiff_t(declared_inputs_), ctx_.inputs().end());
+  auto& slots = host::ContextAccess::inputs(ctx_);
+  slots.erase(slots.begin() + std::ptrdiff_t(declared_inputs_), slots.end());
   for (const auto& p : spec_.params()) {
     if (!p.names_input_ports()) continue;
     auto it = resolved_.find(p.name());   // absent when the value failed its check (reported)
@@ -90,9 +95,13 @@ void NodeInstance::add_named_inputs(const BindResult& bound, std::vector<ParamPr
         continue;
       }
       spec_.inputs_.push_back(PortSpec{port, "*", "named by the parameter '" + p.name() + "'", false});
-      ctx_.inputs().push_back({port, "*", nullptr});
+      slots.push_back({port, "*", nullptr});
     }
   }
+}
+
+void NodeInstance::configure(std::uint64_t seed, std::filesystem::path run_dir, NodeHost* host) {
+  host::ContextAccess::configure(ctx_, name_, seed, std::move(run_dir), host);
 }
 
 void NodeInstance::open() {
@@ -101,7 +110,7 @@ void NodeInstance::open() {
 }
 
 void NodeInstance::set_input(std::string_view port, MessagePtr msg) {
-  for (auto& s : ctx_.inputs())
+  for (auto& s : host::ContextAccess::inputs(ctx_))
     if (s.name == port) {
       if (msg && s.type != "*" && msg->type_name() != s.type)
         throw RuntimeFailure(name_ + ": input '" + std::string(port) + "' expects " + s.type + ", got " +
@@ -112,14 +121,27 @@ void NodeInstance::set_input(std::string_view port, MessagePtr msg) {
   throw RuntimeFailure(name_ + ": no input port '" + std::string(port) + "'");
 }
 
-void NodeInstance::process() {
-  ctx_.clear_outputs();
-  node_->process(ctx_);
-  clear_inputs();
+void NodeInstance::set_input_slot(std::size_t slot, MessagePtr msg) {
+  host::ContextAccess::inputs(ctx_).at(slot).message = std::move(msg);
 }
 
+bool NodeInstance::has_pending_inputs() const {
+  for (const auto& s : ctx_.inputs())
+    if (s.message) return true;
+  return false;
+}
+
+void NodeInstance::process() {
+  const host::TickResult r = host::run_tick(*this, {embedded_ticks_++, false, spec_.inputs().empty()});
+  if (r.exception) std::rethrow_exception(r.exception);
+  if (!r.ran && !r.missing.empty())
+    throw RuntimeFailure(name_ + ": input '" + r.missing + "' has no message this tick (set_input before process)");
+}
+
+const std::vector<Context::Slot>& NodeInstance::outputs() const { return host::ContextAccess::outputs(ctx_); }
+
 MessagePtr NodeInstance::output(std::string_view port) const {
-  for (const auto& s : ctx_.outputs())
+  for (const auto& s : outputs())
     if (s.name == port) return s.message;
   throw RuntimeFailure(name_ + ": no output port '" + std::string(port) + "'");
 }
@@ -133,8 +155,6 @@ void NodeInstance::close() {
   }
 }
 
-void NodeInstance::clear_inputs() {
-  for (auto& s : ctx_.inputs()) s.message.reset();
-}
+void NodeInstance::clear_inputs() { host::ContextAccess::clear_inputs(ctx_); }
 
 }  // namespace perspecta

@@ -7,7 +7,7 @@
 
 #include "perspecta/errors.hpp"
 #include "perspecta/names.hpp"
-#include "perspecta/node_instance.hpp"
+#include "perspecta/host/node_instance.hpp"
 
 namespace perspecta {
 

@@ -2,7 +2,7 @@ add_subdirectory(plugins)
 add_subdirectory(ab)
 perspecta_add_test(test_core
   SOURCES test_validation.cpp test_plugins.cpp test_executor.cpp test_ab_command.cpp test_variants.cpp test_yaml_layer.cpp
-    test_defaults.cpp
+    test_defaults.cpp test_tick_driver.cpp
   LIBRARIES perspecta_core)
 target_compile_definitions(test_core PRIVATE
   TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "perspecta/messages.hpp"
-#include "perspecta/node_instance.hpp"
+#include "perspecta/host/node_instance.hpp"
 #include "perspecta/param_binder.hpp"
 #include "perspecta/testing/harness.hpp"
 #include "perspecta/testing/temp_dir.hpp"

@@ -1,4 +1,7 @@
 // What a node sees while running: its inputs for this tick, its outputs, and services.
+// Plugin-facing: a node reads its inputs and emits its outputs; what the runtime changes (the
+// slots, the tick, the node's name and run folder) is reached only through the host-only
+// perspecta/host/context_access.hpp.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +20,9 @@
 namespace perspecta {
 
 class EmbeddedNode;
+namespace host {
+class ContextAccess;
+}
 
 // Services the host offers to nodes (implemented by the runtime and by the test harness).
 class NodeHost {
@@ -84,6 +90,13 @@ class Context {
     emit(port, std::shared_ptr<const U>(std::make_shared<U>(std::forward<T>(value))));
   }
 
+  // A message of any type on a port declared "*" (AnyMessage) or of the message's own type.
+  void emit_message(std::string_view port, MessagePtr msg) {
+    Slot& s = output_slot(port);
+    if (msg) check_type(s, msg->type_name());
+    s.message = std::move(msg);
+  }
+
   template <class T, class V>
   void emit(const Out<T>& port, V&& value) {
     using U = std::decay_t<V>;
@@ -106,16 +119,12 @@ class Context {
   NodeHost& host() const;
   void log(std::string_view message) const;
 
-  // ---- used by the runtime and the harness ----
-  std::vector<Slot>& inputs() { return inputs_; }
-  std::vector<Slot>& outputs() { return outputs_; }
+  // This tick's inputs in port order, read-only (a sink that writes whatever arrives).
   const std::vector<Slot>& inputs() const { return inputs_; }
-  const std::vector<Slot>& outputs() const { return outputs_; }
-  void configure(std::string node_name, std::uint64_t seed, std::filesystem::path run_dir, NodeHost* host);
-  void begin_tick(std::int64_t tick, bool finishing);
-  void clear_outputs();
 
  private:
+  friend class host::ContextAccess;   // the runtime's and the harness's side (host/context_access.hpp)
+
   const Slot& input_slot(std::string_view port) const;
   Slot& output_slot(std::string_view port);
   void check_type(const Slot& s, std::string_view type) const;

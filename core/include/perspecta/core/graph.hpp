@@ -13,7 +13,7 @@
 
 #include "perspecta/core/diagnostics.hpp"
 #include "perspecta/core/plugin_registry.hpp"
-#include "perspecta/node_instance.hpp"
+#include "perspecta/host/node_instance.hpp"
 
 namespace perspecta::core {
 

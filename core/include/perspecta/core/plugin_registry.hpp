@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "perspecta/node_instance.hpp"
+#include "perspecta/host/node_instance.hpp"
 
 namespace perspecta::core {
 

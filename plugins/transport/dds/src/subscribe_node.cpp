@@ -36,7 +36,7 @@ void DdsSubscribe::open(Context& c) {
 void DdsSubscribe::emit(Context& c, const Received& r) {
   if (!r.message) return;
   // The port is typed "*": the message is whatever `type` names (checked by the codec).
-  c.outputs()[0].message = r.message;
+  c.emit_message("out", r.message);
 }
 
 void DdsSubscribe::process(Context& c) {

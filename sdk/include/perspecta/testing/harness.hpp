@@ -5,6 +5,13 @@
 //   h.push("heads", heads).push("objects", objects);
 //   h.tick();
 //   auto sides = h.output<perspecta::SideMatrix>("sides");
+//
+// The harness is a host: it drives the node through the runtime's own tick driver
+// (perspecta/host/tick.hpp), so a node runs on the same ticks, sees the same context and
+// emits the same outputs and metrics as in a graph. Until an input is pushed the node is a
+// source (like a graph node without connected inputs); afterwards a tick runs it when an
+// input was pushed and every required one was, and a tick that pushed some inputs but not a
+// required one is an error naming it (a graph would skip the node on that tick).
 #pragma once
 
 #include <filesystem>
@@ -14,8 +21,9 @@
 #include <string>
 
 #include "perspecta/context.hpp"
+#include "perspecta/host/node_instance.hpp"
+#include "perspecta/host/tick.hpp"
 #include "perspecta/node.hpp"
-#include "perspecta/node_instance.hpp"
 #include "perspecta/spec.hpp"
 
 namespace perspecta::testing {
@@ -25,6 +33,8 @@ class Harness : public NodeHost {
   using Factory = std::function<std::unique_ptr<Node>()>;
 
   explicit Harness(std::unique_ptr<Node> node, std::string name = "node");
+  // A node created elsewhere, e.g. by the runtime's plugin registry from its shared library.
+  explicit Harness(std::unique_ptr<NodeInstance> instance);
   ~Harness() override;
 
   // Sets a parameter (before open); the value is checked against the spec at open.
@@ -44,8 +54,11 @@ class Harness : public NodeHost {
   Harness& open();
   // Sets an input for the next tick.
   Harness& push(const std::string& port, MessagePtr message);
-  // Runs process() once. Returns false if the node signalled the end of its stream.
+  // Runs one tick (process() when the node runs, see above). Returns false once the node
+  // signalled the end of its stream. Rethrows the node's exception.
   bool tick();
+  // How the last tick went (ran, ended, timing, the Metrics emitted).
+  const host::TickResult& last_tick() const { return last_; }
   // The end of the stream: runs finish() (inputs pushed since the last tick are processed
   // first) as the runtime's finish tick does, without closing the node.
   void end_stream();
@@ -81,6 +94,8 @@ class Harness : public NodeHost {
   std::uint64_t seed_ = 0;
   std::filesystem::path out_dir_;
   std::int64_t tick_ = 0;
+  host::TickResult last_;
+  bool pushed_ = false;   // an input was pushed: no longer a source
   bool opened_ = false, finished_ = false, closed_ = false;
 };
 
