@@ -11,6 +11,8 @@ add_library(perspecta_sdk SHARED
   src/param_binder.cpp
   src/params.cpp
   src/point_cloud.cpp
+  src/sink.cpp
+  src/tick.cpp
   src/spec.cpp)
 add_library(perspecta::sdk ALIAS perspecta_sdk)
 target_include_directories(perspecta_sdk PUBLIC
