@@ -28,6 +28,13 @@ option(PERSPECTA_SANITIZE "Build everything with -fsanitize=address,undefined" O
 if(PERSPECTA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting glibc's 16-byte malloc alignment under ASan (__SANITIZE_ADDRESS__,
+  # Eigen/src/Core/util/Memory.h) and switches to its hand-made aligned allocator, while the
+  # system's PCL (not sanitized) keeps malloc: a pcl::PointCloud filled inside libpcl_filters
+  # and destroyed in our code was then freed with the wrong function (ASan: heap-buffer-overflow
+  # in handmade_aligned_free, InteropPcl.APclFilterRunsOnTheCloudAndComesBack). Our code keeps
+  # the system libraries' choice; ASan's malloc is 16-byte aligned on x86-64 as glibc's is.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
