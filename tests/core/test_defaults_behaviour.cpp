@@ -15,7 +15,7 @@
 #include "perspecta/learning/gmr_node.hpp"
 #include "perspecta/learning/hmm_keypoints_node.hpp"
 #include "perspecta/learning/promp_node.hpp"
-#include "perspecta/node_instance.hpp"
+#include "perspecta/host/node_instance.hpp"
 #include "perspecta/pose/rgbd_object_pose_node.hpp"
 #include "perspecta/sensors/icl_nuim_player.hpp"
 #include "perspecta/sensors/rosbag2_player.hpp"

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "perspecta/geometry.hpp"
-#include "perspecta/node_instance.hpp"
+#include "perspecta/host/node_instance.hpp"
 #include "perspecta/param_binder.hpp"
 #include "perspecta/testing/harness.hpp"
 
