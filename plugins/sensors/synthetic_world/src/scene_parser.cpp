@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -388,10 +389,16 @@ void frame_range(Reader& r, const YAML::Node& m, const std::string& path, FrameR
   if (!n) return;
   auto v = r.numbers(n, Reader::join(path, "frames"), {2});
   if (!v) return;
-  out.first = int((*v)[0]);
-  out.last = int((*v)[1]);
-  if (out.first < 0 || out.last < out.first || (*v)[0] != out.first || (*v)[1] != out.last)
+  // Checked as doubles before the conversion: a number beyond int's range (2.99e108, found by
+  // fuzz_scene) made int(...) undefined behaviour.
+  const double first = (*v)[0], last = (*v)[1];
+  const auto whole_frame = [](double x) { return x >= 0 && x <= double(std::numeric_limits<int>::max()) && x == std::floor(x); };
+  if (!whole_frame(first) || !whole_frame(last) || last < first) {
     r.error(n, Reader::join(path, "frames"), "expected [first, last] frame numbers with 0 <= first <= last");
+    return;
+  }
+  out.first = int(first);
+  out.last = int(last);
 }
 
 // position (3 values, or 2 when on_table), ypr_deg, motion.

@@ -102,6 +102,18 @@ TEST(SyntheticSceneParser, OnTableNeedsATableAndKeyframesMustIncrease) {
   EXPECT_NE(e2.find("people[0].motion.keyframes[1].frame: keyframes must have increasing frames"), std::string::npos) << e2;
 }
 
+// fuzz_scene, session 5: a frame number beyond int's range was converted before it was
+// checked (UBSan: 2.98889e+108 is outside the range of representable values of type 'int').
+TEST(SyntheticSceneParser, FrameRangesBeyondIntAreClearErrors) {
+  for (const char* frames : {"[0, 2.98889e+108]", "[-1e300, 3]", "[1.5, 3]", "[4, 2]"}) {
+    const std::string e = error_of(std::string("objects:\n  - { label: box, shape: box, size: [0.1, 0.1, 0.1], "
+                                               "position: [1, 0, 1], frames: ") + frames + " }\n");
+    EXPECT_NE(e.find("objects[0].frames: expected [first, last] frame numbers with 0 <= first <= last"),
+              std::string::npos)
+        << frames << ": " << e;
+  }
+}
+
 TEST(SyntheticSceneParser, ReadsEveryKindOfItem) {
   const Scene s = parse_scene(R"(
 name: all
