@@ -3,6 +3,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -15,6 +16,8 @@ namespace perspecta::dds {
 void check(dds_return_t rc, const std::string& what) {
   if (rc < 0) throw RuntimeFailure(what + ": " + dds_strretcode(rc));
 }
+
+long NetworkSettings::spdp_interval_ms() const { return std::max(10L, std::lround(lease_s * 250.0)); }
 
 std::string NetworkSettings::cyclone_xml() const {
   std::ostringstream x;
@@ -32,6 +35,11 @@ std::string NetworkSettings::cyclone_xml() const {
   // Without multicast, peers are found by probing the ports of participant indices.
   x << "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>50</MaxAutoParticipantIndex>"
     << "<LeaseDuration>" << lease_s << "s</LeaseDuration>"
+    // Cyclone re-announces a participant at 80% of its lease (0.8 s of a 1 s lease): one
+    // announcement delayed 0.2 s on a loaded machine and the peers forget this process, and a
+    // volatile sample written meanwhile is lost (a Fast DDS peer dropped the test's reader in
+    // CI, 2026-12-22). Four announcements a lease leave room for three to be late or lost.
+    << "<SPDPInterval>" << spdp_interval_ms() << "ms</SPDPInterval>"
     << "</Discovery><Internal>"
     << "<SocketReceiveBufferSize min=\"default\" max=\"" << socket_buffer_kb << "KiB\"/>"
     << "<SocketSendBufferSize min=\"default\" max=\"" << socket_buffer_kb / 4 << "KiB\"/>"

@@ -57,7 +57,7 @@ TEST(DdsInterop, FastDdsReceivesPerspectasImageAndSendsOneBackBitExact) {
   pub.tick();
 
   ASSERT_TRUE(fast.wait_for_output("\"event\":\"received\"", 15)) << fast.out() << fast.err();
-  ASSERT_TRUE(sub.tick());
+  ASSERT_TRUE(sub.tick()) << fast.out() << fast.err();
   const auto back = sub.output<ImageMessage>("out");
   ASSERT_TRUE(back);
   EXPECT_EQ(fast.wait(10), 0) << fast.out() << fast.err();

@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
     pq.wire_protocol().builtin.initialPeersList.push_back(l);
   }
   pq.wire_protocol().builtin.discovery_config.leaseDuration = {5, 0};
+  pq.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod = {1, 0};
   DomainParticipant* participant = DomainParticipantFactory::get_instance()->create_participant(0, pq);
   if (!participant) {
     std::cerr << "fastdds_image_peer: cannot create a participant\n";
@@ -161,19 +162,35 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(fnv1a(img.data)), img.frame_id.c_str());
   std::fflush(stdout);
 
-  // Publish the pixels back once perspecta's reader is there, then until it had time to take it.
+  // Publish the pixels back once perspecta's reader is there, and again whenever it is matched
+  // anew: a participant this peer forgot (its lease ran out on a loaded machine) and found again
+  // has a new reader here, and a volatile sample written to the forgotten one is gone. Done when
+  // a write was acknowledged with the same reader still matched (an acknowledgement also
+  // "arrives" when the reader was dropped).
   img.frame_id = "fastdds_echo";
   img.sec = 42;
   img.nanosec = 7;
-  while (std::chrono::steady_clock::now() < deadline) {
+  std::int32_t written_for = -1;   // total_count of the matching the last write went to
+  bool delivered = false;
+  while (!delivered && std::chrono::steady_clock::now() < deadline) {
     PublicationMatchedStatus st;
     writer->get_publication_matched_status(st);
-    if (st.current_count > 0) break;
+    if (st.current_count > 0 && st.total_count != written_for) {
+      if (written_for >= 0) std::cout << "{\"event\":\"rematched\",\"total\":" << st.total_count << "}" << std::endl;
+      writer->write(&img);
+      const bool acked = writer->wait_for_acknowledgments({5, 0}) == ReturnCode_t::RETCODE_OK;
+      written_for = st.total_count;
+      writer->get_publication_matched_status(st);
+      delivered = acked && st.current_count > 0 && st.total_count == written_for;
+      std::cout << "{\"event\":\"published\",\"acknowledged\":" << (delivered ? "true" : "false") << "}" << std::endl;
+      continue;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  writer->write(&img);
-  writer->wait_for_acknowledgments({5, 0});
-  std::cout << "{\"event\":\"published\"}" << std::endl;
+  if (!delivered) {
+    std::cout << "{\"event\":\"error\",\"message\":\"the echo on " << out_topic << " was not acknowledged\"}" << std::endl;
+    return 1;
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   participant->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant);

@@ -29,6 +29,8 @@ struct NetworkSettings {
 
   // The Cyclone XML these settings stand for (what `domain()` passes to dds_create_domain).
   std::string cyclone_xml() const;
+  // How often this participant announces itself (SPDP): a quarter of the lease, at least 10 ms.
+  long spdp_interval_ms() const;
 };
 
 // A participant on the settings' domain. The first call in a process creates the domain
