@@ -1,8 +1,9 @@
 # eval_matching (matching/): how the evaluators pair an estimate with the truth (heads by id or
 # nearest nose tip, objects by id or nearest centre) and walk the paired head x object entries,
-# shared by eval.visibility, eval.sides and eval.perception. Each includes this file; the guard
-# keeps one definition, and a filtered build (PERSPECTA_PLUGINS) of any one of them still has
-# it. matching/ has no CMakeLists.txt of its own: it is not a plugin.
+# shared by eval.visibility, eval.sides and eval.perception, and the evaluator of one S or L
+# matrix against a scene's truth (matrix_evaluator.hpp: eval.visibility, eval.sides). Each
+# includes this file; the guard keeps one definition, and a filtered build (PERSPECTA_PLUGINS)
+# of any one of them still has it. matching/ has no CMakeLists.txt of its own: it is not a plugin.
 if(TARGET eval_matching)
   return()
 endif()

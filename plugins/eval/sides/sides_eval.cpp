@@ -36,10 +36,8 @@ SideCounts compare_sides(const SideMatrix& est, const SideMatrix& truth, bool by
   if (by_position && (est_noses.size() != std::size_t(est.heads) || true_noses.size() != std::size_t(truth.heads)))
     throw RuntimeFailure("eval.sides: position matching needs one nose tip per head of the estimate and the truth");
   SideCounts c;
-  const std::vector<int> hm =
-      match_heads(est.head_ids, est_noses, truth.head_ids, true_noses, {by_position, radius_m});
   const EntryTally tally =
-      pair_entries(hm, est.object_ids, truth.heads, truth.object_ids, [&](int j, int i, int tj, int ti) {
+      compare_entries(est, est_noses, truth, true_noses, {by_position, radius_m}, [&](int j, int i, int tj, int ti) {
         const std::size_t ke = std::size_t(j) * std::size_t(est.objects) + std::size_t(i);
         const std::size_t kt = std::size_t(tj) * std::size_t(truth.objects) + std::size_t(ti);
         ++c.confusion[std::size_t(truth.sides[kt])][std::size_t(est.sides[ke])];
@@ -58,36 +56,24 @@ void SidesEvaluator::configure(Spec& s) {
       "Compares the side matrix L of a spatial judge with the synthetic scene's exact sides: accuracy, wrong "
       "judgements and the mean absolute azimuth error per frame (the confusion in the summary at the end).");
   s.input<SideMatrix>("sides", "L to evaluate");
-  s.input<SceneTruth>("truth", "ground truth with exact sides");
+  s.input<SceneTruth>(kTruthPort, "ground truth with exact sides");
   s.optional_input<HeadPoses>("heads", "the estimated heads behind L (needed for match: position)");
-  s.param(match_, "match", "pair heads by id, or by nearest nose tip (needs the heads input)", "id")
-      .choices({"id", "position"});
-  s.param(radius_m_, "match_radius_m", "largest nose-tip distance for position matching (m)", 0.3).range(0.0, 5.0);
+  declare_matching(s, "needs the heads input");
 }
 
-void SidesEvaluator::open(Context&) {
-  totals_ = {};
-  frames_ = 0;
-}
-
-std::optional<Metrics> SidesEvaluator::evaluate(Context& c) {
+SideCounts SidesEvaluator::compare(Context& c, const SceneTruth& truth) {
   auto est = c.get<SideMatrix>("sides");
-  auto truth = c.get<SceneTruth>("truth");
-  SideCounts k;
-  if (match_ == "position") {
-    auto heads = c.get_if<HeadPoses>("heads");
-    if (!heads) throw InvalidInput(c.node_name() + ": match: position needs the `heads` input connected");
-    std::vector<Eigen::Vector3d> en, tn;
-    for (const auto& h : heads->heads) en.push_back(h.nose_K());
-    for (const auto& h : truth->heads.heads) tn.push_back(h.nose_K());
-    k = compare_sides(*est, truth->sides, true, en, tn, radius_m_);
-  } else {
-    k = compare_sides(*est, truth->sides);
-  }
-  totals_ += k;
-  ++frames_;
-  Metrics m;
-  m.index = truth->index;
+  const HeadMatching hm = matching();
+  if (!hm.by_position) return compare_sides(*est, truth.sides);
+  auto heads = c.get_if<HeadPoses>("heads");
+  if (!heads) throw InvalidInput(c.node_name() + ": match: position needs the `heads` input connected");
+  std::vector<Eigen::Vector3d> en, tn;
+  for (const auto& h : heads->heads) en.push_back(h.nose_K());
+  for (const auto& h : truth.heads.heads) tn.push_back(h.nose_K());
+  return compare_sides(*est, truth.sides, true, en, tn, hm.radius_m);
+}
+
+void SidesEvaluator::report(const SideCounts& k, Metrics& m) const {
   m.set("accuracy", k.accuracy());
   m.set("pairs", double(k.total()));
   m.set("correct", double(k.correct()));
@@ -95,20 +81,20 @@ std::optional<Metrics> SidesEvaluator::evaluate(Context& c) {
   m.set("wrong", double(k.total() - k.correct()));
   m.set("unmatched", double(k.unmatched));
   m.set("missed", double(k.missed));
-  return m;
 }
 
 std::optional<Metrics> SidesEvaluator::final_metrics(Context& c) {
+  const SideCounts& t = totals();
   std::ostringstream s;
-  s << "sides over " << frames_ << " frames: accuracy " << totals_.accuracy() << " (" << totals_.correct() << "/"
-    << totals_.total() << "), mean |azimuth error| " << totals_.mean_abs_azimuth_error_deg() << " deg, unmatched "
-    << totals_.unmatched << ", missed " << totals_.missed << "; confusion (true -> judged):";
+  s << "sides over " << frames() << " frames: accuracy " << t.accuracy() << " (" << t.correct() << "/" << t.total()
+    << "), mean |azimuth error| " << t.mean_abs_azimuth_error_deg() << " deg, unmatched " << t.unmatched
+    << ", missed " << t.missed << "; confusion (true -> judged):";
   const char* names[] = {"left", "central", "right"};
   bool any = false;
-  for (int t = 0; t < 3; ++t)
+  for (int tr = 0; tr < 3; ++tr)
     for (int e = 0; e < 3; ++e)
-      if (t != e && totals_.confusion[std::size_t(t)][std::size_t(e)]) {
-        s << " " << names[t] << "->" << names[e] << " " << totals_.confusion[std::size_t(t)][std::size_t(e)];
+      if (tr != e && t.confusion[std::size_t(tr)][std::size_t(e)]) {
+        s << " " << names[tr] << "->" << names[e] << " " << t.confusion[std::size_t(tr)][std::size_t(e)];
         any = true;
       }
   if (!any) s << " no mistakes";

@@ -26,9 +26,8 @@ std::vector<Eigen::Vector3d> noses(const VisibilityMatrix& m) {
 VisibilityCounts compare_visibility(const VisibilityMatrix& est, const VisibilityMatrix& truth,
                                     const HeadMatching& matching) {
   VisibilityCounts c;
-  const std::vector<int> hm = match_heads(est.head_ids, noses(est), truth.head_ids, noses(truth), matching);
   const EntryTally tally =
-      pair_entries(hm, est.object_ids, truth.heads, truth.object_ids, [&](int j, int i, int tj, int ti) {
+      compare_entries(est, noses(est), truth, noses(truth), matching, [&](int j, int i, int tj, int ti) {
         const bool e = est.visible(j, i), t = truth.visible(tj, ti);
         if (e && t) ++c.tp;
         else if (!e && !t) ++c.tn;
@@ -45,25 +44,15 @@ void VisibilityEvaluator::configure(Spec& s) {
       "Compares the visibility matrix S of an occlusion tracer with the synthetic scene's exact visibility: "
       "accuracy, confusion counts (visible = positive), unmatched and missed pairs per frame.");
   s.input<VisibilityMatrix>("visibility", "S to evaluate");
-  s.input<SceneTruth>("truth", "ground truth with exact visibility");
-  s.param(match_, "match", "pair heads by id, or by nearest nose tip (estimated heads)", "id")
-      .choices({"id", "position"});
-  s.param(radius_m_, "match_radius_m", "largest nose-tip distance for position matching (m)", 0.3).range(0.0, 5.0);
+  s.input<SceneTruth>(kTruthPort, "ground truth with exact visibility");
+  declare_matching(s, "estimated heads");
 }
 
-void VisibilityEvaluator::open(Context&) {
-  totals_ = {};
-  frames_ = 0;
+VisibilityCounts VisibilityEvaluator::compare(Context& c, const SceneTruth& truth) {
+  return compare_visibility(*c.get<VisibilityMatrix>("visibility"), truth.visibility, matching());
 }
 
-std::optional<Metrics> VisibilityEvaluator::evaluate(Context& c) {
-  auto est = c.get<VisibilityMatrix>("visibility");
-  auto truth = c.get<SceneTruth>("truth");
-  const VisibilityCounts k = compare_visibility(*est, truth->visibility, {match_ == "position", radius_m_});
-  totals_ += k;
-  ++frames_;
-  Metrics m;
-  m.index = truth->index;
+void VisibilityEvaluator::report(const VisibilityCounts& k, Metrics& m) const {
   m.set("accuracy", k.accuracy());
   m.set("pairs", double(k.total()));
   m.set("true_visible", double(k.tp));
@@ -72,14 +61,14 @@ std::optional<Metrics> VisibilityEvaluator::evaluate(Context& c) {
   m.set("false_occluded", double(k.fn));
   m.set("unmatched", double(k.unmatched));
   m.set("missed", double(k.missed));
-  return m;
 }
 
 std::optional<Metrics> VisibilityEvaluator::final_metrics(Context& c) {
+  const VisibilityCounts& t = totals();
   std::ostringstream s;
-  s << "visibility over " << frames_ << " frames: accuracy " << totals_.accuracy() << " (" << (totals_.tp + totals_.tn)
-    << "/" << totals_.total() << "), false visible " << totals_.fp << ", false occluded " << totals_.fn
-    << ", unmatched " << totals_.unmatched << ", missed " << totals_.missed;
+  s << "visibility over " << frames() << " frames: accuracy " << t.accuracy() << " (" << (t.tp + t.tn) << "/"
+    << t.total() << "), false visible " << t.fp << ", false occluded " << t.fn << ", unmatched " << t.unmatched
+    << ", missed " << t.missed;
   c.log(s.str());
   return std::nullopt;
 }

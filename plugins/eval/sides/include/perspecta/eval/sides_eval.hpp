@@ -5,11 +5,11 @@
 #include <cstdint>
 
 #include "perspecta/eval/matching.hpp"
+#include "perspecta/eval/matrix_evaluator.hpp"
 #include "perspecta/messages/head_poses.hpp"
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/perception.hpp"
 #include "perspecta/messages/scene_truth.hpp"
-#include "perspecta/roles/evaluator.hpp"
 
 namespace perspecta::eval {
 
@@ -33,22 +33,15 @@ SideCounts compare_sides(const SideMatrix& estimate, const SideMatrix& truth, bo
                          const std::vector<Eigen::Vector3d>& est_noses = {},
                          const std::vector<Eigen::Vector3d>& true_noses = {}, double radius_m = 0.3);
 
-class SidesEvaluator : public Evaluator {
+class SidesEvaluator : public MatrixEvaluator<SideCounts> {
  public:
-  SidesEvaluator() : Evaluator("per-frame accuracy, wrong judgements, azimuth error") {}
-  void open(Context& c) override;
-  const SideCounts& totals() const { return totals_; }
+  SidesEvaluator() : MatrixEvaluator("per-frame accuracy, wrong judgements, azimuth error") {}
 
  protected:
   void configure(Spec& s) override;
-  std::optional<Metrics> evaluate(Context& c) override;
+  SideCounts compare(Context& c, const SceneTruth& truth) override;
+  void report(const SideCounts& k, Metrics& m) const override;
   std::optional<Metrics> final_metrics(Context& c) override;
-
- private:
-  std::string match_ = "id";
-  double radius_m_ = 0.3;
-  SideCounts totals_;
-  std::int64_t frames_ = 0;
 };
 
 }  // namespace perspecta::eval

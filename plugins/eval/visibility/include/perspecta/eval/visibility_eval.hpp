@@ -4,10 +4,10 @@
 #include <cstdint>
 
 #include "perspecta/eval/matching.hpp"
+#include "perspecta/eval/matrix_evaluator.hpp"
 #include "perspecta/messages/metrics.hpp"
 #include "perspecta/messages/perception.hpp"
 #include "perspecta/messages/scene_truth.hpp"
-#include "perspecta/roles/evaluator.hpp"
 
 namespace perspecta::eval {
 
@@ -26,22 +26,15 @@ struct VisibilityCounts {
 VisibilityCounts compare_visibility(const VisibilityMatrix& estimate, const VisibilityMatrix& truth,
                                     const HeadMatching& matching = {});
 
-class VisibilityEvaluator : public Evaluator {
+class VisibilityEvaluator : public MatrixEvaluator<VisibilityCounts> {
  public:
-  VisibilityEvaluator() : Evaluator("per-frame accuracy and counts") {}
-  void open(Context& c) override;
-  const VisibilityCounts& totals() const { return totals_; }
+  VisibilityEvaluator() : MatrixEvaluator("per-frame accuracy and counts") {}
 
  protected:
   void configure(Spec& s) override;
-  std::optional<Metrics> evaluate(Context& c) override;
+  VisibilityCounts compare(Context& c, const SceneTruth& truth) override;
+  void report(const VisibilityCounts& k, Metrics& m) const override;
   std::optional<Metrics> final_metrics(Context& c) override;
-
- private:
-  std::string match_ = "id";
-  double radius_m_ = 0.3;
-  VisibilityCounts totals_;
-  std::int64_t frames_ = 0;
 };
 
 }  // namespace perspecta::eval
