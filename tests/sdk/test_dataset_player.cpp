@@ -1,4 +1,6 @@
 // DatasetPlayer (roles/dataset_player.hpp): the players' common parameters and grab loop.
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "perspecta/errors.hpp"
@@ -83,4 +85,60 @@ TEST(DatasetPlayer, MountGivesTRK) {
   const auto frames = play(h);
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_TRUE(frames[0]->T_R_K.isApprox(camera_mount(0.575, deg2rad(26.0), 0.0)));
+}
+
+namespace {
+
+// A reader of a "folder" of `frames` 2x2 frames whose depth is the frame's index; it keeps
+// the options it was opened with, as the players' readers do.
+struct ListOptions {
+  int frames = 3;
+  Intrinsics intrinsics{1.0, 1.0, 0.5, 0.5, 2, 2};
+  Eigen::Isometry3d T_R_K = Eigen::Isometry3d::Identity();
+};
+struct ListReader {
+  ListReader(std::filesystem::path folder, ListOptions o) : folder(std::move(folder)), options(o) {}
+  std::size_t size() const { return std::size_t(options.frames); }
+  std::shared_ptr<RgbdFrame> read(std::size_t i) const {
+    auto f = std::make_shared<RgbdFrame>();
+    f->depth = DepthImage(2, 2, float(i));
+    f->intrinsics = options.intrinsics;
+    f->T_R_K = options.T_R_K;
+    return f;
+  }
+  std::filesystem::path folder;
+  ListOptions options;
+};
+
+class ListPlayer : public FolderPlayer<ListReader, ListOptions> {
+ protected:
+  void configure(Spec& s) override {
+    s.describe("test folder player");
+    declare_folder(s, "the list's folder");
+    s.param(options_.frames, "frames", "frames in the folder", ListOptions{}.frames).range(0, 100);
+    declare_intrinsics(s, "[fx, fy, cx, cy] (pixels)", {500.0, 501.0, 2.0, 1.5});
+    declare_player_params(s, "index of the first frame played");
+  }
+};
+
+}  // namespace
+
+TEST(FolderPlayer, OpensTheReaderWithTheBoundOptionsIntrinsicsAndMount) {
+  perspecta::testing::Harness h(std::make_unique<ListPlayer>());
+  const std::filesystem::path folder = std::filesystem::temp_directory_path();
+  h.param("folder", folder.string()).param("frames", 4).param("first_frame", 1).param("mount_height_m", 0.5);
+  const auto frames = play(h);
+  ASSERT_EQ(frames.size(), 3u);   // frames 1, 2, 3 of 4
+  EXPECT_EQ(frames[0]->depth.at(0, 0), 1.0f);
+  EXPECT_EQ(frames[2]->depth.at(0, 0), 3.0f);
+  // The player's intrinsics parameter with the options' image size; the mount from mount_*.
+  EXPECT_DOUBLE_EQ(frames[0]->intrinsics.fy, 501.0);
+  EXPECT_EQ(frames[0]->intrinsics.width, 2);
+  EXPECT_TRUE(frames[0]->T_R_K.isApprox(camera_mount(0.5, 0.0, 0.0)));
+  EXPECT_EQ(static_cast<ListPlayer&>(h.node()).options().frames, 4);
+}
+
+TEST(FolderPlayer, FolderIsRequired) {
+  perspecta::testing::Harness h(std::make_unique<ListPlayer>());
+  EXPECT_TRUE(h.spec().find_param("folder")->is_required());
 }

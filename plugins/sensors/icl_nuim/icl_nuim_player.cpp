@@ -6,7 +6,7 @@ void IclNuimPlayer::configure(Spec& s) {
   s.describe(
       "Plays ICL-NUIM RGB-D frames (color/*.jpg, depth/*.png in mm, rgbd.match) with the ground-truth "
       "camera-to-world poses of trajectory.log as T_W_R (camera mounted on the robot root per mount_*).");
-  s.param(folder_, "folder", "the ICL-NUIM folder", "").required().input_dir();
+  declare_folder(s, "the ICL-NUIM folder");
   const IclNuimOptions d;
   s.param(options_.trajectory, "trajectory",
           "trajectory file in the folder (e.g. odometry.log); empty = no world pose", d.trajectory);
@@ -16,16 +16,8 @@ void IclNuimPlayer::configure(Spec& s) {
   declare_player_params(s, "index of the first frame played", "stamp = frame index / fps");
 }
 
-std::size_t IclNuimPlayer::open_dataset(Context&) {
-  IclNuimOptions o = options_;   // with the player's intrinsics and mount (DatasetPlayer)
-  o.intrinsics = intrinsics(640, 480);
-  o.T_R_K = mount_T_R_K();
-  reader_.emplace(folder_, o);
-  return reader_->size();
-}
-
-std::shared_ptr<RgbdFrame> IclNuimPlayer::read_frame(Context&, std::size_t i, std::int64_t) {
-  auto f = reader_->read(i);
+std::shared_ptr<RgbdFrame> IclNuimPlayer::read_frame(Context& c, std::size_t i, std::int64_t index) {
+  auto f = FolderPlayer::read_frame(c, i, index);
   f->stamp = double(i) / fps();
   return f;
 }

@@ -7,7 +7,7 @@ void TumRgbdPlayer::configure(Spec& s) {
       "Plays a TUM RGB-D folder (rgb.txt, depth.txt, optional groundtruth.txt). Colour and depth are paired "
       "by nearest timestamp; the ground truth (pose of the colour camera's optical centre) becomes T_W_R "
       "with the camera mounted on the robot root as the mount_* parameters say.");
-  s.param(folder_, "folder", "the TUM RGB-D folder", "").required().input_dir();
+  declare_folder(s, "the TUM RGB-D folder");
   TumRgbdOptions& o = options_;
   const TumRgbdOptions d;
   s.param(o.max_difference_s, "max_difference_s", "largest colour/depth timestamp difference paired (s)",
@@ -24,15 +24,5 @@ void TumRgbdPlayer::configure(Spec& s) {
       .range(1e-6, 100);
   declare_player_params(s, "index of the first associated frame played");
 }
-
-std::size_t TumRgbdPlayer::open_dataset(Context&) {
-  TumRgbdOptions o = options_;   // with the player's intrinsics and mount (DatasetPlayer)
-  o.intrinsics = intrinsics(o.intrinsics.width, o.intrinsics.height);
-  o.T_R_K = mount_T_R_K();
-  reader_.emplace(folder_, o);
-  return reader_->size();
-}
-
-std::shared_ptr<RgbdFrame> TumRgbdPlayer::read_frame(Context&, std::size_t i, std::int64_t) { return reader_->read(i); }
 
 }  // namespace perspecta::sensors

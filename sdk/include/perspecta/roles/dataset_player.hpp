@@ -9,11 +9,15 @@
 //   }
 //   std::size_t open_dataset(Context&) override;   // returns the number of frames
 //   std::shared_ptr<RgbdFrame> read_frame(Context&, std::size_t i, std::int64_t index) override;
+//
+// A player of a folder that a reader class reads frame by frame derives from FolderPlayer
+// (below), which opens the reader and reads its frames; the player declares its parameters.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +62,42 @@ class DatasetPlayer : public SensorDriver {
   int first_frame_ = 0, max_frames_ = 0, sequence_ = 0;
   std::size_t frames_ = 0, next_ = 0;
   std::int64_t played_ = 0;
+};
+
+// A DatasetPlayer of a folder read by `Reader`: `Reader(std::filesystem::path folder, Options)`
+// with `size()` (frames) and `read(i)` (a std::shared_ptr<RgbdFrame>). `Options` are the
+// reader's parameters, bound in place by the player's configure (each default is the
+// struct's); at open the player sets their `intrinsics` from its `intrinsics` parameter (the
+// options' width and height kept) and `T_R_K` from the mount_* parameters. configure declares
+// `folder` with declare_folder, declare_intrinsics and, last, declare_player_params.
+template <class Reader, class Options>
+class FolderPlayer : public DatasetPlayer {
+ public:
+  // The options the reader runs with (the player adds its intrinsics and mount): what the parameters bound.
+  const Options& options() const { return options_; }
+
+ protected:
+  // Declares `folder`, the dataset's folder (required).
+  ParamSpec& declare_folder(Spec& s, std::string doc) {
+    return s.param(folder_, "folder", std::move(doc), "").required().input_dir();
+  }
+
+  std::size_t open_dataset(Context&) override {
+    Options o = options_;
+    o.intrinsics = intrinsics(o.intrinsics.width, o.intrinsics.height);
+    o.T_R_K = mount_T_R_K();
+    reader_.emplace(folder_, o);
+    return reader_->size();
+  }
+  // Frame `i` as the reader reads it.
+  std::shared_ptr<RgbdFrame> read_frame(Context&, std::size_t i, std::int64_t) override { return reader_->read(i); }
+
+  // The reader's parameters, for configure to bind in place.
+  Options options_;
+
+ private:
+  std::string folder_;
+  std::optional<Reader> reader_;
 };
 
 }  // namespace perspecta

@@ -3,29 +3,17 @@
 #pragma once
 
 #include <memory>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include "perspecta/roles/dataset_player.hpp"
 #include "perspecta/sensors/icl_nuim_reader.hpp"
 
 namespace perspecta::sensors {
 
-class IclNuimPlayer : public DatasetPlayer {
- public:
-  // The options the reader runs with (the player adds its intrinsics and mount): what the parameters bound.
-  const IclNuimOptions& options() const { return options_; }
-
+class IclNuimPlayer : public FolderPlayer<IclNuimReader, IclNuimOptions> {
  protected:
   void configure(Spec& s) override;
-  std::size_t open_dataset(Context& c) override;
+  // The reader's frame `i`, stamped i / fps (the dataset has no time stamps).
   std::shared_ptr<RgbdFrame> read_frame(Context& c, std::size_t i, std::int64_t index) override;
-
- private:
-  std::string folder_;
-  IclNuimOptions options_;   // the parameters, bound in place (defaults: the struct's)
-  std::optional<IclNuimReader> reader_;
 };
 
 }  // namespace perspecta::sensors
