@@ -1,6 +1,7 @@
 # head_pose.forest: Fanelli et al.'s discriminative random regression forest (paper A §III-D-1).
+# Reading the Biwi frames (perspecta/head_pose/biwi.hpp) is sensor.biwi's reader: a target that
+# includes that header links biwi_algo (the tests, tools/train_forest, bench/head_pose).
 add_library(forest_algo STATIC
-  src/biwi.cpp
   src/depth_integral.cpp
   src/forest.cpp
   src/forest_cache.cpp

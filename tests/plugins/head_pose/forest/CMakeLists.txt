@@ -1,7 +1,7 @@
 perspecta_add_test(test_head_pose_forest
   SOURCES test_forest_io.cpp test_release_biwi.cpp test_convention.cpp test_forest_node.cpp test_trainer.cpp
     test_angle_estimation.cpp
-  LIBRARIES forest_algo)
+  LIBRARIES forest_algo biwi_algo)
 
 # The trainer's rendered training data (tools/train_forest), when the synthetic world is built.
 if(TARGET synthetic_world_algo)
