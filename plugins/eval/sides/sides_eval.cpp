@@ -36,18 +36,15 @@ SideCounts compare_sides(const SideMatrix& est, const SideMatrix& truth, bool by
   if (by_position && (est_noses.size() != std::size_t(est.heads) || true_noses.size() != std::size_t(truth.heads)))
     throw RuntimeFailure("eval.sides: position matching needs one nose tip per head of the estimate and the truth");
   SideCounts c;
-  const EntryTally tally =
-      compare_entries(est, est_noses, truth, true_noses, {by_position, radius_m}, [&](int j, int i, int tj, int ti) {
-        const std::size_t ke = std::size_t(j) * std::size_t(est.objects) + std::size_t(i);
-        const std::size_t kt = std::size_t(tj) * std::size_t(truth.objects) + std::size_t(ti);
-        ++c.confusion[std::size_t(truth.sides[kt])][std::size_t(est.sides[ke])];
-        if (ke < est.azimuth_rad.size() && kt < truth.azimuth_rad.size()) {
-          c.abs_azimuth_error_sum += std::abs(angle_difference(est.azimuth_rad[ke], truth.azimuth_rad[kt]));
-          ++c.azimuth_pairs;
-        }
-      });
-  c.unmatched = tally.unmatched;
-  c.missed = tally.missed;
+  compare_entries(est, est_noses, truth, true_noses, {by_position, radius_m}, c, [&](int j, int i, int tj, int ti) {
+    const std::size_t ke = std::size_t(j) * std::size_t(est.objects) + std::size_t(i);
+    const std::size_t kt = std::size_t(tj) * std::size_t(truth.objects) + std::size_t(ti);
+    ++c.confusion[std::size_t(truth.sides[kt])][std::size_t(est.sides[ke])];
+    if (ke < est.azimuth_rad.size() && kt < truth.azimuth_rad.size()) {
+      c.abs_azimuth_error_sum += std::abs(angle_difference(est.azimuth_rad[ke], truth.azimuth_rad[kt]));
+      ++c.azimuth_pairs;
+    }
+  });
   return c;
 }
 

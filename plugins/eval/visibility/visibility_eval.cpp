@@ -26,16 +26,13 @@ std::vector<Eigen::Vector3d> noses(const VisibilityMatrix& m) {
 VisibilityCounts compare_visibility(const VisibilityMatrix& est, const VisibilityMatrix& truth,
                                     const HeadMatching& matching) {
   VisibilityCounts c;
-  const EntryTally tally =
-      compare_entries(est, noses(est), truth, noses(truth), matching, [&](int j, int i, int tj, int ti) {
-        const bool e = est.visible(j, i), t = truth.visible(tj, ti);
-        if (e && t) ++c.tp;
-        else if (!e && !t) ++c.tn;
-        else if (e) ++c.fp;
-        else ++c.fn;
-      });
-  c.unmatched = tally.unmatched;
-  c.missed = tally.missed;
+  compare_entries(est, noses(est), truth, noses(truth), matching, c, [&](int j, int i, int tj, int ti) {
+    const bool e = est.visible(j, i), t = truth.visible(tj, ti);
+    if (e && t) ++c.tp;
+    else if (!e && !t) ++c.tn;
+    else if (e) ++c.fp;
+    else ++c.fn;
+  });
   return c;
 }
 

@@ -67,13 +67,17 @@ EntryTally pair_entries(const std::vector<int>& head_match, const std::vector<in
 
 // Compares an estimated head x object matrix (S or L: heads, head_ids, object_ids) with the
 // true one: heads paired by `matching` (match_heads, nose tips `est_noses` / `true_noses`),
-// then every paired entry visited as pair_entries does.
-template <class Matrix, class Visit>
-EntryTally compare_entries(const Matrix& est, const std::vector<Eigen::Vector3d>& est_noses, const Matrix& truth,
-                           const std::vector<Eigen::Vector3d>& true_noses, const HeadMatching& matching,
-                           Visit&& visit) {
+// then every paired entry visited as pair_entries does; the tally goes into `counts`'
+// `unmatched` and `missed`.
+template <class Matrix, class Counts, class Visit>
+void compare_entries(const Matrix& est, const std::vector<Eigen::Vector3d>& est_noses, const Matrix& truth,
+                     const std::vector<Eigen::Vector3d>& true_noses, const HeadMatching& matching, Counts& counts,
+                     Visit&& visit) {
   const std::vector<int> hm = match_heads(est.head_ids, est_noses, truth.head_ids, true_noses, matching);
-  return pair_entries(hm, est.object_ids, truth.heads, truth.object_ids, std::forward<Visit>(visit));
+  const EntryTally tally =
+      pair_entries(hm, est.object_ids, truth.heads, truth.object_ids, std::forward<Visit>(visit));
+  counts.unmatched = tally.unmatched;
+  counts.missed = tally.missed;
 }
 
 }  // namespace perspecta::eval
