@@ -8,6 +8,7 @@ void DatasetPlayer::open(Context& c) {
   frames_ = open_dataset(c);
   next_ = std::size_t(first_frame_);
   played_ = 0;
+  restart_stream();
 }
 
 std::shared_ptr<const RgbdFrame> DatasetPlayer::grab(Context& c) {

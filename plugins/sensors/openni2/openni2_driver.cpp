@@ -38,6 +38,7 @@ void OpenNI2Driver::open(Context&) {
   o.T_R_K = camera_mount(mount_height_m_, deg2rad(mount_tilt_deg_), mount_forward_m_);
   camera_.open(o);
   played_ = 0;
+  restart_stream();
 }
 
 std::shared_ptr<const RgbdFrame> OpenNI2Driver::grab(Context&) {

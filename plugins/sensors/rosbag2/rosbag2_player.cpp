@@ -68,6 +68,7 @@ void Rosbag2Player::open(Context& c) {
   }
   assembler_.emplace(options_, bag_);
   played_ = 0;
+  restart_stream();
 }
 
 std::shared_ptr<const RgbdFrame> Rosbag2Player::grab(Context&) {

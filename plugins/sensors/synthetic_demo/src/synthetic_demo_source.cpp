@@ -40,6 +40,7 @@ void SyntheticDemoSource::open(Context& c) {
   for (int k = first_; k < first_ + demonstrations_; ++k) demos_.push_back(demo_trajectory(demo_variation(seed_, k, spatial_variation_)));
   demo_ = frame_ = 0;
   index_ = 0;
+  restart_stream();
 }
 
 std::shared_ptr<const RgbdFrame> SyntheticDemoSource::grab(Context& c) {

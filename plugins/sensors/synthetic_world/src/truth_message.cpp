@@ -1,5 +1,7 @@
 #include "perspecta/synthetic/truth_message.hpp"
 
+#include "perspecta/roles/head_object_table.hpp"
+
 namespace perspecta::synthetic {
 
 SceneTruth to_scene_truth(const FrameTruth& t) {
@@ -32,20 +34,11 @@ SceneTruth to_scene_truth(const FrameTruth& t) {
     s.object_poses_K.push_back(T_K_W * o.T_W_O);
   }
 
-  const int H = int(t.heads.size()), N = int(t.objects.size());
+  // S and L of the true heads and objects above (row j head j, column i object i).
   VisibilityMatrix& v = s.visibility;
   SideMatrix& sd = s.sides;
-  v.index = sd.index = t.index;
-  v.heads = sd.heads = H;
-  v.objects = sd.objects = N;
-  for (const auto& h : t.heads) v.head_ids.push_back(h.id);
-  for (const auto& o : t.objects) {
-    v.object_ids.push_back(o.id);
-    v.object_labels.push_back(o.label);
-  }
-  sd.head_ids = v.head_ids;
-  sd.object_ids = v.object_ids;
-  sd.object_labels = v.object_labels;
+  set_head_object_header(v, s.heads, s.objects);
+  set_head_object_header(sd, s.heads, s.objects);
   for (std::size_t k = 0; k < t.sights.size(); ++k) {
     const auto& sg = t.sights[k];
     LineOfSight los;

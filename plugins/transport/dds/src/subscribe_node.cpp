@@ -31,6 +31,7 @@ void DdsSubscribe::open(Context& c) {
   participant_ = Participant::get(p_.network(), &note);
   if (!note.empty()) c.log(note);
   reader_ = std::make_unique<BridgeReader>(participant_, codec, p_.topic, p_.qos(), ro_);
+  restart_stream();
 }
 
 void DdsSubscribe::emit(Context& c, const Received& r) {
@@ -39,23 +40,20 @@ void DdsSubscribe::emit(Context& c, const Received& r) {
   c.emit_message("out", r.message);
 }
 
-void DdsSubscribe::process(Context& c) {
+bool DdsSubscribe::produce(Context& c, std::int64_t) {
   if (!waited_) {
     // At the first tick, not in open() (see DdsPublish::process).
     reader_->wait_for_publisher();
     waited_ = true;
   }
-  if (frames_ > 0 && reader_->received() >= frames_) {
-    c.end_of_stream();
-    return;
-  }
+  if (frames_ > 0 && reader_->received() >= frames_) return false;
   const Received r = reader_->next(c.tick(), false);
   if (r.end) {
     c.log(r.note);
-    c.end_of_stream();
-    return;
+    return false;
   }
   emit(c, r);
+  return true;
 }
 
 void DdsSubscribe::finish(Context& c) {

@@ -29,7 +29,8 @@ namespace perspecta {
 
 class DatasetPlayer : public SensorDriver {
  public:
-  // Opens the dataset (parameters are bound), then plays from first_frame.
+  // Opens the dataset (parameters are bound), then plays from first_frame (a stream ended
+  // before starts again).
   void open(Context& c) final;
 
  protected:

@@ -1,15 +1,18 @@
-// Role: sensor driver. Emits one RGB-D frame per tick and its point cloud.
+// Role: sensor driver. A source (roles/source.hpp) of RGB-D frames: emits one frame per tick
+// and its point cloud, and ends the stream (for good, as every source) when grab() has no
+// frame. Its conformance suite: perspecta/testing/conformance/sensor_driver.hpp.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "perspecta/messages/point_cloud.hpp"
 #include "perspecta/messages/rgbd_frame.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/source.hpp"
 
 namespace perspecta {
 
-class SensorDriver : public Node {
+class SensorDriver : public Source {
  public:
   static constexpr const char* kRole = "sensor";
 
@@ -20,16 +23,6 @@ class SensorDriver : public Node {
     configure(s);
   }
 
-  void process(Context& c) final {
-    std::shared_ptr<const RgbdFrame> f = grab(c);
-    if (!f) {
-      c.end_of_stream();
-      return;
-    }
-    c.emit("frame", f);
-    c.emit("cloud", cloud_from_frame(*f, cloud_stride_));
-  }
-
  protected:
   // Declares the driver's own parameters and extra outputs (e.g. ground truth).
   virtual void configure(Spec&) {}
@@ -37,6 +30,14 @@ class SensorDriver : public Node {
   virtual std::shared_ptr<const RgbdFrame> grab(Context& c) = 0;
 
  private:
+  bool produce(Context& c, std::int64_t) final {
+    std::shared_ptr<const RgbdFrame> f = grab(c);
+    if (!f) return false;
+    c.emit("frame", f);
+    c.emit("cloud", cloud_from_frame(*f, cloud_stride_));
+    return true;
+  }
+
   int cloud_stride_ = 1;
 };
 

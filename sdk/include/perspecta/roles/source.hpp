@@ -12,7 +12,9 @@
 //     }
 //   };
 //
-// Sensors (roles/sensor_driver.hpp) are the sources of RGB-D frames and have their own role.
+// Sensors (roles/sensor_driver.hpp) are the sources of RGB-D frames: a SensorDriver is a Source
+// with its own role name and ports. A source of whatever a transport receives (dds.subscribe)
+// may have nothing on a tick and still go on: produce() returns true without emitting.
 // The conformance suite: perspecta/testing/conformance/source.hpp.
 #pragma once
 

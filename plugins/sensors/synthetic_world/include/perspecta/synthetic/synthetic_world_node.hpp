@@ -41,6 +41,7 @@ class SyntheticWorldNode : public SensorDriver {
     world_ = std::make_unique<World>(load_scene(scene_file_, o));
     total_ = frames_ > 0 ? frames_ : world_->scene().frames;
     next_ = 0;
+    restart_stream();
   }
 
   std::shared_ptr<const RgbdFrame> grab(Context& c) override {

@@ -2,25 +2,29 @@
 // nodes (reassembled by header stamp) or from dds.publish in another perspecta process.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "perspecta/dds/bridge_params.hpp"
 #include "perspecta/dds/bridge_reader.hpp"
-#include "perspecta/node.hpp"
+#include "perspecta/roles/source.hpp"
 
 namespace perspecta::dds {
 
-class DdsSubscribe : public Node {
+// Role: source (roles/source.hpp), of messages of any type (the port `out` is typed "*").
+class DdsSubscribe : public Source {
  public:
-  static constexpr const char* kRole = "sensor";
-
   void setup(Spec& s) override;
   void open(Context& c) override;
-  void process(Context& c) override;
   void finish(Context& c) override;
   void close() override;
   // Between open() and close() (null otherwise): for benchmarks and diagnostics.
   const BridgeReader* reader() const { return reader_.get(); }
+
+ protected:
+  // The next received message (none on a tick the publisher emitted nothing on, in tick mode);
+  // false when the publisher ended the stream or left, or after `frames` messages.
+  bool produce(Context& c, std::int64_t index) override;
 
  private:
   void emit(Context& c, const Received& r);
