@@ -142,3 +142,44 @@ TEST(FolderPlayer, FolderIsRequired) {
   perspecta::testing::Harness h(std::make_unique<ListPlayer>());
   EXPECT_TRUE(h.spec().find_param("folder")->is_required());
 }
+
+namespace {
+
+// A live-like driver (no dataset): every grab() is a new 2x2 frame, for ever.
+class EndlessDriver : public SensorDriver {
+ protected:
+  void configure(Spec& s) override {
+    s.describe("test driver");
+    declare_mount(s);
+    declare_frame_count(s, "number of frames emitted (0 = unbounded)");
+  }
+  std::shared_ptr<const RgbdFrame> grab(Context&) override {
+    if (frame_count_reached()) return nullptr;
+    auto f = std::make_shared<RgbdFrame>();
+    f->depth = DepthImage(2, 2, 1.0f);
+    f->intrinsics = Intrinsics{1.0, 1.0, 0.5, 0.5, 2, 2};
+    f->T_R_K = mount_T_R_K();
+    number_frame(*f);
+    return f;
+  }
+};
+
+}  // namespace
+
+TEST(SensorDriver, MountAndFrameCountAreTheRolesParameters) {
+  perspecta::testing::Harness h(std::make_unique<EndlessDriver>());
+  std::vector<std::string> names;
+  for (const auto& p : h.spec().params()) names.push_back(p.name());
+  EXPECT_EQ(names, (std::vector<std::string>{"cloud_stride", "mount_height_m", "mount_tilt_deg", "mount_forward_m",
+                                             "max_frames", "sequence"}));
+  EXPECT_EQ(h.spec().find_param("max_frames")->doc(), "number of frames emitted (0 = unbounded)");
+  h.param("max_frames", 4).param("sequence", 2).param("mount_tilt_deg", 10.0);
+  const auto frames = play(h);
+  ASSERT_EQ(frames.size(), 4u);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_EQ(frames[k]->index, std::int64_t(k));
+    EXPECT_EQ(frames[k]->sequence, 2);
+  }
+  EXPECT_TRUE(frames[0]->T_R_K.isApprox(camera_mount(0.0, deg2rad(10.0), 0.0)));
+  EXPECT_FALSE(h.tick()) << "the stream stays ended";
+}

@@ -22,31 +22,24 @@ void OpenNI2Driver::configure(Spec& s) {
   s.param(o.intrinsics, "intrinsics", "[fx, fy, cx, cy] (pixels); empty = from the stream's field of view",
           d.intrinsics)
       .range(0, 1e5);
-  s.param(mount_height_m_, "mount_height_m", "height of the camera body K above the robot root R (m)", 0.0)
-      .range(-100, 100);
-  s.param(mount_tilt_deg_, "mount_tilt_deg", "downward pitch of K relative to R (degrees)", 0.0).range(-90, 90);
-  s.param(mount_forward_m_, "mount_forward_m", "forward offset of K from R (m)", 0.0).range(-100, 100);
-  s.param(max_frames_, "max_frames", "number of frames emitted (0 = all of a recording, unbounded live)", 0)
-      .range(0, 1e9);
-  s.param(sequence_, "sequence", "sequence number written into every frame", 0).range(0, 1e6);
+  declare_mount(s);
+  declare_frame_count(s, "number of frames emitted (0 = all of a recording, unbounded live)");
 }
 
 void OpenNI2Driver::open(Context&) {
   OpenNI2Options o = options_;
   o.width = int(resolution_[0]);
   o.height = int(resolution_[1]);
-  o.T_R_K = camera_mount(mount_height_m_, deg2rad(mount_tilt_deg_), mount_forward_m_);
+  o.T_R_K = mount_T_R_K();
   camera_.open(o);
-  played_ = 0;
   restart_stream();
 }
 
 std::shared_ptr<const RgbdFrame> OpenNI2Driver::grab(Context&) {
-  if (max_frames_ > 0 && played_ >= max_frames_) return nullptr;
+  if (frame_count_reached()) return nullptr;
   auto f = camera_.grab();
   if (!f) return nullptr;
-  f->index = played_++;
-  f->sequence = sequence_;
+  number_frame(*f);
   return f;
 }
 

@@ -29,8 +29,7 @@ void Rosbag2Player::configure(Spec& s) {
           d.max_difference_s)
       .range(0, 10);
   s.param(o.depth_scale_m, "depth_scale_m", "metres per 16UC1 depth unit", d.depth_scale_m).range(1e-9, 1e3);
-  s.param(max_frames_, "max_frames", "number of frames played (0 = all)", 0).range(0, 1e9);
-  s.param(sequence_, "sequence", "sequence number written into every frame", 0).range(0, 1e6);
+  declare_frame_count(s);
 }
 
 void Rosbag2Player::open(Context& c) {
@@ -67,12 +66,11 @@ void Rosbag2Player::open(Context& c) {
     }
   }
   assembler_.emplace(options_, bag_);
-  played_ = 0;
   restart_stream();
 }
 
 std::shared_ptr<const RgbdFrame> Rosbag2Player::grab(Context&) {
-  if (max_frames_ > 0 && played_ >= max_frames_) return nullptr;
+  if (frame_count_reached()) return nullptr;
   while (auto m = reader_->next()) {
     if (!used_topics_.count(m->topic)) continue;
     cdr::Value value;
@@ -82,12 +80,11 @@ std::shared_ptr<const RgbdFrame> Rosbag2Player::grab(Context&) {
       throw InvalidInput(std::string("sensor.rosbag2: ") + e.what());
     }
     if (auto f = assembler_->feed(reader_->topics()[m->topic].name, value)) {
-      f->index = played_++;
-      f->sequence = sequence_;
+      number_frame(*f);
       return f;
     }
   }
-  if (played_ == 0 && !assembler_->has_camera_info()) {
+  if (items() == 0 && !assembler_->has_camera_info()) {
     throw InvalidInput("sensor.rosbag2: " + bag_ + ": no CameraInfo on '" + options_.camera_info_topic + "' before the end of the bag");
   }
   return nullptr;

@@ -1,7 +1,7 @@
 // Role: sensor (roles/sensor_driver.hpp), for drivers that play a recorded dataset frame by
-// frame. The parameters every player shares (camera mount, first_frame, max_frames,
-// sequence, optionally fps and intrinsics) and the grab loop live here; a player opens its
-// dataset and reads one frame:
+// frame. The parameters every player shares (camera mount and frame count from the sensor
+// role, first_frame, optionally fps and intrinsics) and the grab loop live here; a player
+// opens its dataset and reads one frame:
 //
 //   void configure(Spec& s) override {          // the player's own parameters, then
 //     declare_intrinsics(s, "[fx, fy, cx, cy] (pixels)", {525.0, 525.0, 319.5, 239.5});
@@ -50,8 +50,6 @@ class DatasetPlayer : public SensorDriver {
 
   // `intrinsics` of an image of width x height pixels.
   Intrinsics intrinsics(int width, int height) const;
-  // T_R_K of the camera mount (geometry.hpp camera_mount, from the mount_* parameters).
-  Eigen::Isometry3d mount_T_R_K() const;
   double fps() const { return fps_; }
 
  private:
@@ -59,10 +57,8 @@ class DatasetPlayer : public SensorDriver {
 
   std::vector<double> intrinsics_;
   double fps_ = 30.0;
-  double mount_height_m_ = 0, mount_tilt_deg_ = 0, mount_forward_m_ = 0;
-  int first_frame_ = 0, max_frames_ = 0, sequence_ = 0;
+  int first_frame_ = 0;
   std::size_t frames_ = 0, next_ = 0;
-  std::int64_t played_ = 0;
 };
 
 // A DatasetPlayer of a folder read by `Reader`: `Reader(std::filesystem::path folder, Options)`

@@ -25,10 +25,7 @@ class OpenNI2Driver : public SensorDriver {
  private:
   OpenNI2Options options_;   // the parameters, bound in place (defaults: the struct's)
   std::vector<double> resolution_;
-  double mount_height_m_ = 0, mount_tilt_deg_ = 0, mount_forward_m_ = 0;
-  int max_frames_ = 0, sequence_ = 0;
   OpenNI2Camera camera_;
-  int played_ = 0;
 };
 
 }  // namespace perspecta::sensors

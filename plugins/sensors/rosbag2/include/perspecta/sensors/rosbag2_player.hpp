@@ -26,11 +26,9 @@ class Rosbag2Player : public SensorDriver {
  private:
   std::string bag_;
   AssemblerOptions options_;   // the parameters, bound in place (defaults: the struct's)
-  int max_frames_ = 0, sequence_ = 0;
   std::unique_ptr<rosbag2::BagReader> reader_;
   std::optional<RgbdFrameAssembler> assembler_;
   std::set<std::size_t> used_topics_;
-  int played_ = 0;
 };
 
 }  // namespace perspecta::sensors
