@@ -41,13 +41,18 @@ std::vector<std::shared_ptr<const RgbdFrame>> play(perspecta::testing::Harness& 
   return frames;
 }
 
+// The names of the node's parameters in declaration order.
+std::vector<std::string> param_names(const perspecta::testing::Harness& h) {
+  std::vector<std::string> names;
+  for (const auto& p : h.spec().params()) names.push_back(p.name());
+  return names;
+}
+
 }  // namespace
 
 TEST(DatasetPlayer, DeclaresTheCommonParametersInOrder) {
   perspecta::testing::Harness h(std::make_unique<CountingPlayer>());
-  std::vector<std::string> names;
-  for (const auto& p : h.spec().params()) names.push_back(p.name());
-  EXPECT_EQ(names, (std::vector<std::string>{"cloud_stride", "size", "intrinsics", "fps", "mount_height_m",
+  EXPECT_EQ(param_names(h), (std::vector<std::string>{"cloud_stride", "size", "intrinsics", "fps", "mount_height_m",
                                              "mount_tilt_deg", "mount_forward_m", "first_frame", "max_frames",
                                              "sequence"}));
   EXPECT_EQ(h.spec().find_param("fps")->doc(), "frame rate used for time stamps: stamp = frame index / fps");
@@ -168,9 +173,7 @@ class EndlessDriver : public SensorDriver {
 
 TEST(SensorDriver, MountAndFrameCountAreTheRolesParameters) {
   perspecta::testing::Harness h(std::make_unique<EndlessDriver>());
-  std::vector<std::string> names;
-  for (const auto& p : h.spec().params()) names.push_back(p.name());
-  EXPECT_EQ(names, (std::vector<std::string>{"cloud_stride", "mount_height_m", "mount_tilt_deg", "mount_forward_m",
+  EXPECT_EQ(param_names(h), (std::vector<std::string>{"cloud_stride", "mount_height_m", "mount_tilt_deg", "mount_forward_m",
                                              "max_frames", "sequence"}));
   EXPECT_EQ(h.spec().find_param("max_frames")->doc(), "number of frames emitted (0 = unbounded)");
   h.param("max_frames", 4).param("sequence", 2).param("mount_tilt_deg", 10.0);
