@@ -22,17 +22,20 @@ namespace {
 
 const fs::path kExperiments = fs::path(PERSPECTA_SOURCE_DIR) / "configs" / "experiments";
 
-// `perspecta ab configs/experiments/<name>.yaml <extra>`; returns report.json.
-nlohmann::json run_ab(const std::string& name, const std::string& extra = "") {
-  const auto dir = perspecta_test::temp_dir("exp-" + name);
-  const auto r = run_perspecta("ab " + (kExperiments / (name + ".yaml")).string() + " " + extra + " --quiet --out " +
-                                   (dir / "ab").string(),
-                               false);
+// `perspecta ab <config> <extra>`; returns report.json.
+nlohmann::json run_ab_config(const fs::path& config, const std::string& extra = "") {
+  const auto dir = perspecta_test::temp_dir("exp-" + config.stem().string());
+  const auto r = run_perspecta("ab " + config.string() + " " + extra + " --quiet --out " + (dir / "ab").string(), false);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   if (r.exit_code != 0) return nlohmann::json();
   auto report = nlohmann::json::parse(slurp(dir / "ab" / "report" / "report.json"));
   fs::remove_all(dir);
   return report;
+}
+
+// `perspecta ab configs/experiments/<name>.yaml <extra>`; returns report.json.
+nlohmann::json run_ab(const std::string& name, const std::string& extra = "") {
+  return run_ab_config(kExperiments / (name + ".yaml"), extra);
 }
 
 // Mean of a per-frame metric ("node.metric") of one variant.
@@ -128,4 +131,44 @@ TEST(Experiments, PbdAtTheSourcesDefaultVariation) {
   const auto& tn = report["final_metrics"]["evaluate.rmse_time_normalised"]["values"];
   EXPECT_NEAR(1000 * tn["hmm_keypoints"].get<double>(), 13.06, 0.006);   // best of the four on this measure
   EXPECT_NEAR(1000 * tn["dtw_mean"].get<double>(), 15.78, 0.006);
+}
+
+// docs/head_pose.md, "A/B run": configs/head_pose_ab.yaml (the paper's setup: camera 57.5 cm
+// above the robot root, 26° down, two parametric people about 2 m away), 90 frames, 180 true
+// heads, the committed models/heads.forest. THE place to update when models/heads.forest is
+// retrained (with kOwnCells in tools/head_pose_experiments/test_fig8_release.cpp). Measured
+// 2026-12-22, 11:40, with session 4's forest; deterministic (two runs gave identical reports:
+// spread 0), so the tolerances are the rounding of the table. The original estimator finds no
+// head (the people are beyond its training views); both normalised variants find all 180;
+// the skeleton variant is worse in yaw (3.92° vs 3.20°) and angle, better in pitch.
+TEST(Experiments, HeadPoseAbTableWithTheCommittedForest) {
+  const auto report = run_ab_config(fs::path(PERSPECTA_SOURCE_DIR) / "configs" / "head_pose_ab.yaml");
+  ASSERT_FALSE(report.is_null());
+  EXPECT_TRUE(report["input_hashes"]["identical"].get<bool>());
+  const auto n_of = [&](const std::string& metric, const std::string& v) {
+    return report["metrics"]["evaluate." + metric]["per_variant"][v]["n"].get<int>();
+  };
+  // detection: the share of the frame's 2 true heads found; 90 frames -> 180 heads.
+  EXPECT_EQ(n_of("detection", "original"), 90);
+  EXPECT_NEAR(180 * mean_of(report, "evaluate.detection", "original"), 0.0, 1e-9);
+  EXPECT_EQ(n_of("yaw_error_deg", "original"), 0);   // no head, no angle error
+  for (const std::string v : {"original", "normalised", "normalised_skeleton"})
+    EXPECT_NEAR(mean_of(report, "evaluate.false_positives", v), 0.0, 1e-9) << v;
+  struct Row {
+    std::string variant;
+    double yaw, pitch, angle, nose_mm, position_mm;
+  };
+  for (const Row& r : {Row{"normalised", 3.20, 1.92, 4.07, 10.4, 9.1}, Row{"normalised_skeleton", 3.92, 1.79, 4.66, 10.7, 8.4}}) {
+    EXPECT_NEAR(180 * mean_of(report, "evaluate.detection", r.variant), 180.0, 1e-9) << r.variant;
+    EXPECT_EQ(n_of("yaw_error_deg", r.variant), 90) << r.variant;
+    EXPECT_NEAR(mean_of(report, "evaluate.yaw_error_deg", r.variant), r.yaw, 0.005) << r.variant;
+    EXPECT_NEAR(mean_of(report, "evaluate.pitch_error_deg", r.variant), r.pitch, 0.005) << r.variant;
+    EXPECT_NEAR(mean_of(report, "evaluate.angle_error_deg", r.variant), r.angle, 0.005) << r.variant;
+    EXPECT_NEAR(mean_of(report, "evaluate.nose_error_mm", r.variant), r.nose_mm, 0.05) << r.variant;
+    EXPECT_NEAR(mean_of(report, "evaluate.position_error_mm", r.variant), r.position_mm, 0.05) << r.variant;
+    // Detection paired by frame against the original: every one of the 90 differences is +1.
+    const auto& w = report["metrics"]["evaluate.detection"]["paired"][r.variant]["wilcoxon"];
+    EXPECT_EQ(w["n"].get<int>(), 90) << r.variant;
+    EXPECT_NEAR(w["p"].get<double>(), 2.435e-21, 0.0005e-21) << r.variant;
+  }
 }
