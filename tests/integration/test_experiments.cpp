@@ -172,3 +172,58 @@ TEST(Experiments, HeadPoseAbTableWithTheCommittedForest) {
     EXPECT_NEAR(w["p"].get<double>(), 2.435e-21, 0.0005e-21) << r.variant;
   }
 }
+
+// Paper B's learners on the demonstrations' TRUE poses (docs/learning.md, Acceptance 3): no
+// rendering noise, tracking or pose estimation, only the source's variation model (its default
+// 1.0), four draws of 5 demonstrations (the sweep over first_demonstration: 0-4, 5-9, 10-14,
+// 15-19), against the variation-free task. Measured 2026-12-22 (deterministic: the learners and
+// the seeded source; the docs' run and this test's give the same values; spread 0, ±0.006 mm
+// the rounding of the table): the paper's pipeline is worse than the DTW mean on every draw;
+// the ProMP mean is the best of the four on every draw. About 18 s CPU (the source renders every
+// frame; nothing reads them).
+TEST(Experiments, PbdOnTheTruePosesFourDraws) {
+  const auto report = run_ab("pbd_true_poses");
+  ASSERT_FALSE(report.is_null());
+  ASSERT_EQ(report["format"].get<std::string>(), "perspecta.ab_sweep_report");
+  // rmse_aligned [mm] per draw (first demonstration) and learner.
+  const std::map<std::string, std::map<std::string, double>> mm = {
+      {"first_demonstration=0", {{"hmm_keypoints", 9.67}, {"dtw_mean", 9.47}, {"gmr", 9.95}, {"promp", 9.44}}},
+      {"first_demonstration=5", {{"hmm_keypoints", 8.42}, {"dtw_mean", 7.90}, {"gmr", 8.08}, {"promp", 7.85}}},
+      {"first_demonstration=10", {{"hmm_keypoints", 7.06}, {"dtw_mean", 5.40}, {"gmr", 5.63}, {"promp", 5.26}}},
+      {"first_demonstration=15", {{"hmm_keypoints", 12.91}, {"dtw_mean", 12.50}, {"gmr", 12.47}, {"promp", 12.42}}},
+  };
+  std::map<std::string, bool> seen;
+  for (const auto& value : report["values"]) {
+    const std::string name = value["name"].get<std::string>();
+    ASSERT_TRUE(mm.count(name)) << name;
+    seen[name] = true;
+    EXPECT_TRUE(value["inputs_identical"].get<bool>()) << name;
+    const auto& v = value["final_metrics"]["evaluate.rmse_aligned"];
+    for (const auto& [learner, want] : mm.at(name)) EXPECT_NEAR(1000 * v[learner].get<double>(), want, 0.006) << name << " " << learner;
+    EXPECT_GT(v["hmm_keypoints"].get<double>(), v["dtw_mean"].get<double>()) << name;   // the pipeline is worse
+  }
+  EXPECT_EQ(seen.size(), mm.size());
+}
+
+// Paper B end to end at half the source's variation, configs/pbd_learning.yaml's setting
+// (docs/learning.md, Acceptance 3, the rows at 0.5). Measured 2026-12-22 (deterministic, ±0.006
+// mm the rounding): rmse_aligned 5.86 mm for the paper's pipeline (the 1 cm bound met), 5.02 mm
+// for the DTW mean, 5.24 GMR, 4.88 ProMP: the pipeline is again the worst of the four on the
+// DTW-aligned error, the best after linear time normalisation (6.60 against 15.04-15.11 mm).
+TEST(Experiments, PbdAtHalfTheSourcesVariation) {
+  const auto report = run_ab("pbd_half_variation");
+  ASSERT_FALSE(report.is_null());
+  struct Row {
+    std::string learner;
+    double aligned, dtw, time_normalised;
+  };
+  for (const Row& r : {Row{"hmm_keypoints", 5.86, 5.44, 6.60}, Row{"dtw_mean", 5.02, 4.91, 15.11},
+                       Row{"gmr", 5.24, 5.08, 15.09}, Row{"promp", 4.88, 4.78, 15.04}}) {
+    const auto value = [&](const std::string& metric) {
+      return 1000 * report["final_metrics"]["evaluate." + metric]["values"][r.learner].get<double>();
+    };
+    EXPECT_NEAR(value("rmse_aligned"), r.aligned, 0.006) << r.learner;
+    EXPECT_NEAR(value("dtw_distance"), r.dtw, 0.006) << r.learner;
+    EXPECT_NEAR(value("rmse_time_normalised"), r.time_normalised, 0.006) << r.learner;
+  }
+}
