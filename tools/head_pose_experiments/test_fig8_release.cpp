@@ -19,22 +19,13 @@
 
 #include <gtest/gtest.h>
 
+#include "../../tests/support/markdown_table.hpp"
 #include "perspecta/data.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-std::vector<std::string> cells(const std::string& row) {
-  std::vector<std::string> out;
-  std::stringstream ss(row);
-  std::string c;
-  std::getline(ss, c, '|');
-  while (std::getline(ss, c, '|')) {
-    const auto b = c.find_first_not_of(' '), e = c.find_last_not_of(' ');
-    if (b != std::string::npos) out.push_back(c.substr(b, e - b + 1));
-  }
-  return out;
-}
+using perspecta_test::markdown_cells;
 // The asserted cells: (row, column index) -> text, as docs/head_pose.md shows them.
 // Row "fig5 <method>": | forest | method | detected | yaw | pitch | centre | yaw at ±33° | ±20° | 0° | ms |
 // Row "fig8 <method>": | forest | method | far left | left | centre | right | far right | all |
@@ -194,7 +185,7 @@ std::map<std::string, std::vector<std::string>> rows_of(const std::string& fores
     if (line.rfind("### Fig. 8", 0) == 0) fig8 = true;
     if (line.rfind("### Against", 0) == 0) distance = true;
     if (line.rfind("| " + forest + " |", 0) != 0) continue;
-    const std::vector<std::string> c = cells(line);
+    const std::vector<std::string> c = markdown_cells(line);
     const std::string key = std::string(distance ? "distance " : fig8 ? "fig8 " : "fig5 ") + c[1];
     if (!rows.count(key)) rows[key] = c;
   }
@@ -331,7 +322,7 @@ TEST(BiwiRobotCamera, TableThroughPerspectaAb) {
   std::ifstream in(out);
   std::string line;
   while (std::getline(in, line)) {
-    const std::vector<std::string> c = cells(line);
+    const std::vector<std::string> c = markdown_cells(line);
     if (c.size() == 5 && (c[0] == "release" || c[0] == "own")) got[c[0]][{c[1], c[2]}] = {c[3], c[4]};
   }
   EXPECT_EQ(got["release"], kBiwiRelease);

@@ -11,3 +11,8 @@ if(TARGET opencv_tracking_algo)
   target_link_libraries(tracking_experiment PRIVATE opencv_tracking_algo)
   target_compile_definitions(tracking_experiment PRIVATE TRACKING_EXPERIMENT_OPENCV)
 endif()
+if(PERSPECTA_BUILD_TESTS AND COMMAND perspecta_add_test AND TARGET perspecta)
+  # TrackingTable.FullRunThroughPerspectaAb runs configs/experiments/tracking_demos.yaml and this tool.
+  perspecta_add_test(test_tracking_table SOURCES test_tracking_table.cpp)
+  add_dependencies(test_tracking_table perspecta perspecta_all_plugins tracking_experiment)
+endif()

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -51,12 +50,6 @@ namespace {
 void write_png(const fs::path& file, const cv::Mat& img) {
   if (!cv::imwrite(file.string(), img, {cv::IMWRITE_PNG_COMPRESSION, 9}))
     throw InvalidInput("cannot write " + file.string());
-}
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 struct TrackerSpec {
@@ -180,6 +173,63 @@ std::string ab_section(const fs::path& dir) {
        << num(ab::describe(values(v, "position_error_mm", kTestFrames)).mean, 3) << " | "
        << num(ab::describe(values(v, "orientation_error_deg", kTestFrames)).mean, 3) << " |\n";
   }
+  // Worst centre error per demonstration: eval.tracking's `demonstration` metric (the true
+  // track's sequence number) groups each variant's frames.
+  md << "\nWorst centre error per demonstration [px] (the same run; frames grouped by `eval.tracking`'s "
+        "`demonstration` metric, the maximum of each group through core/ab's describe):\n\n";
+  std::vector<int> demos;
+  {
+    const auto& m = rm.variant(dirs.front().first).metrics;
+    const auto it = m.find("evaluate.demonstration");
+    if (it == m.end())
+      throw InvalidInput("--ab " + dir.string() + ": variants/" + dirs.front().first +
+                         " has no evaluate.demonstration metric (an eval.tracking from before it emitted the "
+                         "demonstration index: run perspecta ab configs/experiments/tracking_demos.yaml again)");
+    for (const auto& [frame, d] : it->second)
+      if (std::find(demos.begin(), demos.end(), int(d)) == demos.end()) demos.push_back(int(d));
+    std::sort(demos.begin(), demos.end());
+  }
+  md << "| variant |";
+  for (int d : demos) md << " demo " << d + 1 << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < demos.size(); ++i) md << "---|";
+  md << "\n";
+  std::map<std::string, std::map<int, double>> worst;   // variant -> demonstration -> max centre error
+  for (const char* v : {"weighted", "unweighted", "csrt", "kcf"}) {
+    if (!rm.has_variant(v)) continue;
+    const auto& m = rm.variant(v).metrics;
+    const auto demo_of = m.find("evaluate.demonstration");
+    const auto centre = m.find("evaluate.centre_error_px");
+    if (demo_of == m.end() || centre == m.end())
+      throw InvalidInput("--ab " + dir.string() + ": variants/" + v + " lacks evaluate.demonstration or evaluate.centre_error_px");
+    std::map<int, std::vector<double>> by_demo;
+    for (const auto& [frame, x] : centre->second)
+      if (const auto d = demo_of->second.find(frame); d != demo_of->second.end()) by_demo[int(d->second)].push_back(x);
+    md << "| `" << v << "` |";
+    for (int d : demos) {
+      worst[v][d] = ab::describe(by_demo[d]).max;
+      md << " " << num(worst[v][d], 1) << " |";
+    }
+    md << "\n";
+  }
+  // Where CSRT's worst error is below the weighted tracker's, say so (issue 15: worse is said).
+  if (worst.count("csrt") && worst.count("weighted")) {
+    std::vector<std::string> lower;
+    for (int d : demos)
+      if (worst["csrt"][d] < worst["weighted"][d])
+        lower.push_back(std::to_string(d + 1) + " (" + num(worst["weighted"][d], 1) + " px against CSRT's " +
+                        num(worst["csrt"][d], 1) + ")");
+    if (!lower.empty()) {
+      md << "\nThe weighted tracker's worst centre error is **above CSRT's** on demonstration" << (lower.size() > 1 ? "s " : " ");
+      for (std::size_t i = 0; i < lower.size(); ++i) md << (i ? (i + 1 == lower.size() ? " and " : ", ") : "") << lower[i];
+      md << "; it never exceeds " << num(ab::describe([&] {
+                                               std::vector<double> x;
+                                               for (const auto& [d, e] : worst["weighted"]) x.push_back(e);
+                                               return x;
+                                             }()).max, 1)
+         << " px.\n";
+    }
+  }
   md << "\nOver all frames: the θ sweep (search region 1.5, 3, 4 template sizes) gives the very same track as θ = 2: on every "
         "frame the best match of the larger regions lies inside the smallest one.";
   const double ps = mean("pose_on_truth_surface_axis", "orientation_error_deg"), pi = mean("pose_on_truth", "orientation_error_deg");
@@ -227,7 +277,15 @@ int main(int argc, char** argv) {
   app.add_option("--ab", ab_dir,
                  "a `perspecta ab configs/experiments/tracking_demos.yaml --out DIR` folder: its table goes into the "
                  "docs (the figures the tests assert)");
+  bool tables_only = false;
+  app.add_flag("--tables-only", tables_only,
+               "with --ab: print the run folder's tables (the Result section) to stdout and stop, without the tool's "
+               "own loop, plots or docs (what tools/tracking_experiment/test_tracking_table.cpp asserts)");
   CLI11_PARSE(app, argc, argv);
+  if (tables_only && ab_dir.empty()) {
+    std::cerr << "tracking_experiment: --tables-only needs --ab DIR (the run folder whose tables to print)\n";
+    return 2;
+  }
   const fs::path docs_dir(docs), images = fs::path(docs) / "images";
   std::string ab_table;
   try {
@@ -235,6 +293,10 @@ int main(int argc, char** argv) {
   } catch (const Error& e) {
     std::cerr << "tracking_experiment: " << e.what() << "\n";
     return 2;
+  }
+  if (tables_only) {
+    std::cout << ab_table;
+    return 0;
   }
   fs::create_directories(images);
 
@@ -272,8 +334,6 @@ int main(int argc, char** argv) {
 
   // records[t][demo][frame]
   std::vector<std::vector<std::vector<FrameRecord>>> records(T, std::vector<std::vector<FrameRecord>>(std::size_t(demos)));
-  std::vector<double> cpu(T, 0.0);
-  std::vector<long> ticks(T, 0);
   std::vector<double> truth_pos_image, truth_ori_image, truth_pos_surface, truth_ori_surface;
   Series6 pose_series;   // weighted tracker, demonstration 0
   // Example figure material (demonstration 0).
@@ -295,10 +355,7 @@ int main(int argc, char** argv) {
     for (std::size_t t = 0; t < T; ++t) {
       trackers[t]->push("frame", frame);
       if (selection) trackers[t]->push("init", selection);
-      const double c0 = thread_cpu_seconds();
       trackers[t]->tick();
-      cpu[t] += thread_cpu_seconds() - c0;
-      ++ticks[t];
       auto track = trackers[t]->output<ObjectTrack>("track");
       poses[t]->push("frame", frame).push("track", track);
       poses[t]->tick();
@@ -505,38 +562,10 @@ int main(int argc, char** argv) {
       if (better.empty()) continue;
       c << "**`" << specs[t].label << "` is better than the weighted tracker** on ";
       for (std::size_t i = 0; i < better.size(); ++i) c << (i ? (i + 1 == better.size() ? " and " : ", ") : "") << better[i];
-      c << " (at " << num(1000.0 * cpu[t] / ticks[t], 2) << " against " << num(1000.0 * cpu[0] / ticks[0], 2)
-        << " ms per frame). ";
+      c << ". ";
     }
     comparison = c.str();
     if (comparison.empty()) comparison = "Neither is better than the weighted tracker on any column of the table.";
-  }
-
-  // How the two draws (this run, the ab run) compare, for the trackers both have.
-  std::string draw_note;
-  if (!ab_table.empty()) {
-    const ab::RunMetrics rm = ab::load_run_directories(
-        {{"weighted", (fs::path(ab_dir) / "variants" / "weighted").string()},
-         {"unweighted", (fs::path(ab_dir) / "variants" / "unweighted").string()}});
-    const auto ab_mean = [&](const std::string& v) {
-      std::vector<double> x;
-      for (const auto& [f, y] : rm.variant(v).metrics.at("evaluate.centre_error_px")) x.push_back(y);
-      return ab::describe(x).mean;
-    };
-    const auto tool_mean = [&](std::size_t t) {
-      std::vector<double> x;
-      for (const auto& d : records[t])
-        for (const auto& r : d) x.push_back(r.centre);
-      return mean_of(x);
-    };
-    std::ostringstream n;
-    n << "Between the two draws the weighted tracker's mean centre error moves from " << num(tool_mean(0), 2)
-      << " px (the tool's loop, the table above) to " << num(ab_mean("weighted"), 2)
-      << " px (the graph, \"Result\"); the unweighted tracker's drift moves from "
-      << num(tool_mean(1), 1) << " to " << num(ab_mean("unweighted"), 1)
-      << " px: how far the template drifts depends on when the background takes it over, so the drift's size is a "
-         "property of the draw, the drift itself is not.\n";
-    draw_note = n.str();
   }
 
   // ---- docs/tracking.md ----
@@ -565,63 +594,74 @@ int main(int argc, char** argv) {
           "and the true box centre; lost: centre error above 10 px or the tracker reports failure; position and "
           "orientation errors of `pose.rgbd_object` run on each variant's track, against the true T_K_O). "
           "`pose_on_truth*` run the pose method alone on the true track (their centre and point columns are the "
-          "weighted tracker's). Asserted on its first " << kTestFrames << " frames (the second table) by "
-          "`Experiments.TrackingOnTheDemonstrations` (tests/integration/test_experiments.cpp); the whole run's "
-          "figures, kcf and the θ rows are not asserted.\n\n"
+          "weighted tracker's). Every cell of the first table and of the worst error per demonstration is "
+          "asserted by `TrackingTable.FullRunThroughPerspectaAb` (tools/tracking_experiment/test_tracking_table.cpp; all "
+       << ab_frames(ab_dir) << " frames, every variant), the second table by `Experiments.TrackingOnTheDemonstrations` "
+          "(tests/integration/test_experiments.cpp; its first " << kTestFrames << " frames). Deterministic: two runs gave identical tables (spread 0).\n\n"
        << ab_table << "\n";
-  md << (ab_table.empty() ? "## Result\n\n" : "### The tool's own loop: per demonstration and CPU time (not a graph)\n\n")
-     << (ab_table.empty() ? std::string()
-                          : "`tracking_experiment` also runs the four trackers itself (the same nodes through the test "
-                            "harness, seed " + std::to_string(seed) + ") for what no node of the graph emits: the worst "
-                            "centre error per demonstration (`eval.tracking` emits no demonstration index), the CPU "
-                            "time per frame (the runtime records wall latency) and the plots below. Not asserted; another "
-                            "draw than the graph's.\n\n")
-     << "Over all " << demos << " demonstrations (centre error: distance between the tracked and the true box "
-        "centre; lost: centre error above 10 px or the tracker reports failure; position and orientation "
-        "errors of `pose.rgbd_object` run on each tracker's output, against the true T_K_O):\n\n"
-     << "| tracker | frames | mean centre error [px] | max centre error [px] | frames within 10 px | "
-        "marker point error [px] | position error mean / median [mm] | orientation error mean / median [deg] | "
-        "CPU per frame [ms] |\n|---|---|---|---|---|---|---|---|---|\n";
-  for (std::size_t t = 0; t < T; ++t) {
-    std::vector<double> c, p, pos, ori;
-    int within = 0, n = 0;
-    for (const auto& d : records[t])
-      for (const auto& r : d) {
-        c.push_back(r.centre);
-        p.push_back(r.point);
-        pos.push_back(r.pos_mm);
-        ori.push_back(r.ori_deg);
-        ++n;
-        within += (r.centre <= 10.0 && r.valid);
-      }
-    md << "| `" << specs[t].label << "` | " << n << " | " << num(mean_of(c)) << " | " << num(max_of(c)) << " | "
-       << num(100.0 * within / n, 1) << "% | " << num(mean_of(p)) << " | " << num(mean_of(pos)) << " / "
-       << num(median_of(pos)) << " | " << num(mean_of(ori)) << " / " << num(median_of(ori)) << " | "
-       << num(1000.0 * cpu[t] / ticks[t], 2) << " |\n";
-  }
-  md << "\nWorst centre error per demonstration [px]:\n\n| tracker |";
-  for (int d = 0; d < demos; ++d) md << " demo " << d + 1 << " |";
-  md << "\n|---|";
-  for (int d = 0; d < demos; ++d) md << "---|";
-  md << "\n";
-  for (std::size_t t = 0; t < T; ++t) {
-    md << "| `" << specs[t].label << "` |";
-    for (int d = 0; d < demos; ++d) {
-      std::vector<double> c;
-      for (const auto& r : records[t][std::size_t(d)]) c.push_back(r.centre);
-      md << " " << num(max_of(c)) << " |";
+  const std::string plot_text =
+      "![Per-frame box centre error of every tracker on each demonstration; the dashed line is the 10 px "
+      "threshold](images/tracking_centre_error.png)\n\n"
+      "The depth-weighted dynamic template keeps the object on every demonstration; the same tracker without "
+      "weights drifts as the paper describes (§III): the loose selection holds table and clutter, each new "
+      "template inherits the background of the last match, and once the object is lifted over the cluttered "
+      "table the background pixels pull the match off the object. CSRT and KCF do not replace their model "
+      "wholesale each frame. ";
+  if (!ab_table.empty()) {
+    // The tables are the graph's (above); the tool's loop only draws (another draw of the
+    // source: the tool seeds it directly, the runtime from the run's seed and the node's name).
+    md << "### Plots from the tool's own loop (not a graph)\n\n"
+          "`tracking_experiment` also runs the four trackers itself (the same nodes through the test harness, seed "
+       << seed
+       << ") for the plots below, which need the trackers' boxes, templates and weights. It is another draw of the "
+          "source than the graph's (the tool seeds the source directly, the runtime from the run's seed and the "
+          "node's name): how far the unweighted template drifts depends on when the background takes it over, so "
+          "the size of its drift differs between draws, the drift itself does not. The trackers' speed is a "
+          "benchmark's (bench/tracking, docs/benchmarks/tracking.md: square templates of 40-80 px on synthetic "
+          "frames; the demonstrations' template is 106x60 px, between the 60 and 80 px cases in pixels).\n\n"
+       << plot_text << "\n\n";
+  } else {
+    md << "## Result\n\n"
+       << "Over all " << demos << " demonstrations (centre error: distance between the tracked and the true box "
+          "centre; lost: centre error above 10 px or the tracker reports failure; position and orientation "
+          "errors of `pose.rgbd_object` run on each tracker's output, against the true T_K_O; the tool's own "
+          "loop, not asserted: the asserted tables are those of `--ab`):\n\n"
+       << "| tracker | frames | mean centre error [px] | max centre error [px] | frames within 10 px | "
+          "marker point error [px] | position error mean / median [mm] | orientation error mean / median [deg] "
+          "|\n|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t t = 0; t < T; ++t) {
+      std::vector<double> c, p, pos, ori;
+      int within = 0, n = 0;
+      for (const auto& d : records[t])
+        for (const auto& r : d) {
+          c.push_back(r.centre);
+          p.push_back(r.point);
+          pos.push_back(r.pos_mm);
+          ori.push_back(r.ori_deg);
+          ++n;
+          within += (r.centre <= 10.0 && r.valid);
+        }
+      md << "| `" << specs[t].label << "` | " << n << " | " << num(mean_of(c)) << " | " << num(max_of(c)) << " | "
+         << num(100.0 * within / n, 1) << "% | " << num(mean_of(p)) << " | " << num(mean_of(pos)) << " / "
+         << num(median_of(pos)) << " | " << num(mean_of(ori)) << " / " << num(median_of(ori)) << " |\n";
     }
+    md << "\nWorst centre error per demonstration [px]:\n\n| tracker |";
+    for (int d = 0; d < demos; ++d) md << " demo " << d + 1 << " |";
+    md << "\n|---|";
+    for (int d = 0; d < demos; ++d) md << "---|";
     md << "\n";
+    for (std::size_t t = 0; t < T; ++t) {
+      md << "| `" << specs[t].label << "` |";
+      for (int d = 0; d < demos; ++d) {
+        std::vector<double> c;
+        for (const auto& r : records[t][std::size_t(d)]) c.push_back(r.centre);
+        md << " " << num(max_of(c)) << " |";
+      }
+      md << "\n";
+    }
+    md << "\n" << plot_text << comparison << "\n\n";
   }
-  md << "\n![Per-frame box centre error of every tracker on each demonstration; the dashed line is the 10 px "
-        "threshold](images/tracking_centre_error.png)\n\n"
-     << "The depth-weighted dynamic template keeps the object on every demonstration; the same tracker without "
-        "weights drifts as the paper describes (§III): the loose selection holds table and clutter, each new "
-        "template inherits the background of the last match, and once the object is lifted over the cluttered "
-        "table the background pixels pull the match off the object. CSRT and KCF do not replace their model "
-        "wholesale each frame. " << comparison << "\n\n"
-     << draw_note << "\n"
-     << "![A late frame of demonstration 1 with every tracker's box; below, the weighted tracker's templates and "
+  md << "![A late frame of demonstration 1 with every tracker's box; below, the weighted tracker's templates and "
         "depth weight masks along the demonstration (paper Fig. 4b, c)](images/tracking_example.png)\n\n";
   {
     // From the graph when its run folder is given, else from the tool's loop.
@@ -701,8 +741,7 @@ int main(int argc, char** argv) {
         "build/bin/tracking_experiment --docs docs --ab runs/tracking               # this page (and its own loop)\n"
         "```\n\n"
      << "Template size in these demonstrations: " << template_w << "x" << template_h
-     << " px (the selection); CPU time per frame measured on this run's thread (the machine was shared; see "
-        "docs/benchmarks/tracking.md for the benchmark at 40–80 px).\n\n"
+     << " px (the selection); the trackers' speed: docs/benchmarks/tracking.md.\n\n"
      << "Limitations: the synthetic object is a rigid box without a hand (a real hand holding the object lies in "
         "the same depth band and enters the weights); the camera is static; the pose truth is exact while the "
         "paper had none.\n";

@@ -38,7 +38,8 @@ void TrackingEvaluator::configure(Spec& s) {
       "Tracking and pose errors per frame against ground truth: box centre error and marker point error (pixels), "
       "lost flag (track invalid or centre error above lost_px), and, when poses are connected, position error "
       "(mm) and orientation error (deg, the angle of R^T R_true). NaN where the truth is not visible or no "
-      "valid pose exists.");
+      "valid pose exists. `demonstration`: the true track's sequence number (sensor.synthetic_demo: one per "
+      "demonstration), so a table can group the frames by demonstration (the worst error per demonstration).");
   s.input<ObjectTrack>("track", "the tracker's output");
   s.input<ObjectTrack>("truth_track", "the true box and marker point");
   s.optional_input<ObjectPose>("pose", "the estimated object pose");
@@ -63,6 +64,7 @@ std::optional<Metrics> TrackingEvaluator::evaluate(Context& c) {
   m.set("position_error_mm", e.position_error_mm);
   m.set("orientation_error_deg", e.orientation_error_deg);
   m.set("score", track->score);
+  m.set("demonstration", double(truth->sequence));
   return m;
 }
 

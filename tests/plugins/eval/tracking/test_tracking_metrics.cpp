@@ -64,8 +64,15 @@ TEST(TrackingEvaluator, EmitsNamedMetricsPerFrame) {
   EXPECT_NEAR(metric(*m, "position_error_mm"), 2.0, 1e-9);
   EXPECT_NEAR(metric(*m, "orientation_error_deg"), 3.0, 1e-9);
   EXPECT_NEAR(metric(*m, "score"), 0.9, 1e-12);
+  EXPECT_EQ(metric(*m, "demonstration"), 0.0);
+  // The demonstration is the true track's sequence number, also where the truth is not visible.
+  auto later = track(100, 100, true, 7);
+  later->sequence = 3;
+  h.push("track", track(100, 100, true, 7)).push("truth_track", later);
+  h.tick();
+  EXPECT_EQ(metric(*h.output<Metrics>("metrics"), "demonstration"), 3.0);
   // Without poses the pose errors are NaN; an invisible truth makes everything NaN.
-  h.push("track", track(100, 100, true, 6)).push("truth_track", track(100, 100, false, 6));
+  h.push("track", track(100, 100, true, 8)).push("truth_track", track(100, 100, false, 8));
   h.tick();
   m = h.output<Metrics>("metrics");
   EXPECT_TRUE(std::isnan(metric(*m, "centre_error_px")));

@@ -28,7 +28,7 @@ double rotation_error_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 class TrackingEvaluator final : public Evaluator {
  public:
   TrackingEvaluator()
-      : Evaluator("centre_error_px, point_error_px, lost, position_error_mm, orientation_error_deg") {}
+      : Evaluator("centre_error_px, point_error_px, lost, position_error_mm, orientation_error_deg, demonstration") {}
 
  protected:
   void configure(Spec& s) override;
