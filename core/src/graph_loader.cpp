@@ -31,7 +31,7 @@ const std::vector<std::string> kTopKeys = {"perspecta", "description", "nodes", 
                                            "sweep",     "plugin_path", "seed",  "frames"};
 const std::vector<std::string> kNodeKeys = {"plugin", "inputs", "params", "description", "process"};
 const std::vector<std::string> kVariantNodeKeys = {"plugin", "inputs", "params", "description", kParamsMergeKey};
-const std::vector<std::string> kSweepKeys = {"node", "param", "values"};
+const std::vector<std::string> kSweepKeys = {"node", "param", "values", "cross"};
 
 // Configs are written by hand: a larger file is a mistake or an attack, and parsing it
 // would take seconds.
@@ -254,7 +254,8 @@ void parse_variants(Collector& c, const YAML::Node& v, const std::vector<std::st
   }
 }
 
-void parse_sweep(Collector& c, const YAML::Node& s, const std::vector<std::string>& names, std::size_t* count) {
+void parse_sweep(Collector& c, const YAML::Node& s, const std::vector<std::string>& names, const YAML::Node& root_variants,
+                 const std::vector<NodeConfig>& nodes, std::size_t* count) {
   if (!s.IsMap()) {
     c.add(s, "sweep", "expected {node, param, values}, got " + node_kind(s));
     return;
@@ -275,6 +276,26 @@ void parse_sweep(Collector& c, const YAML::Node& s, const std::vector<std::strin
     const std::string nn = s["node"].Scalar();
     if (std::find(names.begin(), names.end(), nn) == names.end())
       c.add(s["node"], "sweep.node", "unknown node '" + nn + "'" + suggest(nn, names));
+  }
+  // `cross: true`: every variant of `variants:` at every value (named "<variant>/<param>=<value>"),
+  // for a sweep over a node with inputs; a sweep over a source is crossed with the variants already.
+  if (const YAML::Node x = s["cross"]) {
+    bool b = false;
+    if (!x.IsScalar() || !YAML::convert<bool>::decode(x, b)) {
+      c.add(x, "sweep.cross", "expected true or false, got " + node_kind(x));
+    } else if (b) {
+      const YAML::Node v = root_variants;
+      if (!v || !v.IsMap() || v.size() == 0)
+        c.add(x, "sweep.cross", "a crossed sweep needs 'variants:' to cross with (without them, leave 'cross' out)");
+      else if (s["values"] && s["values"].IsSequence())
+        *count += v.size() * s["values"].size() - v.size() - s["values"].size();   // the product replaces the sum
+      if (s["node"] && s["node"].IsScalar())
+        for (const NodeConfig& n : nodes)
+          if (n.name == s["node"].Scalar() && n.inputs.empty())
+            c.add(x, "sweep.cross",
+                  "node '" + n.name + "' is a source: a sweep over a source is run once per value with every "
+                  "variant already (leave 'cross' out)");
+    }
   }
 }
 
@@ -342,7 +363,7 @@ GraphConfig parse_document(const YAML::Node& root, const fs::path& file, const s
   for (const auto& n : g.nodes) names.push_back(n.name);
   std::size_t variants = 0;
   if (auto v = root["variants"]) parse_variants(c, v, names, &variants);
-  if (auto s = root["sweep"]) parse_sweep(c, s, names, &variants);
+  if (auto s = root["sweep"]) parse_sweep(c, s, names, root["variants"], g.nodes, &variants);
   if (variants > kMaxVariants)
     c.add(root["variants"] ? root["variants"] : root["sweep"], root["variants"] ? "variants" : "sweep",
           std::to_string(variants) + " variants; a config defines at most " + std::to_string(kMaxVariants) +
@@ -440,10 +461,23 @@ std::vector<std::string> sweep_names(const GraphConfig& g) {
   return out;
 }
 
+bool sweep_is_crossed(const GraphConfig& g) {
+  const auto s = sweep_of(g);
+  bool b = false;
+  return s && (*s)["cross"] && (*s)["cross"].IsScalar() && YAML::convert<bool>::decode((*s)["cross"], b) && b &&
+         !sweep_changes_source(g);
+}
+
 std::vector<std::string> variant_names(const GraphConfig& g) {
-  std::vector<std::string> out;
+  std::vector<std::string> out, own;
   if (auto v = g.root["variants"]; v && v.IsMap())
-    for (auto it = v.begin(); it != v.end(); ++it) out.push_back(key_text(it->first));
+    for (auto it = v.begin(); it != v.end(); ++it) own.push_back(key_text(it->first));
+  if (sweep_is_crossed(g)) {
+    for (const std::string& v : own)
+      for (const std::string& value : sweep_names(g)) out.push_back(v + "/" + value);
+    return out;
+  }
+  out = own;
   for (auto& name : sweep_names(g)) out.push_back(std::move(name));
   return out;
 }
@@ -469,6 +503,14 @@ GraphConfig apply_sweep_value(const GraphConfig& g, const std::string& name) {
 GraphConfig apply_variant(const GraphConfig& g, const std::string& variant) {
   YAML::Node patch;
   bool found = false;
+  // A crossed sweep's "<variant>/<param>=<value>": the value's patch, then the variant's.
+  if (const auto slash = variant.find('/'); slash != std::string::npos && sweep_is_crossed(g)) {
+    const std::string own = variant.substr(0, slash), value = variant.substr(slash + 1);
+    const std::vector<std::string> values = sweep_names(g);
+    YAML::Node v = g.root["variants"][own];
+    if (v && std::find(values.begin(), values.end(), value) != values.end())
+      return patched_document(apply_sweep_value(g, value), v, variant, false);
+  }
   if (auto v = g.root["variants"]; v && v.IsMap())
     for (auto it = v.begin(); it != v.end() && !found; ++it)
       if (key_text(it->first) == variant) {

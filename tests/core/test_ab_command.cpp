@@ -2,6 +2,7 @@
 // running each variant alone, a report with every metric's n, test, p and effect size.
 #include <algorithm>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -66,6 +67,68 @@ TEST(AbCommand, SweepTurnsAParameterListIntoVariants) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("3 variants on 8 recorded frames"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir / "ab" / "variants" / "offset=2" / "metrics.jsonl"));
+}
+
+// `cross: true` (issue 15): a sweep over a node with inputs crossed with `variants:`, every
+// variant at every value ("<variant>/<param>=<value>"), all paired by frame on one recording.
+// The value's patch comes first, the variant's on top.
+const char* kCrossedSweep =
+    "perspecta: 1\nnodes:\n  count: { plugin: test.counter, params: { frames: 4 } }\n"
+    "  add: { plugin: test.add, inputs: { a: count.value } }\n"
+    "  f: { plugin: test.scale, inputs: { in: add.sum }, params: { factor: 1 } }\n"
+    "  m: { plugin: test.metric, inputs: { in: f.out } }\n"
+    "sweep: { node: add, param: offset, values: [0, 1], cross: true }\n"
+    "variants:\n  one: {}\n  three: { f: { params: { factor: 3 } } }\n";
+
+TEST(AbCommand, ACrossedSweepRunsEveryVariantAtEveryValueOnOneRecording) {
+  const auto dir = perspecta_test::temp_dir("ab-crossed-sweep");
+  std::ofstream(dir / "g.yaml") << kCrossedSweep;
+  const auto v = run_perspecta("validate " + (dir / "g.yaml").string());
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.out.find("4 variants"), std::string::npos) << v.out;
+  const auto r = run_perspecta("ab " + (dir / "g.yaml").string() + " --out " + (dir / "ab").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("4 variants on 4 recorded frames (identical input in every variant)"), std::string::npos) << r.out;
+  const auto report = nlohmann::json::parse(slurp(dir / "ab" / "report" / "report.json"));
+  EXPECT_EQ(report["baseline"], "one/offset=0");
+  // count 0..3 (mean 1.5), plus the offset, times the factor.
+  const std::map<std::string, double> means = {
+      {"one/offset=0", 1.5}, {"one/offset=1", 2.5}, {"three/offset=0", 4.5}, {"three/offset=1", 7.5}};
+  for (const auto& [name, mean] : means) {
+    EXPECT_DOUBLE_EQ(report["metrics"]["m.value"]["per_variant"][name]["mean"].get<double>(), mean) << name;
+    const std::string folder = name.substr(0, name.find('/')) + "_" + name.substr(name.find('/') + 1);
+    EXPECT_EQ(slurp(dir / "ab" / "variants" / folder / "inputs.jsonl"), slurp(dir / "ab" / "recording" / "inputs.jsonl"))
+        << name;
+  }
+  // One combination run alone gives the same metrics; --variants names combinations.
+  const auto solo = dir / "solo";
+  ASSERT_EQ(run_perspecta("run " + (dir / "g.yaml").string() + " --variant three/offset=1 --out " + solo.string() + " --quiet")
+                .exit_code,
+            0);
+  EXPECT_EQ(slurp(solo / "metrics.jsonl"), slurp(dir / "ab" / "variants" / "three_offset=1" / "metrics.jsonl"));
+  const auto some = run_perspecta("ab " + (dir / "g.yaml").string() + " --variants one/offset=1,three/offset=1 --out " +
+                                  (dir / "some").string() + " --quiet");
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  EXPECT_NE(some.out.find("2 variants on 4 recorded frames"), std::string::npos) << some.out;
+}
+
+TEST(AbCommand, ACrossedSweepIsRefusedWhereItHasNothingToCross) {
+  const auto dir = perspecta_test::temp_dir("ab-crossed-sweep-bad");
+  const auto refused = [&](const std::string& name, std::string text, const std::string& what, const std::string& with) {
+    text.replace(text.find(what), what.size(), with);
+    std::ofstream(dir / (name + ".yaml")) << text;
+    const auto r = run_perspecta("validate " + (dir / (name + ".yaml")).string());
+    EXPECT_EQ(r.exit_code, 2) << name << r.out;
+    return r.err;
+  };
+  EXPECT_NE(refused("maybe", kCrossedSweep, "cross: true", "cross: maybe").find("sweep.cross: expected true or false"),
+            std::string::npos);
+  EXPECT_NE(refused("alone", kCrossedSweep, "variants:\n  one: {}\n  three: { f: { params: { factor: 3 } } }\n", "")
+                .find("sweep.cross: a crossed sweep needs 'variants:'"),
+            std::string::npos);
+  EXPECT_NE(refused("source", kCrossedSweep, "node: add, param: offset, values: [0, 1]", "node: count, param: frames, values: [3, 5]")
+                .find("sweep.cross: node 'count' is a source"),
+            std::string::npos);
 }
 
 // A sweep over a source's parameter (issue 15: the subjects' distance is the scene): each

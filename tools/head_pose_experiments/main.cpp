@@ -274,7 +274,8 @@ std::string distance_summary(const std::vector<Method*>& methods,
 
 // Acceptance 4: the real Biwi frames moved into the paper's robot camera, tabulated from a
 // `perspecta ab configs/experiments/biwi_robot_camera.yaml --out DIR` run: variants
-// <forest>_<method>_<d>m (forest release / own, method original / normalised); frame k of
+// <forest>_<method>/distance_m=<d> (forest release / own, method original / normalised; the
+// sweep over the distance crossed with them), folders <forest>_<method>_distance_m=<d>; frame k of
 // each is Biwi frame kBiwiFrames[k]; eval.detection, eval.position_error_mm and
 // eval.angle_error_deg per frame.
 const char* const kBiwiFrames[] = {"00100", "00200", "00300"};
@@ -294,24 +295,28 @@ std::string biwi_from_ab(const fs::path& dir) {
   for (const auto& entry : fs::directory_iterator(vdir)) {
     if (!entry.is_directory()) continue;
     const std::string v = entry.path().filename().string();
-    // <forest>_<method>_<d>m
-    const auto u2 = v.rfind('_'), u1 = u2 == std::string::npos ? u2 : v.rfind('_', u2 - 1);
+    // <forest>_<method>_distance_m=<d>: the folder of variant <forest>_<method>/distance_m=<d>
+    // (the config's sweep over view.distance_m, crossed with the four estimators).
+    const std::string tag = "_distance_m=";
+    const auto at = v.find(tag);
     double d = NAN;
-    if (u1 != std::string::npos && v.size() > u2 + 2 && v.back() == 'm') {
+    if (at != std::string::npos) {
       try {
         std::size_t used = 0;
-        d = std::stod(v.substr(u2 + 1, v.size() - u2 - 2), &used);
-        if (used != v.size() - u2 - 2) d = NAN;
+        d = std::stod(v.substr(at + tag.size()), &used);
+        if (used != v.size() - at - tag.size()) d = NAN;
       } catch (const std::exception&) {
         d = NAN;
       }
     }
-    const std::string forest = u1 == std::string::npos ? "" : v.substr(0, u1);
-    const std::string method = u1 == std::string::npos ? "" : v.substr(u1 + 1, u2 - u1 - 1);
+    const std::string estimator = at == std::string::npos ? "" : v.substr(0, at);
+    const auto u = estimator.find('_');
+    const std::string forest = u == std::string::npos ? "" : estimator.substr(0, u);
+    const std::string method = u == std::string::npos ? "" : estimator.substr(u + 1);
     if (!std::isfinite(d) || (forest != "release" && forest != "own") || (method != "original" && method != "normalised"))
-      throw InvalidInput("--biwi-from-ab " + dir.string() + ": variant '" + v +
-                         "' is not named <release|own>_<original|normalised>_<distance>m (the variants of "
-                         "configs/experiments/biwi_robot_camera.yaml)");
+      throw InvalidInput("--biwi-from-ab " + dir.string() + ": variant folder '" + v +
+                         "' is not named <release|own>_<original|normalised>_distance_m=<distance> (the variants of "
+                         "configs/experiments/biwi_robot_camera.yaml, <forest>_<method>/distance_m=<d>)");
     dirs.emplace_back(v, entry.path().string());
     keys[v] = Key{forest, d, method};
   }

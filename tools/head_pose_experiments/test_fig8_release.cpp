@@ -299,7 +299,8 @@ const std::map<std::pair<std::string, std::string>, std::pair<std::string, std::
 };
 
 // `perspecta ab configs/experiments/biwi_robot_camera.yaml` (sensor.biwi -> sensor.reproject ->
-// head_pose.forest / head_pose.normalise -> eval.head_pose, 12 variants on 3 frames),
+// head_pose.forest / head_pose.normalise -> eval.head_pose; 4 estimators crossed with a sweep
+// over the distance, 12 variants on 3 frames),
 // tabulated by `perspecta-head-pose-experiments --biwi-from-ab`: every cell of the table.
 // Needs ${PERSPECTA_DATA}/fanelli-forest (frames and trees). About 1 s CPU, 5 s wall.
 TEST(BiwiRobotCamera, TableThroughPerspectaAb) {
@@ -339,7 +340,7 @@ TEST(BiwiRobotCamera, NotItsAbRunIsAClearError) {
   const std::string bin = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta-head-pose-experiments";
   for (const auto& [folder, message] : std::vector<std::pair<std::string, std::string>>{
            {"nothing", "no " + (dir / "nothing" / "variants").string()},
-           {"run", "variant 'release_original' is not named <release|own>_<original|normalised>_<distance>m"}}) {
+           {"run", "variant folder 'release_original' is not named <release|own>_<original|normalised>_distance_m=<distance>"}}) {
     const std::string cmd = bin + " --biwi-from-ab " + (dir / folder).string() + " --docs " + (dir / "docs").string() +
                             " > /dev/null 2> " + err.string();
     const int status = std::system(cmd.c_str());

@@ -88,7 +88,8 @@ GraphConfig load_graph_file(const std::filesystem::path& file);
 // the document (rule: variant_merge.hpp) and checks the result; every diagnostic names the
 // variant and points into the original file.
 GraphConfig apply_variant(const GraphConfig& g, const std::string& variant);
-// Variant names (from `variants:` and `sweep:`), in file order.
+// Variant names (from `variants:` and `sweep:`), in file order; with a crossed sweep
+// (sweep_is_crossed) "<variant>/<param>=<value>" for every variant and value.
 std::vector<std::string> variant_names(const GraphConfig& g);
 // The sweep's value names ("param=value"), in file order; empty without `sweep:`.
 std::vector<std::string> sweep_names(const GraphConfig& g);
@@ -97,6 +98,11 @@ std::vector<std::string> sweep_names(const GraphConfig& g);
 // own run of the graph (the source re-created with that value), with `variants:` compared
 // inside it (docs/ab_report.md, "Sweeping a source").
 bool sweep_changes_source(const GraphConfig& g);
+// True for `sweep: {..., cross: true}` over a node with inputs: the variants are then every
+// variant of `variants:` at every value, "<variant>/<param>=<value>" (variant_names), the
+// value's patch applied first and the variant's on top (apply_variant), all paired by frame
+// on one recording; without `cross` the values are more variants beside `variants:`.
+bool sweep_is_crossed(const GraphConfig& g);
 // The config with sweep value `name` (one of sweep_names) applied to its node and `sweep:`
 // removed; `variants:` are kept. Throws ConfigErrors for an unknown name.
 GraphConfig apply_sweep_value(const GraphConfig& g, const std::string& name);
