@@ -12,3 +12,8 @@ if(TARGET opencv_tracking_algo)
   target_link_libraries(bench_tracking PRIVATE opencv_tracking_algo opencv_core)
   target_compile_definitions(bench_tracking PRIVATE PERSPECTA_BENCH_OPENCV_TRACKERS)
 endif()
+# The demonstration frames of docs/tracking.md (sensor.synthetic_demo's renderer).
+if(TARGET synthetic_demo_algo)
+  target_link_libraries(bench_tracking PRIVATE synthetic_demo_algo)
+  target_compile_definitions(bench_tracking PRIVATE PERSPECTA_BENCH_DEMO_FRAMES)
+endif()

@@ -14,6 +14,11 @@
 #include "perspecta/tracking/opencv_tracker.hpp"
 #endif
 
+#ifdef PERSPECTA_BENCH_DEMO_FRAMES
+#include "perspecta/sensors/demo_trajectory.hpp"
+#include "perspecta/sensors/demo_world.hpp"
+#endif
+
 #include "counting_allocator.hpp"
 #include "perspecta/pose/rgbd_object_pose.hpp"
 #include "perspecta/tracking/dynamic_template_tracker.hpp"
@@ -135,6 +140,76 @@ void BM_Csrt(benchmark::State& state) { opencv_tracker(state, tracking::OpenCvTr
 void BM_Kcf(benchmark::State& state) { opencv_tracker(state, tracking::OpenCvTrackerKind::kcf); }
 BENCHMARK(BM_Csrt)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Kcf)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMicrosecond);
+#endif
+
+#ifdef PERSPECTA_BENCH_DEMO_FRAMES
+// The frames of docs/tracking.md: the first 60 frames of sensor.synthetic_demo's demonstration
+// 0 (seed 1, the source's defaults: 16 clutter boxes, Kinect-like noise), played forward and
+// back so that the track never jumps; the demonstrator's selection (the true box enlarged by
+// 15% per side, 106x60 px) as the template, as in the graph.
+const Sequence& demo_sequence() {
+  static const Sequence s = [] {
+    Sequence out;
+    const sensors::DemoWorld world(1);
+    const auto demo = sensors::demo_trajectory(sensors::demo_variation(1, 0));
+    const int frames = std::min<int>(60, int(demo.size()));
+    for (int k = 0; k < 2 * frames; ++k) {
+      const int kk = k < frames ? k : 2 * frames - 1 - k;
+      ColorImage rgb;
+      DepthImage depth;
+      world.render(demo[std::size_t(kk)].T_K_O, rgb, depth, 1000003ULL + std::uint64_t(kk));
+      out.rgb.push_back(std::move(rgb));
+      out.depth.push_back(std::move(depth));
+    }
+    const sensors::DemoTruth t = world.truth(demo[0].T_K_O);
+    const double mx = 0.15 * t.box.width, my = 0.15 * t.box.height;
+    out.box = {t.box.x - mx, t.box.y - my, t.box.width + 2 * mx, t.box.height + 2 * my};
+    out.point = t.point;
+    return out;
+  }();
+  return s;
+}
+
+void demo_template_tracker(benchmark::State& state, bool weights) {
+  const Sequence& s = demo_sequence();
+  tracking::TemplateTrackerOptions o;
+  o.use_depth_weights = weights;
+  tracking::DynamicTemplateTracker t(o);
+  t.initialise(s.rgb[0], s.depth[0], s.box, s.point);
+  std::size_t k = 1;
+  for (auto _ : state) {
+    const auto& r = t.update(s.rgb[k], s.depth[k]);
+    benchmark::DoNotOptimize(r.x);
+    k = (k + 1) % s.rgb.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["template_px"] = s.box.width * s.box.height;
+}
+void BM_DemoWeightedTemplate(benchmark::State& state) { demo_template_tracker(state, true); }
+void BM_DemoTemplate(benchmark::State& state) { demo_template_tracker(state, false); }
+BENCHMARK(BM_DemoWeightedTemplate)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DemoTemplate)->Unit(benchmark::kMicrosecond);
+#ifdef PERSPECTA_BENCH_OPENCV_TRACKERS
+void demo_opencv_tracker(benchmark::State& state, tracking::OpenCvTrackerKind kind) {
+  cv::setNumThreads(1);
+  const Sequence& s = demo_sequence();
+  tracking::OpenCvTracker t(kind);
+  t.initialise(s.rgb[0], s.depth[0], s.box, s.point);
+  std::size_t k = 1;
+  for (auto _ : state) {
+    const auto& r = t.update(s.rgb[k], s.depth[k]);
+    benchmark::DoNotOptimize(r.box.x);
+    k = (k + 1) % s.rgb.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+void BM_DemoCsrt(benchmark::State& state) { demo_opencv_tracker(state, tracking::OpenCvTrackerKind::csrt); }
+void BM_DemoKcf(benchmark::State& state) { demo_opencv_tracker(state, tracking::OpenCvTrackerKind::kcf); }
+BENCHMARK(BM_DemoCsrt)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DemoKcf)->Unit(benchmark::kMicrosecond);
+#endif
 #endif
 
 // The pose estimate that follows each tracked frame (Eq. 6-8).

@@ -617,8 +617,8 @@ int main(int argc, char** argv) {
           "source than the graph's (the tool seeds the source directly, the runtime from the run's seed and the "
           "node's name): how far the unweighted template drifts depends on when the background takes it over, so "
           "the size of its drift differs between draws, the drift itself does not. The trackers' speed is a "
-          "benchmark's (bench/tracking, docs/benchmarks/tracking.md: square templates of 40-80 px on synthetic "
-          "frames; the demonstrations' template is 106x60 px, between the 60 and 80 px cases in pixels).\n\n"
+          "benchmark's (bench/tracking, docs/benchmarks/tracking.md, \"On the demonstrations of docs/tracking.md\": "
+          "these frames with their 106x60 px selection).\n\n"
        << plot_text << "\n\n";
   } else {
     md << "## Result\n\n"
