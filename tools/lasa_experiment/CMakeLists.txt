@@ -12,6 +12,6 @@ if(TARGET lasa_evaluation AND PERSPECTA_BUILD_TESTS AND COMMAND perspecta_add_te
                      LIBRARIES lasa_evaluation perspecta_ab nlohmann_json::nlohmann_json)
   if(TARGET perspecta)
     # LasaTable.FourShapesThroughPerspectaAbGiveTheTable runs configs/experiments/lasa_learning.yaml.
-    add_dependencies(test_lasa_table perspecta perspecta_all_plugins)
+    add_dependencies(test_lasa_table perspecta perspecta_all_plugins lasa_experiment)
   endif()
 endif()

@@ -53,7 +53,10 @@ void replace_block(const fs::path& md, const std::string& table) {
     text = text.substr(0, b) + block + text.substr(e + end.size());
   else
     text += "\n" + block + "\n";
-  std::ofstream(md) << text;
+  std::ofstream out(md);
+  out << text;
+  out.close();
+  if (!out) throw InvalidInput("cannot write " + md.string() + " (is the --docs folder there and writable?)");
 }
 
 }  // namespace

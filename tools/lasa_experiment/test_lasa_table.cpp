@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -125,6 +126,15 @@ TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
     }
   }
   expect_summary(rows);
+  // The tool on the same folder: a --docs folder it cannot write into is an error naming the
+  // file (it used to print "wrote" and lose the table).
+  const fs::path missing = dir / "no-such-docs";
+  const std::string tool = std::string(PERSPECTA_BINARY_DIR) + "/bin/lasa_experiment --from-ab " + (dir / "ab").string() +
+                           " --docs " + missing.string() + " > /dev/null 2> " + (dir / "err.txt").string();
+  EXPECT_NE(std::system(tool.c_str()), 0) << tool;
+  std::ifstream err(dir / "err.txt");
+  const std::string text((std::istreambuf_iterator<char>(err)), {});
+  EXPECT_NE(text.find("cannot write " + (missing / "learning.md").string()), std::string::npos) << text;
   fs::remove_all(dir);
 }
 
