@@ -503,13 +503,20 @@ GraphConfig apply_sweep_value(const GraphConfig& g, const std::string& name) {
 GraphConfig apply_variant(const GraphConfig& g, const std::string& variant) {
   YAML::Node patch;
   bool found = false;
-  // A crossed sweep's "<variant>/<param>=<value>": the value's patch, then the variant's.
-  if (const auto slash = variant.find('/'); slash != std::string::npos && sweep_is_crossed(g)) {
-    const std::string own = variant.substr(0, slash), value = variant.substr(slash + 1);
-    const std::vector<std::string> values = sweep_names(g);
-    YAML::Node v = g.root["variants"][own];
-    if (v && std::find(values.begin(), values.end(), value) != values.end())
-      return patched_document(apply_sweep_value(g, value), v, variant, false);
+  // A crossed sweep's "<variant>/<param>=<value>": the value's patch, then the variant's; a
+  // bare variant or value is not one of its variants.
+  if (sweep_is_crossed(g)) {
+    if (const auto slash = variant.find('/'); slash != std::string::npos) {
+      const std::string own = variant.substr(0, slash), value = variant.substr(slash + 1);
+      const std::vector<std::string> values = sweep_names(g);
+      const YAML::Node v = g.root["variants"][own];
+      if (v && std::find(values.begin(), values.end(), value) != values.end())
+        return patched_document(apply_sweep_value(g, value), v, variant, false);
+    }
+    const std::vector<std::string> names = variant_names(g);
+    throw ConfigErrors({Diagnostic{file_label(g.file), 0, 0, "variants",
+                                   "unknown variant '" + printable_utf8(variant) + "'" + suggest(variant, names) +
+                                       "; defined: " + list(names) + " (the sweep is crossed with the variants)"}});
   }
   if (auto v = g.root["variants"]; v && v.IsMap())
     for (auto it = v.begin(); it != v.end() && !found; ++it)

@@ -110,6 +110,14 @@ TEST(AbCommand, ACrossedSweepRunsEveryVariantAtEveryValueOnOneRecording) {
                                   (dir / "some").string() + " --quiet");
   ASSERT_EQ(some.exit_code, 0) << some.err;
   EXPECT_NE(some.out.find("2 variants on 4 recorded frames"), std::string::npos) << some.out;
+  // A bare variant or value is not a variant of the crossed sweep.
+  for (const char* bare : {"three", "offset=1"}) {
+    const auto r2 = run_perspecta("run " + (dir / "g.yaml").string() + " --variant " + bare + " --out " +
+                                  (dir / "bare").string() + " --quiet");
+    EXPECT_EQ(r2.exit_code, 2) << bare;
+    EXPECT_NE(r2.err.find("unknown variant '" + std::string(bare) + "'"), std::string::npos) << r2.err;
+    EXPECT_NE(r2.err.find("(the sweep is crossed with the variants)"), std::string::npos) << r2.err;
+  }
 }
 
 TEST(AbCommand, ACrossedSweepIsRefusedWhereItHasNothingToCross) {
