@@ -92,8 +92,7 @@ const Sequence& sequence(int size) {
   return cache.emplace(size, std::move(s)).first->second;
 }
 
-void template_tracker(benchmark::State& state, bool weights) {
-  const Sequence& s = sequence(int(state.range(0)));
+void template_tracker(benchmark::State& state, const Sequence& s, bool weights) {
   tracking::TemplateTrackerOptions o;
   o.use_depth_weights = weights;
   tracking::DynamicTemplateTracker t(o);
@@ -116,15 +115,14 @@ void template_tracker(benchmark::State& state, bool weights) {
   state.counters["min_score"] = worst_score;
 }
 
-void BM_WeightedTemplate(benchmark::State& state) { template_tracker(state, true); }
-void BM_Template(benchmark::State& state) { template_tracker(state, false); }
+void BM_WeightedTemplate(benchmark::State& state) { template_tracker(state, sequence(int(state.range(0))), true); }
+void BM_Template(benchmark::State& state) { template_tracker(state, sequence(int(state.range(0))), false); }
 BENCHMARK(BM_WeightedTemplate)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Template)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMicrosecond);
 
 #ifdef PERSPECTA_BENCH_OPENCV_TRACKERS
-void opencv_tracker(benchmark::State& state, tracking::OpenCvTrackerKind kind) {
+void opencv_tracker(benchmark::State& state, const Sequence& s, tracking::OpenCvTrackerKind kind) {
   cv::setNumThreads(1);   // one core
-  const Sequence& s = sequence(int(state.range(0)));
   tracking::OpenCvTracker t(kind);
   t.initialise(s.rgb[0], s.depth[0], s.box, s.point);
   std::size_t k = 1;
@@ -136,8 +134,8 @@ void opencv_tracker(benchmark::State& state, tracking::OpenCvTrackerKind kind) {
   state.SetItemsProcessed(state.iterations());
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
-void BM_Csrt(benchmark::State& state) { opencv_tracker(state, tracking::OpenCvTrackerKind::csrt); }
-void BM_Kcf(benchmark::State& state) { opencv_tracker(state, tracking::OpenCvTrackerKind::kcf); }
+void BM_Csrt(benchmark::State& state) { opencv_tracker(state, sequence(int(state.range(0))), tracking::OpenCvTrackerKind::csrt); }
+void BM_Kcf(benchmark::State& state) { opencv_tracker(state, sequence(int(state.range(0))), tracking::OpenCvTrackerKind::kcf); }
 BENCHMARK(BM_Csrt)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Kcf)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMicrosecond);
 #endif
@@ -170,43 +168,13 @@ const Sequence& demo_sequence() {
   return s;
 }
 
-void demo_template_tracker(benchmark::State& state, bool weights) {
-  const Sequence& s = demo_sequence();
-  tracking::TemplateTrackerOptions o;
-  o.use_depth_weights = weights;
-  tracking::DynamicTemplateTracker t(o);
-  t.initialise(s.rgb[0], s.depth[0], s.box, s.point);
-  std::size_t k = 1;
-  for (auto _ : state) {
-    const auto& r = t.update(s.rgb[k], s.depth[k]);
-    benchmark::DoNotOptimize(r.x);
-    k = (k + 1) % s.rgb.size();
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["template_px"] = s.box.width * s.box.height;
-}
-void BM_DemoWeightedTemplate(benchmark::State& state) { demo_template_tracker(state, true); }
-void BM_DemoTemplate(benchmark::State& state) { demo_template_tracker(state, false); }
+void BM_DemoWeightedTemplate(benchmark::State& state) { template_tracker(state, demo_sequence(), true); }
+void BM_DemoTemplate(benchmark::State& state) { template_tracker(state, demo_sequence(), false); }
 BENCHMARK(BM_DemoWeightedTemplate)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DemoTemplate)->Unit(benchmark::kMicrosecond);
 #ifdef PERSPECTA_BENCH_OPENCV_TRACKERS
-void demo_opencv_tracker(benchmark::State& state, tracking::OpenCvTrackerKind kind) {
-  cv::setNumThreads(1);
-  const Sequence& s = demo_sequence();
-  tracking::OpenCvTracker t(kind);
-  t.initialise(s.rgb[0], s.depth[0], s.box, s.point);
-  std::size_t k = 1;
-  for (auto _ : state) {
-    const auto& r = t.update(s.rgb[k], s.depth[k]);
-    benchmark::DoNotOptimize(r.box.x);
-    k = (k + 1) % s.rgb.size();
-  }
-  state.SetItemsProcessed(state.iterations());
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-}
-void BM_DemoCsrt(benchmark::State& state) { demo_opencv_tracker(state, tracking::OpenCvTrackerKind::csrt); }
-void BM_DemoKcf(benchmark::State& state) { demo_opencv_tracker(state, tracking::OpenCvTrackerKind::kcf); }
+void BM_DemoCsrt(benchmark::State& state) { opencv_tracker(state, demo_sequence(), tracking::OpenCvTrackerKind::csrt); }
+void BM_DemoKcf(benchmark::State& state) { opencv_tracker(state, demo_sequence(), tracking::OpenCvTrackerKind::kcf); }
 BENCHMARK(BM_DemoCsrt)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DemoKcf)->Unit(benchmark::kMicrosecond);
 #endif
