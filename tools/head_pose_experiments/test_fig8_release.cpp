@@ -19,22 +19,13 @@
 
 #include <gtest/gtest.h>
 
+#include "../../tests/support/markdown_table.hpp"
 #include "perspecta/data.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-std::vector<std::string> cells(const std::string& row) {
-  std::vector<std::string> out;
-  std::stringstream ss(row);
-  std::string c;
-  std::getline(ss, c, '|');
-  while (std::getline(ss, c, '|')) {
-    const auto b = c.find_first_not_of(' '), e = c.find_last_not_of(' ');
-    if (b != std::string::npos) out.push_back(c.substr(b, e - b + 1));
-  }
-  return out;
-}
+using perspecta_test::markdown_cells;
 // The asserted cells: (row, column index) -> text, as docs/head_pose.md shows them.
 // Row "fig5 <method>": | forest | method | detected | yaw | pitch | centre | yaw at ±33° | ±20° | 0° | ms |
 // Row "fig8 <method>": | forest | method | far left | left | centre | right | far right | all |
@@ -194,7 +185,7 @@ std::map<std::string, std::vector<std::string>> rows_of(const std::string& fores
     if (line.rfind("### Fig. 8", 0) == 0) fig8 = true;
     if (line.rfind("### Against", 0) == 0) distance = true;
     if (line.rfind("| " + forest + " |", 0) != 0) continue;
-    const std::vector<std::string> c = cells(line);
+    const std::vector<std::string> c = markdown_cells(line);
     const std::string key = std::string(distance ? "distance " : fig8 ? "fig8 " : "fig5 ") + c[1];
     if (!rows.count(key)) rows[key] = c;
   }
@@ -308,7 +299,8 @@ const std::map<std::pair<std::string, std::string>, std::pair<std::string, std::
 };
 
 // `perspecta ab configs/experiments/biwi_robot_camera.yaml` (sensor.biwi -> sensor.reproject ->
-// head_pose.forest / head_pose.normalise -> eval.head_pose, 12 variants on 3 frames),
+// head_pose.forest / head_pose.normalise -> eval.head_pose; 4 estimators crossed with a sweep
+// over the distance, 12 variants on 3 frames),
 // tabulated by `perspecta-head-pose-experiments --biwi-from-ab`: every cell of the table.
 // Needs ${PERSPECTA_DATA}/fanelli-forest (frames and trees). About 1 s CPU, 5 s wall.
 TEST(BiwiRobotCamera, TableThroughPerspectaAb) {
@@ -331,7 +323,7 @@ TEST(BiwiRobotCamera, TableThroughPerspectaAb) {
   std::ifstream in(out);
   std::string line;
   while (std::getline(in, line)) {
-    const std::vector<std::string> c = cells(line);
+    const std::vector<std::string> c = markdown_cells(line);
     if (c.size() == 5 && (c[0] == "release" || c[0] == "own")) got[c[0]][{c[1], c[2]}] = {c[3], c[4]};
   }
   EXPECT_EQ(got["release"], kBiwiRelease);
@@ -348,7 +340,7 @@ TEST(BiwiRobotCamera, NotItsAbRunIsAClearError) {
   const std::string bin = std::string(PERSPECTA_BINARY_DIR) + "/bin/perspecta-head-pose-experiments";
   for (const auto& [folder, message] : std::vector<std::pair<std::string, std::string>>{
            {"nothing", "no " + (dir / "nothing" / "variants").string()},
-           {"run", "variant 'release_original' is not named <release|own>_<original|normalised>_<distance>m"}}) {
+           {"run", "variant folder 'release_original' is not named <release|own>_<original|normalised>_distance_m=<distance>"}}) {
     const std::string cmd = bin + " --biwi-from-ab " + (dir / folder).string() + " --docs " + (dir / "docs").string() +
                             " > /dev/null 2> " + err.string();
     const int status = std::system(cmd.c_str());
