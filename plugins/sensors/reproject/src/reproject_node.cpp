@@ -15,23 +15,19 @@ void ReprojectNode::setup(Spec& s) {
   s.input<HeadPoses>("truth", "its true heads in the source camera (e.g. sensor.biwi's truth)");
   s.output<RgbdFrame>("frame", "the frame as the virtual camera sees it (T_R_K = the virtual mount)");
   s.output<HeadPoses>("truth", "the true heads in the virtual camera");
-  s.param(p_.distance_m, "distance_m", "horizontal distance of the head ahead of the virtual robot root (m)", 2.0)
+  VirtualCameraParams& o = p_;
+  const VirtualCameraParams d;   // the defaults, declared once in VirtualCameraParams
+  s.param(o.distance_m, "distance_m", "horizontal distance of the head ahead of the virtual robot root (m)",
+          d.distance_m)
       .range(0.3, 10.0);
-  s.param(p_.height_m, "height_m", "virtual camera above the robot root (m; paper A: 0.575)", 0.575).range(-3.0, 3.0);
-  s.param(p_.pitch_deg, "pitch_deg", "virtual camera pitched down (degrees; paper A: 26)", 26.0).range(-89.0, 89.0);
-  s.param(K_, "intrinsics", "[fx, fy, cx, cy] of the virtual depth image (pixels)",
-          std::vector<double>{575.816, 575.816, 320.0, 240.0})
-      .size(4)
+  s.param(o.height_m, "height_m", "virtual camera above the robot root (m; paper A: 0.575)", d.height_m)
+      .range(-3.0, 3.0);
+  s.param(o.pitch_deg, "pitch_deg", "virtual camera pitched down (degrees; paper A: 26)", d.pitch_deg)
+      .range(-89.0, 89.0);
+  s.param(o.intrinsics, "intrinsics", "[fx, fy, cx, cy] of the virtual depth image (pixels)", d.intrinsics)
       .range(-10000.0, 10000.0);
-  s.param(width_, "width", "virtual image width (pixels)", 640).range(1, 8192);
-  s.param(height_, "height", "virtual image height (pixels)", 480).range(1, 8192);
-}
-
-void ReprojectNode::open(Context&) {
-  if (!(K_[0] > 0) || !(K_[1] > 0))
-    throw InvalidInput("sensor.reproject: intrinsics [fx, fy, cx, cy] must have fx, fy > 0, got fx = " +
-                       std::to_string(K_[0]) + ", fy = " + std::to_string(K_[1]));
-  p_.intrinsics = Intrinsics{K_[0], K_[1], K_[2], K_[3], width_, height_};
+  s.param(o.intrinsics.width, "width", "virtual image width (pixels)", d.intrinsics.width).range(1, 8192);
+  s.param(o.intrinsics.height, "height", "virtual image height (pixels)", d.intrinsics.height).range(1, 8192);
 }
 
 void ReprojectNode::process(Context& c) {

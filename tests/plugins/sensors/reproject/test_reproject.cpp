@@ -113,7 +113,9 @@ TEST(ReprojectNode, BadInputIsAClearError) {
     h.open();
     FAIL() << "fx = 0 accepted";
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("fx = 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fx, fy (the first two of [fx, fy, cx, cy]) must be positive, got [0, 575]"),
+              std::string::npos)
+        << e.what();
   }
   perspecta::testing::Harness far(std::make_unique<ReprojectNode>());
   far.param("distance_m", 50.0);

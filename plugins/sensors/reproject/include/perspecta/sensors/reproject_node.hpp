@@ -2,8 +2,6 @@
 // (virtual_camera.hpp; node class, the export is in node.cpp).
 #pragma once
 
-#include <vector>
-
 #include "perspecta/node.hpp"
 #include "perspecta/sensors/virtual_camera.hpp"
 
@@ -12,13 +10,14 @@ namespace perspecta::sensors {
 class ReprojectNode : public Node {
  public:
   void setup(Spec& s) override;
-  void open(Context& c) override;
   void process(Context& c) override;
+
+  // What the virtual camera is made with: the parameters, bound in place (their defaults are
+  // VirtualCameraParams').
+  const VirtualCameraParams& options() const { return p_; }
 
  private:
   VirtualCameraParams p_;
-  std::vector<double> K_;
-  int width_ = 640, height_ = 480;
 };
 
 }  // namespace perspecta::sensors
