@@ -18,20 +18,15 @@ class NormaliseNode final : public HeadPoseEstimator {
   HeadPoses estimate(const RgbdFrame& frame, const HeadPositions* skeleton) override;
 
   const ViewpointNormaliser& normaliser() const { return *normaliser_; }
+  // The options the normaliser runs with (at open): what the parameters bound, with the
+  // virtual camera made from virtual_focal_px and virtual_size.
+  NormaliserParams options() const;
 
  private:
   std::string inner_kind_;
   ParamTable inner_params_;
-  std::string mode_, anchor_;
-  double distance_m_ = 1.0;
-  std::string axis_ = "robot_x";
-  std::vector<double> origin_R_;
-  double crop_radius_m_ = 0.6, accept_radius_m_ = 0.3;
-  double min_head_height_m_ = -0.4, max_head_height_m_ = 1.5, max_range_m_ = 4.0;
-  int max_anchors_ = 6;
-  double virtual_focal_px_ = 575.816;
-  std::vector<double> virtual_size_;
-  int fill_holes_px_ = 2;
+  NormaliserParams params_;           // the parameters, bound in place (their defaults are the struct's)
+  std::vector<double> virtual_size_;  // width, height of params_.virtual_K (options())
   // Copies of the inner estimator (one per thread the run may use, at most one per anchor):
   // the anchors' passes run in parallel, each copy on one thread at a time.
   std::vector<std::unique_ptr<EmbeddedNode>> inners_;
