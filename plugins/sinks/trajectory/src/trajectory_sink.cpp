@@ -17,22 +17,32 @@ void TrajectorySink::setup(Spec& s) {
   s.optional_input<Trajectory>("reference_trajectory", "one reference to plot dashed (e.g. the true trajectory)");
   s.optional_input<Trajectory>("baseline", "a second trajectory to compare (e.g. learner.dtw_mean)");
   declare_output_folder(s);
+  // The sink's own parameters (their defaults are these declarations) ...
   s.param(name_, "name", "file stem of the written files", "generalised");
   s.param(format_, "format", "trajectory file format", "csv").choices({"csv", "yaml", "both"});
   s.param(plot_, "plot", "write <name>.png", true);
-  s.param(plot_mode_, "plot_mode", "path: a column against another; time: every column against time", "auto")
+  // ... and the plot's, bound into its options (their defaults are TrajectoryPlotOptions').
+  TrajectoryPlotOptions& o = plot_options_;
+  const TrajectoryPlotOptions d;
+  s.param(o.mode, "plot_mode", "path: a column against another; time: every column against time", d.mode)
       .choices({"auto", "path", "time"});
   s.param(x_column_, "x_column", "path plot: horizontal column (default the first)", "");
   s.param(y_column_, "y_column", "path plot: vertical column (default the second)", "");
-  s.param(unit_, "unit", "unit of the plotted positions", "m").choices({"m", "cm", "mm"});
+  s.param(o.unit, "unit", "unit of the plotted positions", d.unit).choices({"m", "cm", "mm"});
   s.param(title_, "title", "plot title", "");
-  s.param(width_, "width", "plot width in pixels", 900).range(200, 8000);
-  s.param(height_, "height", "plot height in pixels", 700).range(200, 8000);
+  s.param(o.width, "width", "plot width in pixels", d.width).range(200, 8000);
+  s.param(o.height, "height", "plot height in pixels", d.height).range(200, 8000);
   s.param(write_demos_, "write_demonstrations",
           "also write every demonstration as demonstrations/<index>.csv (readable by demos.csv)", false);
 }
 
 void TrajectorySink::open(Context& c) { folder_ = output_folder(c); }
+
+TrajectoryPlotOptions TrajectorySink::options() const {
+  TrajectoryPlotOptions o = plot_options_;
+  o.unit_scale = o.unit == "mm" ? 1000.0 : o.unit == "cm" ? 100.0 : 1.0;
+  return o;
+}
 
 void TrajectorySink::process(Context& c) {
   if (auto t = c.get_if<Trajectory>("trajectory")) result_ = t;
@@ -73,13 +83,8 @@ void TrajectorySink::finish(Context& c) {
   if (truth_) d.references.push_back(*truth_);
   if (baseline_) d.others.emplace_back(baseline_->name.empty() ? "baseline" : baseline_->name, *baseline_);
   d.result = *result_;
-  TrajectoryPlotOptions o;
+  TrajectoryPlotOptions o = options();
   o.title = title_.empty() ? c.node_name() : title_;
-  o.width = width_;
-  o.height = height_;
-  o.mode = plot_mode_;
-  o.unit = unit_;
-  o.unit_scale = unit_ == "mm" ? 1000.0 : unit_ == "cm" ? 100.0 : 1.0;
   if (truth_ && !references_) o.reference_label = truth_->name.empty() ? "reference" : truth_->name;
   auto column = [&](const std::string& name, int fallback) {
     if (name.empty()) return fallback;

@@ -11,6 +11,7 @@
 
 #include "perspecta/messages/trajectory.hpp"
 #include "perspecta/roles/sink.hpp"
+#include "perspecta/sinks/trajectory_plot.hpp"
 
 namespace perspecta::sinks {
 
@@ -25,11 +26,16 @@ class TrajectorySink : public Sink {
 
   // Files written by the last finish() (for tests and the run report).
   const std::vector<std::string>& written() const { return written_; }
+  // The plot's options as bound (plot_mode, unit, width, height), before finish() adds the
+  // title and the columns the trajectory names.
+  TrajectoryPlotOptions options() const;
 
  private:
-  std::string name_ = "generalised", format_ = "csv", plot_mode_ = "auto", x_column_, y_column_, unit_ = "m", title_;
-  bool plot_ = true, write_demos_ = false;
-  int width_ = 900, height_ = 700;
+  // The parameters, bound in setup: the sink's own (their defaults are the declarations) and
+  // the plot's (their defaults are TrajectoryPlotOptions').
+  std::string name_, format_, x_column_, y_column_, title_;
+  bool plot_{}, write_demos_{};
+  TrajectoryPlotOptions plot_options_;
   std::shared_ptr<const Trajectory> result_, baseline_, truth_;
   std::shared_ptr<const TrajectorySet> demos_, references_;
   std::vector<std::string> written_;
