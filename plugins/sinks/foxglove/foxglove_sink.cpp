@@ -23,12 +23,16 @@ void FoxgloveSink::setup(Spec& s) {
       "docs/foxglove.md.");
   declare_foxglove_inputs(s);
   s.output(kStats);
-  s.param(port_, "port", "TCP port to serve on (0: any free port; the bound one is logged, in `stats` and in port_file)",
-          8765)
+  // The server's options, bound in place (their defaults are FoxgloveServer::Options').
+  FoxgloveServer::Options& o = server_options_;
+  const FoxgloveServer::Options d;
+  s.param(o.port, "port",
+          "TCP port to serve on (0: any free port; the bound one is logged, in `stats` and in port_file)", d.port)
       .range(0, 65535);
-  s.param(address_, "address", "address to listen on (0.0.0.0: every interface; 127.0.0.1: this machine only)",
-          "0.0.0.0");
-  s.param(queue_, "queue", "message frames waiting per client; when full, that client's oldest frame is dropped", 8)
+  s.param(o.address, "address", "address to listen on (0.0.0.0: every interface; 127.0.0.1: this machine only)",
+          d.address);
+  s.param(queue_, "queue", "message frames waiting per client; when full, that client's oldest frame is dropped",
+          int(d.queue_limit))   // (an int here: the options hold a size_t)
       .range(1, 100000);
   s.param(port_file_, "port_file", "file the bound port is written to when the server listens (empty: none)", "")
       .output_path();
@@ -42,10 +46,7 @@ void FoxgloveSink::setup(Spec& s) {
 
 void FoxgloveSink::open(Context& c) {
   close();
-  FoxgloveServer::Options o;
-  o.address = address_;
-  o.port = port_;
-  o.queue_limit = static_cast<std::size_t>(queue_);
+  FoxgloveServer::Options o = options();
   o.name = "perspecta " + c.node_name();
   try {
     server_ = std::make_unique<FoxgloveServer>(o);
@@ -63,10 +64,16 @@ void FoxgloveSink::open(Context& c) {
     std::filesystem::rename(part, file, ec);
     if (ec) throw InvalidInput(c.node_name() + ": cannot write port_file " + file.string() + ": " + ec.message());
   }
-  c.log("sink.foxglove: serving Foxglove WebSocket on ws://" + address_ + ":" + std::to_string(bound_port_));
+  c.log("sink.foxglove: serving Foxglove WebSocket on ws://" + o.address + ":" + std::to_string(bound_port_));
   channel_of_topic_.clear();
   final_clients_.clear();
   ticks_ = 0;
+}
+
+FoxgloveServer::Options FoxgloveSink::options() const {
+  FoxgloveServer::Options o = server_options_;
+  o.queue_limit = static_cast<std::size_t>(queue_);
+  return o;
 }
 
 void FoxgloveSink::drain_log(Context& c) {

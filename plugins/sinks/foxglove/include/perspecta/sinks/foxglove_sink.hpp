@@ -27,15 +27,20 @@ class FoxgloveSink : public Sink {
   void close() override;
 
   int bound_port() const { return server_ ? server_->port() : 0; }
+  // The options the server is made with at open (its name aside): what the parameters bound.
+  FoxgloveServer::Options options() const;
 
  private:
   void drain_log(Context& c);
   Metrics stats(std::int64_t index) const;
 
-  int port_ = 8765, queue_ = 8;
-  std::string address_, port_file_;
+  // The parameters, bound in setup: the server's (their defaults are FoxgloveServer::Options')
+  // and the sink's own (their defaults are the declarations).
+  FoxgloveServer::Options server_options_;
+  int queue_{};
+  std::string port_file_;
   std::vector<std::string> wait_for_;
-  double wait_timeout_s_ = 30;
+  double wait_timeout_s_{};
   std::unique_ptr<FoxgloveServer> server_;
   std::map<std::string, std::uint32_t> channel_of_topic_;
   std::int64_t ticks_ = 0;
