@@ -238,24 +238,36 @@ void CloudMapNode::setup(Spec& s) {
   s.input<PointCloud>("cloud", "the frame's cloud (camera body frame K)");
   s.optional_input<RgbdFrame>("frame", "the frame whose T_W_R (has_world_pose) places the cloud; absent: a static robot");
   s.output<PointCloud>("map", "Omega in the current camera frame K (or R, see output_frame)");
-  s.param(p_.leaf_m, "leaf_m", "one point per voxel of this size (m)", 0.01).range(0.001, 1.0);
-  s.param(max_points_, "max_points", "memory bound: beyond it the least recently seen voxels are dropped", 2000000)
+  // The map's parameters, bound in place (their defaults are CloudMapParams').
+  CloudMapParams& o = p_;
+  const CloudMapParams d;
+  s.param(o.leaf_m, "leaf_m", "one point per voxel of this size (m)", d.leaf_m).range(0.001, 1.0);
+  s.param(max_points_, "max_points", "memory bound: beyond it the least recently seen voxels are dropped",
+          int(d.max_points))   // (an int here: the parameters hold a size_t)
       .range(1000, 100000000);
-  s.param(p_.max_range_m, "max_range_m", "points farther from the camera are not added (0: all)", 0.0).range(0, 100);
-  s.param(p_.icp, "icp", "refine each pose by ICP against the map (PCL)", false);
-  s.param(p_.icp_max_distance_m, "icp_max_distance_m", "ICP correspondence distance (m)", 0.05).range(0.001, 2.0);
-  s.param(p_.icp_iterations, "icp_iterations", "ICP iterations", 30).range(1, 500);
-  s.param(p_.icp_leaf_m, "icp_leaf_m", "clouds are thinned to this voxel size for ICP (m)", 0.03).range(0.002, 1.0);
-  s.param(p_.icp_range_m, "icp_range_m", "only points nearer than this to the camera take part in ICP (0: all)", 0.0)
+  s.param(o.max_range_m, "max_range_m", "points farther from the camera are not added (0: all)", d.max_range_m)
+      .range(0, 100);
+  s.param(o.icp, "icp", "refine each pose by ICP against the map (PCL)", d.icp);
+  s.param(o.icp_max_distance_m, "icp_max_distance_m", "ICP correspondence distance (m)", d.icp_max_distance_m)
+      .range(0.001, 2.0);
+  s.param(o.icp_iterations, "icp_iterations", "ICP iterations", d.icp_iterations).range(1, 500);
+  s.param(o.icp_leaf_m, "icp_leaf_m", "clouds are thinned to this voxel size for ICP (m)", d.icp_leaf_m)
+      .range(0.002, 1.0);
+  s.param(o.icp_range_m, "icp_range_m", "only points nearer than this to the camera take part in ICP (0: all)",
+          d.icp_range_m)
       .range(0.0, 100.0);
+  // The node's own (their defaults are these declarations).
   s.param(output_frame_, "output_frame", "frame of the emitted map", "K").choices({"K", "R"});
   s.param(colors_, "colors", "carry the points' colours", true);
 }
 
-void CloudMapNode::open(Context&) {
-  p_.max_points = std::size_t(max_points_);
-  map_ = std::make_unique<CloudMap>(p_);
+CloudMapParams CloudMapNode::options() const {
+  CloudMapParams p = p_;
+  p.max_points = std::size_t(max_points_);
+  return p;
 }
+
+void CloudMapNode::open(Context&) { map_ = std::make_unique<CloudMap>(options()); }
 
 void CloudMapNode::process(Context& c) {
   auto cloud = c.get<PointCloud>("cloud");

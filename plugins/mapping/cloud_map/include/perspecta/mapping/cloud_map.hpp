@@ -105,12 +105,16 @@ class CloudMapNode : public Node {
   void open(Context& c) override;
   void process(Context& c) override;
   const CloudMap* map() const { return map_.get(); }
+  // The parameters the map is made with at open: what the parameters bound.
+  CloudMapParams options() const;
 
  private:
+  // The parameters, bound in setup: the map's (their defaults are CloudMapParams') and the
+  // node's own (their defaults are the declarations).
   CloudMapParams p_;
-  int max_points_ = 2000000;
-  std::string output_frame_ = "K";
-  bool colors_ = true;
+  int max_points_{};
+  std::string output_frame_;
+  bool colors_{};
   std::unique_ptr<CloudMap> map_;
 };
 
