@@ -223,63 +223,82 @@ void TabletopNode::setup(Spec& s) {
                     "the objects found: centres in R, labels, bounding radii, ids stable across frames; confidence 0: "
                     "not observed in this frame, remembered at its last place");
   s.output<Metrics>("metrics", "per frame: what was found, and why nothing was (no_table: 1)");
+  // The detector's parameters are bound into its options (their defaults are DetectorOptions'),
+  // the learning classifier's into it (ObjectClassifier's); the rest are the node's own (their
+  // defaults are these declarations).
+  DetectorOptions& o = opt_;
+  const DetectorOptions d;
+  const ObjectClassifier dc;
   s.param(model_file_, "model", "classifier model (JSON); empty: the committed models/objects.json", "").input_file();
   s.param(classify_, "classify", "label clusters with the model (false: every cluster is 'object')", true);
-  s.param(opt_.track, "track", "keep object ids across frames (false: ids are the order of the frame's clusters)", true);
-  s.param(opt_.tracking.gate_m, "track_gate_m", "tracking: largest motion of an object between frames (m)", 0.1)
+  s.param(o.track, "track", "keep object ids across frames (false: ids are the order of the frame's clusters)",
+          d.track);
+  s.param(o.tracking.gate_m, "track_gate_m", "tracking: largest motion of an object between frames (m)",
+          d.tracking.gate_m)
       .range(0.001, 5.0);
-  s.param(opt_.tracking.reentry_m, "track_reentry_m",
-          "tracking: a lost object of the same label re-entering within this distance keeps its id (m)", 1.5)
+  s.param(o.tracking.reentry_m, "track_reentry_m",
+          "tracking: a lost object of the same label re-entering within this distance keeps its id (m)",
+          d.tracking.reentry_m)
       .range(0.0, 100.0);
-  s.param(opt_.tracking.remember_frames, "remember_frames",
+  s.param(o.tracking.remember_frames, "remember_frames",
           "tracking: an object seen before and now hidden from the camera stays at its last place this many frames "
           "(0: never)",
-          30)
+          d.tracking.remember_frames)
       .range(0, 100000);
   s.param(learn_to_, "learn_to", "learn a classifier from `truth` and write it here at the end (JSON)", "")
       .output_path();
   s.param(match_m_, "match_m", "learning: a cluster takes the label of the true object within this distance (m)", 0.08)
       .range(0.001, 1.0);
-  s.param(k_, "k", "learning: neighbours that vote", 3).range(1, 50);
-  s.param(max_distance_, "max_distance", "learning: farther than this (standardised) from every example: unknown", 3.0)
+  s.param(learning_.k, "k", "learning: neighbours that vote", dc.k).range(1, 50);
+  s.param(learning_.max_distance, "max_distance",
+          "learning: farther than this (standardised) from every example: unknown", dc.max_distance)
       .range(0.1, 100.0);
-  s.param(opt_.keep_unknown, "keep_unknown", "emit clusters no class fits, labelled 'unknown'", false);
-  s.param(opt_.ignore_labels, "ignore_labels",
+  s.param(o.keep_unknown, "keep_unknown", "emit clusters no class fits, labelled 'unknown'", d.keep_unknown);
+  s.param(o.ignore_labels, "ignore_labels",
           "classes that stand on the table but are not objects (the model learns occluders: boards, boxes)",
-          std::vector<std::string>{"occluder"});
-  s.param(opt_.segment.table_z_min_m, "table_z_min_m", "lowest table height searched, in R (m)", -0.6).range(-10, 10);
-  s.param(opt_.segment.table_z_max_m, "table_z_max_m", "highest table height searched, in R (m)", 0.4).range(-10, 10);
-  s.param(opt_.segment.max_range_m, "max_range_m", "points farther than this from R (horizontally) are ignored (m)", 3.0)
+          d.ignore_labels);
+  s.param(o.segment.table_z_min_m, "table_z_min_m", "lowest table height searched, in R (m)", d.segment.table_z_min_m)
+      .range(-10, 10);
+  s.param(o.segment.table_z_max_m, "table_z_max_m", "highest table height searched, in R (m)", d.segment.table_z_max_m)
+      .range(-10, 10);
+  s.param(o.segment.max_range_m, "max_range_m", "points farther than this from R (horizontally) are ignored (m)",
+          d.segment.max_range_m)
       .range(0.1, 100);
-  s.param(opt_.segment.min_table_width_m, "min_table_width_m",
-          "narrowest extent of the table's outline (m): a horizontal slice of a wall is not a table", 0.2)
+  s.param(o.segment.min_table_width_m, "min_table_width_m",
+          "narrowest extent of the table's outline (m): a horizontal slice of a wall is not a table",
+          d.segment.min_table_width_m)
       .range(0.0, 100.0);
-  s.param(opt_.segment.outline_margin_m, "outline_margin_m",
+  s.param(o.segment.outline_margin_m, "outline_margin_m",
           "object points up to this far outside the table's outline count as on it (m): the outline is the seen "
           "table, and objects at its far edge hide the table behind them",
-          0.0)
+          d.segment.outline_margin_m)
       .range(0.0, 1.0);
-  s.param(opt_.segment.plane_distance_m, "plane_distance_m", "inlier distance of the table plane (m)", 0.015)
+  s.param(o.segment.plane_distance_m, "plane_distance_m", "inlier distance of the table plane (m)",
+          d.segment.plane_distance_m)
       .range(0.001, 0.5);
-  s.param(opt_.segment.min_height_m, "min_height_m", "object points at least this far above the table (m)", 0.012)
+  s.param(o.segment.min_height_m, "min_height_m", "object points at least this far above the table (m)",
+          d.segment.min_height_m)
       .range(0.0, 1.0);
-  s.param(opt_.segment.max_height_m, "max_height_m", "object points at most this far above the table (m)", 0.45)
+  s.param(o.segment.max_height_m, "max_height_m", "object points at most this far above the table (m)",
+          d.segment.max_height_m)
       .range(0.01, 5.0);
-  s.param(opt_.segment.cluster_tolerance_m, "cluster_tolerance_m", "clustering distance (m): voxels of half this size join",
-          0.02)
+  s.param(o.segment.cluster_tolerance_m, "cluster_tolerance_m",
+          "clustering distance (m): voxels of half this size join", d.segment.cluster_tolerance_m)
       .range(0.001, 1.0);
-  s.param(opt_.segment.cluster_point_gap, "cluster_point_gap",
+  s.param(o.segment.cluster_point_gap, "cluster_point_gap",
           "clustering: neighbouring voxels join only when two of their points are within the voxel size (half of "
           "cluster_tolerance_m), so objects standing that far apart are not merged",
-          true);
-  s.param(opt_.segment.min_cluster_points, "min_cluster_points", "smallest cluster kept", 40).range(1, 10000000);
-  s.param(opt_.segment.person.min_head_height_m, "person_min_head_height_m",
+          d.segment.cluster_point_gap);
+  s.param(o.segment.min_cluster_points, "min_cluster_points", "smallest cluster kept", d.segment.min_cluster_points)
+      .range(1, 10000000);
+  s.param(o.segment.person.min_head_height_m, "person_min_head_height_m",
           "a head whose centre is over the table and less than this above it is an object taken for a head: it "
           "excludes nothing (m)",
-          0.15)
+          d.segment.person.min_head_height_m)
       .range(0.0, 2.0);
-  s.param(opt_.segment.person.radius_m, "person_radius_m",
-          "clusters with a point this close (horizontally) to a head centre are the person (m)", 0.3)
+  s.param(o.segment.person.radius_m, "person_radius_m",
+          "clusters with a point this close (horizontally) to a head centre are the person (m)",
+          d.segment.person.radius_m)
       .range(0.0, 2.0);
 }
 
@@ -296,9 +315,10 @@ void TabletopNode::open(Context& c) {
     classifier = std::make_shared<const ObjectClassifier>(ObjectClassifier::load(model));
   }
   detector_ = std::make_unique<TabletopDetector>(opt_, std::move(classifier));
-  learning_ = ObjectClassifier{};
-  learning_.k = k_;
-  learning_.max_distance = max_distance_;
+  ObjectClassifier fresh;   // no examples, the bound k and max_distance
+  fresh.k = learning_.k;
+  fresh.max_distance = learning_.max_distance;
+  learning_ = std::move(fresh);
   last_problem_.clear();
 }
 

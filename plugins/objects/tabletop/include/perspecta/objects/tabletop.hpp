@@ -140,12 +140,19 @@ class TabletopNode : public Node {
   void process(Context& c) override;
   void finish(Context& c) override;
 
+  // What the detector is made with at open, and the classifier learn_to learns into (its k
+  // and max_distance): what the parameters bound.
+  const DetectorOptions& options() const { return opt_; }
+  const ObjectClassifier& learning() const { return learning_; }
+
  private:
+  // The parameters, bound in setup: the detector's (their defaults are DetectorOptions'), the
+  // learning classifier's (ObjectClassifier's) and the node's own (their defaults are the
+  // declarations).
   DetectorOptions opt_;
   std::string model_file_, learn_to_;
-  double match_m_ = 0.08, max_distance_ = 3.0;
-  int k_ = 3;
-  bool classify_ = true;
+  double match_m_{};
+  bool classify_{};
   std::unique_ptr<TabletopDetector> detector_;
   ObjectClassifier learning_;
   std::string last_problem_;   // logged once per change
