@@ -36,22 +36,41 @@ class MultimodalLearner : public Node {
     s.output<TrajectorySet>("aligned", "the demonstrations as used for learning (end of stream)");
     s.output<Metrics>("metrics", "modes (the number of modes found) and silhouette (the cut's mean silhouette; NaN "
                                  "for one mode) at the end of the stream");
-    s.param(model_, "model", "the model learned per mode", "gmr").choices({"dtw_mean", "gmr", "promp"});
-    s.param(min_silhouette_, "min_silhouette", "split into modes only if the best cut's mean silhouette reaches this",
-            0.5)
+    // Bound in place into the learner's options (their defaults are MultimodalOptions' and its parts').
+    learning::MultimodalOptions& o = options_;
+    const learning::MultimodalOptions d;
+    s.param(o.model, "model", "the model learned per mode", d.model,
+            {{learning::ModeModel::dtw_mean, "dtw_mean"},
+             {learning::ModeModel::gmr, "gmr"},
+             {learning::ModeModel::promp, "promp"}});
+    s.param(o.modes.min_silhouette, "min_silhouette",
+            "split into modes only if the best cut's mean silhouette reaches this", d.modes.min_silhouette)
         .range(0.01, 1);
-    s.param(max_modes_, "max_modes", "most modes (1: a single model)", 4).range(1, 100);
-    s.param(start_sigma_, "start_sigma",
-            "promp: condition on the start with this standard deviation (column units; 0: the mode's mean)", 0.0)
+    s.param(o.modes.max_modes, "max_modes", "most modes (1: a single model)", d.modes.max_modes).range(1, 100);
+    s.param(o.start_sigma, "start_sigma",
+            "promp: condition on the start with this standard deviation (column units; 0: the mode's mean)",
+            d.start_sigma)
         .range(0, 1e6);
-    s.param(shift_to_start_, "shift_to_start",
+    s.param(o.shift_to_start, "shift_to_start",
             "reproductions not conditioned on the start (dtw_mean, gmr, promp with start_sigma 0): move the mode's "
             "trajectory to the start, the offset fading linearly to 0 at its end (false: the mode as learned)",
-            false);
-    s.param(components_, "components", "gmr: Gaussian components per mode", 8).range(1, 200);
-    s.param(basis_, "basis", "promp: basis functions", 20).range(2, 1000);
-    s.param(dtw_band_, "dtw_band", "Sakoe-Chiba band as a fraction of the longer sequence (-1: none)", -1.0)
+            d.shift_to_start);
+    s.param(o.gmr.gmm.components, "components", "gmr: Gaussian components per mode", d.gmr.gmm.components)
+        .range(1, 200);
+    s.param(o.promp.basis, "basis", "promp: basis functions", d.promp.basis).range(2, 1000);
+    // One band for the clustering and both models (options()).
+    s.param(o.modes.dtw_band, "dtw_band", "Sakoe-Chiba band as a fraction of the longer sequence (-1: none)",
+            d.modes.dtw_band)
         .range(-1, 1);
+  }
+
+  // The options the learner runs with (at the end of the stream, without the angle columns the
+  // demonstrations name): what the parameters bound, dtw_band shared by the modes, gmr and promp.
+  learning::MultimodalOptions options() const {
+    learning::MultimodalOptions o = options_;
+    o.gmr.dtw_band = o.modes.dtw_band;
+    o.promp.dtw_band = o.modes.dtw_band;
+    return o;
   }
 
   void open(Context& c) override { modes_file_ = c.output_dir() / "modes.yaml"; }
@@ -67,17 +86,7 @@ class MultimodalLearner : public Node {
   void finish(Context& c) override {
     if (demos_.empty()) throw InvalidInput(c.node_name() + ": no demonstration reached the learner");
     const std::vector<std::string> dims = demos_.front().dims;
-    learning::MultimodalOptions o;
-    o.modes.min_silhouette = min_silhouette_;
-    o.modes.max_modes = max_modes_;
-    o.modes.dtw_band = dtw_band_;
-    o.model = learning::parse_mode_model(model_, c.node_name());
-    o.gmr.gmm.components = components_;
-    o.gmr.dtw_band = dtw_band_;
-    o.promp.basis = basis_;
-    o.promp.dtw_band = dtw_band_;
-    o.start_sigma = start_sigma_;
-    o.shift_to_start = shift_to_start_;
+    learning::MultimodalOptions o = options();
     o.angle_columns = learning::angle_columns(dims);
     const learning::MultimodalResult r = learning::learn_multimodal(learning::to_demonstrations(demos_), o);
     TrajectorySet modes, reproductions, used;
@@ -122,10 +131,7 @@ class MultimodalLearner : public Node {
     out << "]\n";
   }
 
-  std::string model_ = "gmr";
-  double min_silhouette_ = 0.5, start_sigma_ = 0.0, dtw_band_ = -1.0;
-  bool shift_to_start_ = false;
-  int max_modes_ = 4, components_ = 8, basis_ = 20;
+  learning::MultimodalOptions options_;   // the parameters, bound in place (their defaults are the struct's)
   std::vector<Trajectory> demos_, starts_;
   std::filesystem::path modes_file_;
 };
