@@ -16,7 +16,7 @@ struct CsvDemoOptions {
   std::string time_column = "t";      // "" = no time column
   std::vector<std::string> columns;   // columns to read, in this order; empty = all but the time column
   double scale = 1.0;                 // multiplies the coordinates (0.001: millimetres to metres)
-  double rate_hz = 1.0;               // when the file has no time column
+  double rate_hz = 30.0;              // when the file has no time column (demos.csv's described default)
 };
 
 // Throws InvalidInput naming the file (and line) for a missing or unreadable file, an
