@@ -23,8 +23,9 @@ class LasaSource : public learning::DemonstrationSource {
   void open(Context& c) override { set_demonstrations(c, learning::read_lasa(file_, scale_), file_); }
 
  private:
+  // The parameters, bound in setup (their defaults are the declarations).
   std::string file_;
-  double scale_ = 0.001;
+  double scale_{};
 };
 
 }  // namespace perspecta
