@@ -7,19 +7,28 @@
 #include <gtest/gtest-spi.h>
 
 #include <functional>
+#include <iostream>
 #include <set>
 
 #include "described_defaults.hpp"
 #include "perspecta/core/describe.hpp"
 #include "perspecta/core/plugin_registry.hpp"
+#include "perspecta/head_pose/normalise_node.hpp"
+#include "perspecta/host/node_instance.hpp"
+#include "perspecta/learning/csv_source.hpp"
 #include "perspecta/learning/gmr_node.hpp"
 #include "perspecta/learning/hmm_keypoints_node.hpp"
+#include "perspecta/learning/multimodal_node.hpp"
 #include "perspecta/learning/promp_node.hpp"
-#include "perspecta/host/node_instance.hpp"
+#include "perspecta/mapping/cloud_map.hpp"
+#include "perspecta/objects/tabletop.hpp"
 #include "perspecta/pose/rgbd_object_pose_node.hpp"
 #include "perspecta/sensors/icl_nuim_player.hpp"
+#include "perspecta/sensors/reproject_node.hpp"
 #include "perspecta/sensors/rosbag2_player.hpp"
 #include "perspecta/sensors/tum_rgbd_player.hpp"
+#include "perspecta/sinks/foxglove_sink.hpp"
+#include "perspecta/sinks/trajectory_sink.hpp"
 #include "perspecta/tracking/template_tracker_node.hpp"
 #ifdef PERSPECTA_TEST_OPENNI2
 #include "perspecta/sensors/openni2_driver.hpp"
@@ -219,6 +228,150 @@ std::vector<Case> cases() {
                                  {"depth_scale_m", o.depth_scale_m}};
                },
                {"bag", "max_frames", "sequence", "cloud_stride"}});
+  c.push_back({"head_pose.normalise",
+               [] {
+                 head_pose::NormaliseNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const head_pose::NormaliserParams o = n->options();
+                 // The virtual camera is made from virtual_focal_px and virtual_size, centred.
+                 EXPECT_EQ(o.virtual_K.fy, o.virtual_K.fx);
+                 EXPECT_EQ(o.virtual_K.cx, o.virtual_K.width * 0.5);
+                 EXPECT_EQ(o.virtual_K.cy, o.virtual_K.height * 0.5);
+                 return RunsWith{
+                     {"mode", std::string(o.mode == head_pose::NormaliseMode::skeleton ? "skeleton" : "robot_frame")},
+                     {"anchor", std::string(o.anchor == head_pose::AnchorMode::fixed    ? "fixed"
+                                            : o.anchor == head_pose::AnchorMode::coarse ? "coarse"
+                                                                                        : "head_tops")},
+                     {"axis", std::string(o.axis == head_pose::ViewAxis::line_of_sight ? "line_of_sight" : "robot_x")},
+                     {"distance_m", o.distance_m},
+                     {"origin_R_m", list({o.origin_R.x(), o.origin_R.y(), o.origin_R.z()})},
+                     {"crop_radius_m", o.crop_radius_m},
+                     {"accept_radius_m", o.accept_radius_m},
+                     {"min_head_height_m", o.min_head_height_m},
+                     {"max_head_height_m", o.max_head_height_m},
+                     {"max_range_m", o.max_range_m},
+                     {"max_anchors", integer(o.max_anchors)},
+                     {"virtual_focal_px", o.virtual_K.fx},
+                     {"virtual_size", list({double(o.virtual_K.width), double(o.virtual_K.height)})},
+                     {"fill_holes_px", integer(o.splat.fill_holes_px)}};
+               },
+               // The wrapped estimator and its parameters: the node's own.
+               {"inner", "inner_params"}});
+  c.push_back({"sensor.reproject",
+               [] {
+                 sensors::ReprojectNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const sensors::VirtualCameraParams& o = n->options();
+                 const Intrinsics& K = o.intrinsics;
+                 return RunsWith{{"distance_m", o.distance_m},
+                                 {"height_m", o.height_m},
+                                 {"pitch_deg", o.pitch_deg},
+                                 {"intrinsics", list({K.fx, K.fy, K.cx, K.cy})},
+                                 {"width", integer(K.width)},
+                                 {"height", integer(K.height)}};
+               },
+               {}});
+  c.push_back({"mapping.cloud_map",
+               [] {
+                 mapping::CloudMapNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const mapping::CloudMapParams o = n->options();
+                 return RunsWith{{"leaf_m", o.leaf_m},
+                                 {"max_points", integer(int(o.max_points))},
+                                 {"max_range_m", o.max_range_m},
+                                 {"icp", o.icp},
+                                 {"icp_max_distance_m", o.icp_max_distance_m},
+                                 {"icp_iterations", integer(o.icp_iterations)},
+                                 {"icp_leaf_m", o.icp_leaf_m},
+                                 {"icp_range_m", o.icp_range_m}};
+               },
+               // What the node emits (the map's frame, its colours): the node's own.
+               {"output_frame", "colors"}});
+  c.push_back({"objects.tabletop",
+               [] {
+                 objects::TabletopNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const objects::DetectorOptions& o = n->options();
+                 const objects::TabletopOptions& g = o.segment;
+                 return RunsWith{{"track", o.track},
+                                 {"track_gate_m", o.tracking.gate_m},
+                                 {"track_reentry_m", o.tracking.reentry_m},
+                                 {"remember_frames", integer(o.tracking.remember_frames)},
+                                 {"keep_unknown", o.keep_unknown},
+                                 {"ignore_labels", o.ignore_labels},
+                                 {"table_z_min_m", g.table_z_min_m},
+                                 {"table_z_max_m", g.table_z_max_m},
+                                 {"max_range_m", g.max_range_m},
+                                 {"min_table_width_m", g.min_table_width_m},
+                                 {"outline_margin_m", g.outline_margin_m},
+                                 {"plane_distance_m", g.plane_distance_m},
+                                 {"min_height_m", g.min_height_m},
+                                 {"max_height_m", g.max_height_m},
+                                 {"cluster_tolerance_m", g.cluster_tolerance_m},
+                                 {"cluster_point_gap", g.cluster_point_gap},
+                                 {"min_cluster_points", integer(g.min_cluster_points)},
+                                 {"person_min_head_height_m", g.person.min_head_height_m},
+                                 {"person_radius_m", g.person.radius_m},
+                                 {"k", integer(n->learning().k)},
+                                 {"max_distance", n->learning().max_distance}};
+               },
+               // Files, and the label matching of learn_to: the node's own.
+               {"model", "classify", "learn_to", "match_m"}});
+  c.push_back({"learner.multimodal",
+               [] {
+                 MultimodalLearner* n;
+                 auto inst = bound_with_defaults(n);
+                 const learning::MultimodalOptions o = n->options();
+                 // One band for the clustering and both models.
+                 EXPECT_EQ(o.gmr.dtw_band, o.modes.dtw_band);
+                 EXPECT_EQ(o.promp.dtw_band, o.modes.dtw_band);
+                 return RunsWith{{"model", std::string(o.model == learning::ModeModel::dtw_mean ? "dtw_mean"
+                                                       : o.model == learning::ModeModel::promp  ? "promp"
+                                                                                                : "gmr")},
+                                 {"min_silhouette", o.modes.min_silhouette},
+                                 {"max_modes", integer(o.modes.max_modes)},
+                                 {"start_sigma", o.start_sigma},
+                                 {"shift_to_start", o.shift_to_start},
+                                 {"components", integer(o.gmr.gmm.components)},
+                                 {"basis", integer(o.promp.basis)},
+                                 {"dtw_band", o.modes.dtw_band}};
+               },
+               {}});
+  c.push_back({"demos.csv",
+               [] {
+                 CsvDemoSource* n;
+                 auto inst = bound_with_defaults(n);
+                 const learning::CsvDemoOptions& o = n->options();
+                 return RunsWith{{"time_column", o.time_column},
+                                 {"columns", o.columns},
+                                 {"scale", o.scale},
+                                 {"rate_hz", o.rate_hz}};
+               },
+               // The selection of the demonstration source: the node's own.
+               {"demonstrations"}});
+  c.push_back({"sink.trajectory",
+               [] {
+                 sinks::TrajectorySink* n;
+                 auto inst = bound_with_defaults(n);
+                 const sinks::TrajectoryPlotOptions o = n->options();
+                 return RunsWith{{"plot_mode", o.mode},
+                                 {"unit", o.unit},
+                                 {"width", integer(o.width)},
+                                 {"height", integer(o.height)}};
+               },
+               // What is written where, and the plot's title and columns (settled by the trajectory at the end).
+               {"path", "name", "format", "plot", "write_demonstrations", "title", "x_column", "y_column"}});
+  c.push_back({"sink.foxglove",
+               [] {
+                 sinks::FoxgloveSink* n;
+                 auto inst = bound_with_defaults(n);
+                 const sinks::FoxgloveServer::Options o = n->options();
+                 return RunsWith{{"port", integer(o.port)},
+                                 {"address", o.address},
+                                 {"queue", integer(int(o.queue_limit))}};
+               },
+               // The port file and the wait for subscribers: the sink's own.
+               {"port_file", "wait_for", "wait_timeout_s"}});
 #ifdef PERSPECTA_TEST_OPENNI2
   c.push_back({"sensor.openni2",
                [] {
@@ -247,6 +400,75 @@ TEST(DefaultsByBehaviour, EachConvertedKindRunsWithItsDescribedDefaults) {
     expect_runs_with_described(c.kind, perspecta_test::described_defaults(core::describe_text(registry, c.kind)),
                                c.runs_with(), c.own);
   }
+}
+
+// Kinds with parameters that have no case above, each with the reason. Excluded: the kinds whose
+// parameters are not an algorithm's options (what they configure is a connection, not a
+// computation). Not converted: kinds of this build that still lack an options() accessor (and some
+// still copy members into options); issue 14's "defaults declared once" holds for them only
+// through test_defaults.cpp (the bound value is the described default), not by behaviour yet.
+const std::map<std::string, std::string> kExcluded = {
+    {"dds.publish", "a DDS participant's QoS, domain and topic (transport/dds); no algorithm options"},
+    {"dds.subscribe", "a DDS participant's QoS, domain and topic (transport/dds); no algorithm options"},
+};
+const std::map<std::string, std::string> kNotConverted = {
+    {"calibration.floor_extrinsics", "binds 6 of 12 into its options; no options() accessor"},
+    {"demos.lasa", "no options struct: file, selection and scale go to read_lasa as they are"},
+    {"eval.head_pose", "no options struct (plugins/eval)"},
+    {"eval.perception", "binds into its options; no options() accessor (plugins/eval)"},
+    {"eval.sides", "no options struct (plugins/eval/sides: another engineer's area this session)"},
+    {"eval.tracking", "no options struct (plugins/eval)"},
+    {"eval.trajectory", "no options struct (plugins/eval)"},
+    {"eval.visibility", "no options struct (plugins/eval/visibility: another engineer's area this session)"},
+    {"head_pose.forest", "max_distance_m is copied into its options at open (plugins/head_pose/forest: another "
+                         "engineer's area this session)"},
+    {"head_pose.smooth", "binds into its options; no options() accessor"},
+    {"learner.dtw_mean", "no options struct: dtw_band goes to dtw_mean_trajectory as it is"},
+    {"occlusion.field_of_view", "tracer parameters of the SDK's occlusion role (plugins/occlusion: another "
+                                "engineer's area this session)"},
+    {"occlusion.octomap", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
+    {"occlusion.surface_march", "pixel_mrad is copied into its options (plugins/occlusion)"},
+    {"occlusion.voxel_traversal", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
+    {"perspective.matrix", "no options struct"},
+    {"perspective.mental_rotation", "binds 8 of 11 into its options; no options() accessor"},
+    {"sensor.biwi", "a dataset player (DatasetPlayer; sensors players: another engineer's area this session)"},
+    {"sensor.pcd_player", "a dataset player (DatasetPlayer; sensors players)"},
+    {"sensor.synthetic_demo", "binds 3 of 8 into its options; no options() accessor"},
+    {"sensor.synthetic_world", "sensors/synthetic_world: another engineer's area this session"},
+    {"sink.images", "binds 7 of 8 into its options; no options() accessor"},
+    {"sink.json", "no options struct"},
+    {"sink.mcap", "no options struct"},
+    {"sink.pcd", "no options struct"},
+    {"spatial.left_right", "no options struct"},
+    {"tracker.opencv", "binds 37 of 38 into its options; no options() accessor"},
+    {"truth.heads", "no options struct (plugins/truth/split)"},
+    {"truth.objects", "no options struct (plugins/truth/split)"},
+};
+
+// The cases above, the exclusions and the kinds not converted are every kind of the build that
+// has parameters, each in one of them: a new kind (or a new parameter of a kind without any) fails
+// here until it has a case or a reason.
+TEST(DefaultsByBehaviour, EveryKindWithParametersIsCoveredOrListedWithAReason) {
+  core::PluginRegistry registry;
+  for (const auto& p : core::PluginRegistry::default_search_path()) registry.add_path(p);
+  std::set<std::string> covered;
+  for (const auto& c : cases()) EXPECT_TRUE(covered.insert(c.kind).second) << c.kind << ": two cases";
+  std::set<std::string> with_parameters;
+  for (const auto& kind : registry.kinds())
+    if (!registry.create(kind, kind)->spec().params().empty()) with_parameters.insert(kind);
+  ASSERT_GE(with_parameters.size(), 20u) << "the build's plugins were not found";
+  for (const auto& kind : with_parameters) {
+    const int in = int(covered.count(kind)) + int(kExcluded.count(kind)) + int(kNotConverted.count(kind));
+    EXPECT_EQ(in, 1) << kind << (in == 0 ? ": has parameters but neither a case nor a reason it has none"
+                                         : ": in more than one of the cases, kExcluded and kNotConverted");
+  }
+  for (const auto* listed : {&kExcluded, &kNotConverted})
+    for (const auto& [kind, why] : *listed)
+      EXPECT_TRUE(with_parameters.count(kind) || !registry.has(kind))
+          << kind << " is listed (" << why << ") but has no parameters";
+  for (const auto& kind : covered) EXPECT_TRUE(with_parameters.count(kind)) << kind << ": a case without parameters";
+  std::cout << "[ coverage ] " << covered.size() << " kinds by behaviour, " << kExcluded.size() << " excluded, "
+            << kNotConverted.size() << " not converted, of " << with_parameters.size() << " with parameters\n";
 }
 
 // The bug this test is for, planted: the declared default (5) reaches the member, but the
