@@ -16,6 +16,10 @@ class SmoothNode final : public Node {
   void open(Context&) override;
   void process(Context& c) override;
 
+  // What the smoother is made with at open: the parameters, bound in place (their defaults are
+  // SmootherParams').
+  const SmootherParams& options() const { return params_; }
+
  private:
   SmootherParams params_;
   std::unique_ptr<HeadPoseSmoother> smoother_;
