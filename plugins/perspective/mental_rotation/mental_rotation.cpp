@@ -162,26 +162,35 @@ void MentalRotationNode::setup(Spec& s) {
   s.param(person_id_, "person_id", "whose head-frame cloud is emitted on cloud_H (-1: the first person)", -1)
       .range(-1, 1e6);
   s.param(render_, "render", "render the views (false: only cloud_H)", true);
-  s.param(opt_.width, "width", "view width (pixels)", 640).range(16, 8192);
-  s.param(opt_.height, "height", "view height (pixels)", 480).range(16, 8192);
-  s.param(opt_.horizontal_fov_deg, "horizontal_fov_deg", "horizontal field of view of the view (degrees)", 90.0)
+  // Bound in place (their defaults are ViewOptions').
+  ViewOptions& o = opt_;
+  const ViewOptions d;
+  s.param(o.width, "width", "view width (pixels)", d.width).range(16, 8192);
+  s.param(o.height, "height", "view height (pixels)", d.height).range(16, 8192);
+  s.param(o.horizontal_fov_deg, "horizontal_fov_deg", "horizontal field of view of the view (degrees)",
+          d.horizontal_fov_deg)
       .range(1.0, 179.0);
-  s.param(opt_.min_depth_m, "min_depth_m", "points nearer than this along the gaze are skipped (own face)", 0.1)
+  s.param(o.min_depth_m, "min_depth_m", "points nearer than this along the gaze are skipped (own face)", d.min_depth_m)
       .range(0.0, 10.0);
-  s.param(opt_.max_depth_m, "max_depth_m", "points farther than this are skipped", 12.0).range(0.1, 1000.0);
-  s.param(opt_.point_spacing_m, "point_spacing_m", "expected spacing of the cloud's points (sets the splat size)",
-          0.01)
+  s.param(o.max_depth_m, "max_depth_m", "points farther than this are skipped", d.max_depth_m).range(0.1, 1000.0);
+  s.param(o.point_spacing_m, "point_spacing_m", "expected spacing of the cloud's points (sets the splat size)",
+          d.point_spacing_m)
       .range(0.0, 1.0);
-  s.param(opt_.max_splat_px, "max_splat_px", "largest splat half-size (pixels)", 8).range(0, 64);
-  s.param(opt_.fill_holes, "fill_holes", "fill pixels enclosed by nearer neighbours", true);
-  s.param(background_, "background", "background colour [B, G, R]", std::vector<double>{40, 40, 40})
+  s.param(o.max_splat_px, "max_splat_px", "largest splat half-size (pixels)", d.max_splat_px).range(0, 64);
+  s.param(o.fill_holes, "fill_holes", "fill pixels enclosed by nearer neighbours", d.fill_holes);
+  s.param(background_, "background", "background colour [B, G, R]",
+          std::vector<double>{double(d.background[0]), double(d.background[1]), double(d.background[2])})
       .range(0, 255)
       .size(3);
 }
 
-void MentalRotationNode::open(Context&) {
-  for (int k = 0; k < 3; ++k) opt_.background[std::size_t(k)] = std::uint8_t(std::lround(background_[std::size_t(k)]));
+ViewOptions MentalRotationNode::options() const {
+  ViewOptions o = opt_;
+  for (int k = 0; k < 3; ++k) o.background[std::size_t(k)] = std::uint8_t(std::lround(background_[std::size_t(k)]));
+  return o;
 }
+
+void MentalRotationNode::open(Context&) { opt_ = options(); }
 
 void MentalRotationNode::process(Context& c) {
   auto cloud = c.get<PointCloud>("cloud");

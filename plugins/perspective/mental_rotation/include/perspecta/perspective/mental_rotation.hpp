@@ -65,11 +65,17 @@ class MentalRotationNode : public Node {
   void open(Context& c) override;
   void process(Context& c) override;
 
+  // What the views are rendered with: the parameters, bound in place (their defaults are
+  // ViewOptions'), the background colour from `background`.
+  ViewOptions options() const;
+
  private:
+  // The parameters, bound in setup: the view's (their defaults are ViewOptions') and the
+  // node's own (their defaults are the declarations).
   ViewOptions opt_;
-  std::vector<double> background_{40, 40, 40};
-  int person_id_ = -1;
-  bool render_ = true;
+  std::vector<double> background_;
+  int person_id_{};
+  bool render_{};
 };
 
 }  // namespace perspecta::perspective
