@@ -92,13 +92,17 @@ void FloorExtrinsicsNode::setup(Spec& s) {
   s.param(height_m_, "height_m", "rough height of the camera above the robot root R (m)", 0.575).range(-10, 10);
   s.param(forward_m_, "forward_m", "offset of the camera ahead of R (m), kept", 0.0).range(-10, 10);
   s.param(yaw_deg_, "yaw_deg", "yaw of the camera in R (degrees), kept", 0.0).range(-180, 180);
-  s.param(opt_.root_height_m, "root_height_m", "the robot root R above the floor (m)", 0.85).range(-10, 10);
-  s.param(opt_.distance_m, "distance_m", "RANSAC inlier distance (m)", 0.02).range(0.001, 1.0);
-  s.param(opt_.max_angle_deg, "max_angle_deg", "the floor's normal within this of the rough vertical (degrees)", 15.0)
+  // Bound in place (their defaults are FloorFitOptions').
+  FloorFitOptions& o = opt_;
+  const FloorFitOptions d;
+  s.param(o.root_height_m, "root_height_m", "the robot root R above the floor (m)", d.root_height_m).range(-10, 10);
+  s.param(o.distance_m, "distance_m", "RANSAC inlier distance (m)", d.distance_m).range(0.001, 1.0);
+  s.param(o.max_angle_deg, "max_angle_deg", "the floor's normal within this of the rough vertical (degrees)",
+          d.max_angle_deg)
       .range(0.1, 89.0);
-  s.param(opt_.band_m, "band_m", "only points within this of the expected floor height (m)", 0.3).range(0.01, 10.0);
-  s.param(opt_.iterations, "iterations", "RANSAC iterations", 500).range(1, 100000);
-  s.param(opt_.min_inliers, "min_inliers", "fewest floor points accepted", 500).range(3, 10000000);
+  s.param(o.band_m, "band_m", "only points within this of the expected floor height (m)", d.band_m).range(0.01, 10.0);
+  s.param(o.iterations, "iterations", "RANSAC iterations", d.iterations).range(1, 100000);
+  s.param(o.min_inliers, "min_inliers", "fewest floor points accepted", d.min_inliers).range(3, 10000000);
   s.param(mode_, "mode", "once: estimate until found, then hold; every_frame: re-estimate each frame", "once")
       .choices({"once", "every_frame"});
 }

@@ -50,10 +50,16 @@ class FloorExtrinsicsNode : public Node {
   void open(Context& c) override;
   void process(Context& c) override;
 
+  // What the floor is fitted with: the parameters, bound in place (their defaults are
+  // FloorFitOptions').
+  const FloorFitOptions& options() const { return opt_; }
+
  private:
+  // The parameters, bound in setup: the fit's (their defaults are FloorFitOptions') and the
+  // node's own, the rough mounting (their defaults are the declarations).
   FloorFitOptions opt_;
-  std::string initial_ = "params", mode_ = "once";
-  double tilt_deg_ = 26.0, height_m_ = 0.575, forward_m_ = 0.0, yaw_deg_ = 0.0;
+  std::string initial_, mode_;
+  double tilt_deg_{}, height_m_{}, forward_m_{}, yaw_deg_{};
   std::optional<FloorExtrinsics> held_;
   bool warned_ = false;
 };
