@@ -223,11 +223,15 @@ void PerceptionEvaluator::configure(Spec& s) {
   s.input<HeadPoses>("heads", "the heads P was built from");
   s.input<Objects>("objects", "the objects P was built from");
   s.input<SceneTruth>("truth", "ground truth with exact visibility and sides");
-  s.param(m_.head_radius_m, "head_radius_m", "largest nose-tip distance of a matched head (m)", 0.25).range(0.0, 5.0);
-  s.param(m_.object_radius_m, "object_radius_m", "largest centre distance of a matched object (m)", 0.08)
+  // Bound in place (their defaults are PerceptionMatching's).
+  PerceptionMatching& o = m_;
+  const PerceptionMatching d;
+  s.param(o.head_radius_m, "head_radius_m", "largest nose-tip distance of a matched head (m)", d.head_radius_m)
       .range(0.0, 5.0);
-  s.param(m_.person_radius_m, "person_radius_m",
-          "a spurious object this close (horizontally) to a true head counts as a person part (m)", 0.35)
+  s.param(o.object_radius_m, "object_radius_m", "largest centre distance of a matched object (m)", d.object_radius_m)
+      .range(0.0, 5.0);
+  s.param(o.person_radius_m, "person_radius_m",
+          "a spurious object this close (horizontally) to a true head counts as a person part (m)", d.person_radius_m)
       .range(0.0, 5.0);
 }
 

@@ -63,6 +63,9 @@ class PerceptionEvaluator : public Evaluator {
   PerceptionEvaluator() : Evaluator("per-frame figures of every stage; at the end the whole run's (final)") {}
   void open(Context& c) override;
   const PerceptionScore& totals() const { return totals_; }
+  // What heads, objects and people are matched with: the parameters, bound in place (their
+  // defaults are PerceptionMatching's).
+  const PerceptionMatching& options() const { return m_; }
 
  protected:
   void configure(Spec& s) override;
