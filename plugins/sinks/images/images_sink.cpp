@@ -28,19 +28,23 @@ void ImagesSink::setup(Spec& s) {
   s.param(write_, "write", "pictures to write: overlay, depth, topdown, images",
           std::vector<std::string>{"overlay", "depth", "topdown", "images"})
       .choices({"overlay", "depth", "topdown", "images"});
-  s.param(opt_.gaze_length_m, "gaze_length_m", "length of the drawn gaze arrows (m)", 0.5).range(0.01, 10);
-  s.param(opt_.head_radius_m, "head_radius_m", "drawn head radius (m)", 0.09).range(0.01, 1);
-  s.param(opt_.depth_range_m, "depth_range_m", "[min, max] of the depth colour scale (m); empty = automatic",
-          std::vector<double>{})
+  // Bound in place (their defaults are DrawingOptions').
+  DrawingOptions& o = opt_;
+  const DrawingOptions d;
+  s.param(o.gaze_length_m, "gaze_length_m", "length of the drawn gaze arrows (m)", d.gaze_length_m).range(0.01, 10);
+  s.param(o.head_radius_m, "head_radius_m", "drawn head radius (m)", d.head_radius_m).range(0.01, 1);
+  s.param(o.depth_range_m, "depth_range_m", "[min, max] of the depth colour scale (m); empty = automatic",
+          d.depth_range_m)
       .range(0, 100);
-  s.param(opt_.topdown_extent_m, "topdown_extent_m",
+  s.param(o.topdown_extent_m, "topdown_extent_m",
           "[x_min, x_max, y_min, y_max] of the top-down plot in R (m); empty = fitted to the content",
-          std::vector<double>{})
+          d.topdown_extent_m)
       .range(-1000, 1000);
-  s.param(opt_.topdown_size_px, "topdown_size_px", "side of the top-down plot (pixels)", 800).range(200, 4000);
-  s.param(opt_.min_width_px, "min_width_px", "smaller camera images are enlarged to at least this width", 640)
+  s.param(o.topdown_size_px, "topdown_size_px", "side of the top-down plot (pixels)", d.topdown_size_px)
+      .range(200, 4000);
+  s.param(o.min_width_px, "min_width_px", "smaller camera images are enlarged to at least this width", d.min_width_px)
       .range(1, 8000);
-  s.param(opt_.cloud_points_max, "cloud_points_max", "cloud points drawn in the top-down plot", 40000)
+  s.param(o.cloud_points_max, "cloud_points_max", "cloud points drawn in the top-down plot", d.cloud_points_max)
       .range(0, 10000000);
 }
 

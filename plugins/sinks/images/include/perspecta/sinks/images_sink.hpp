@@ -16,6 +16,10 @@ class ImagesSink : public Sink {
   void open(Context& c) override;
   void process(Context& c) override;
 
+  // What the pictures are drawn with: the parameters, bound in place (their defaults are
+  // DrawingOptions').
+  const DrawingOptions& options() const { return opt_; }
+
  private:
   std::vector<std::string> write_;
   DrawingOptions opt_;
