@@ -16,16 +16,21 @@ namespace perspecta::sensors {
 class SyntheticDemoSource final : public SensorDriver {
  public:
   void open(Context& c) override;
+  // What the world is rendered with: the parameters, bound in place (their defaults are
+  // DemoWorldOptions').
+  const DemoWorldOptions& options() const { return world_options_; }
 
  protected:
   void configure(Spec& s) override;
   std::shared_ptr<const RgbdFrame> grab(Context& c) override;
 
  private:
-  int demonstrations_ = 5, first_ = 0;
-  DemoWorldOptions world_options_;   // clutter_objects, supersample, noise: bound in place
-  double selection_margin_ = 0.15, click_jitter_px_ = 1.0;
-  double spatial_variation_ = 1.0;
+  // The parameters, bound in setup: the world's (clutter_objects, supersample, noise; their
+  // defaults are DemoWorldOptions') and the source's own (their defaults are the declarations).
+  int demonstrations_{}, first_{};
+  DemoWorldOptions world_options_;
+  double selection_margin_{}, click_jitter_px_{};
+  double spatial_variation_{};
   std::unique_ptr<DemoWorld> world_;
   std::vector<std::vector<DemoSample>> demos_;
   std::uint64_t seed_ = 0;
