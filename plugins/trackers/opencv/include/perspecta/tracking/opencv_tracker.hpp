@@ -99,12 +99,17 @@ class OpenCvTrackerNode final : public Tracker {
   void initialise(const RgbdFrame& frame, const Rect& box, const Eigen::Vector2d& point) override;
   ObjectTrack update(const RgbdFrame& frame) override;
 
+  // Which tracker runs and with what: the parameters, bound in place (the settings' defaults
+  // are the structs', OpenCV's own; the algorithm's is its declaration).
+  OpenCvTrackerKind algorithm() const { return algorithm_; }
+  const OpenCvTrackerSettings& options() const { return settings_; }
+
  protected:
   void configure(Spec& s) override;
   void open(Context& c) override;
 
  private:
-  OpenCvTrackerKind algorithm_ = OpenCvTrackerKind::csrt;
+  OpenCvTrackerKind algorithm_{};
   OpenCvTrackerSettings settings_;
   std::unique_ptr<OpenCvTracker> tracker_;
 };
