@@ -13,7 +13,10 @@
 #include "described_defaults.hpp"
 #include "perspecta/core/describe.hpp"
 #include "perspecta/core/plugin_registry.hpp"
+#include "perspecta/calibration/floor_extrinsics.hpp"
+#include "perspecta/eval/perception_eval.hpp"
 #include "perspecta/head_pose/normalise_node.hpp"
+#include "perspecta/head_pose/smooth_node.hpp"
 #include "perspecta/host/node_instance.hpp"
 #include "perspecta/learning/csv_source.hpp"
 #include "perspecta/learning/gmr_node.hpp"
@@ -22,14 +25,19 @@
 #include "perspecta/learning/promp_node.hpp"
 #include "perspecta/mapping/cloud_map.hpp"
 #include "perspecta/objects/tabletop.hpp"
+#include "perspecta/perspective/mental_rotation.hpp"
 #include "perspecta/pose/rgbd_object_pose_node.hpp"
 #include "perspecta/sensors/icl_nuim_player.hpp"
 #include "perspecta/sensors/reproject_node.hpp"
 #include "perspecta/sensors/rosbag2_player.hpp"
+#include "perspecta/sensors/synthetic_demo_source.hpp"
 #include "perspecta/sensors/tum_rgbd_player.hpp"
 #include "perspecta/sinks/foxglove_sink.hpp"
 #include "perspecta/sinks/trajectory_sink.hpp"
 #include "perspecta/tracking/template_tracker_node.hpp"
+#ifdef PERSPECTA_TEST_OPENCV_TRACKER
+#include "perspecta/tracking/opencv_tracker.hpp"
+#endif
 #ifdef PERSPECTA_TEST_OPENNI2
 #include "perspecta/sensors/openni2_driver.hpp"
 #endif
@@ -372,6 +380,127 @@ std::vector<Case> cases() {
                },
                // The port file and the wait for subscribers: the sink's own.
                {"port_file", "wait_for", "wait_timeout_s"}});
+  c.push_back({"head_pose.smooth",
+               [] {
+                 head_pose::SmoothNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const head_pose::SmootherParams& o = n->options();
+                 return RunsWith{{"fps", o.fps},
+                                 {"position_noise_m", o.position_noise_m},
+                                 {"angle_noise_deg", o.angle_noise_deg},
+                                 {"acceleration_m_s2", o.acceleration_m_s2},
+                                 {"angular_acceleration_deg_s2", o.angular_acceleration_deg_s2},
+                                 {"initial_speed_m_s", o.initial_speed_m_s},
+                                 {"initial_rate_deg_s", o.initial_rate_deg_s},
+                                 {"gate_m", o.gate_m},
+                                 {"max_missed", integer(o.max_missed)}};
+               },
+               {}});
+  c.push_back({"perspective.mental_rotation",
+               [] {
+                 perspective::MentalRotationNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const perspective::ViewOptions o = n->options();
+                 return RunsWith{{"width", integer(o.width)},
+                                 {"height", integer(o.height)},
+                                 {"horizontal_fov_deg", o.horizontal_fov_deg},
+                                 {"min_depth_m", o.min_depth_m},
+                                 {"max_depth_m", o.max_depth_m},
+                                 {"point_spacing_m", o.point_spacing_m},
+                                 {"max_splat_px", integer(o.max_splat_px)},
+                                 {"fill_holes", o.fill_holes},
+                                 {"background", list({double(o.background[0]), double(o.background[1]),
+                                                      double(o.background[2])})}};
+               },
+               // Which person's cloud is emitted, and whether views are rendered: the node's own.
+               {"person_id", "render"}});
+  c.push_back({"calibration.floor_extrinsics",
+               [] {
+                 calibration::FloorExtrinsicsNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const calibration::FloorFitOptions& o = n->options();
+                 return RunsWith{{"root_height_m", o.root_height_m},
+                                 {"distance_m", o.distance_m},
+                                 {"max_angle_deg", o.max_angle_deg},
+                                 {"band_m", o.band_m},
+                                 {"iterations", integer(o.iterations)},
+                                 {"min_inliers", integer(o.min_inliers)}};
+               },
+               // The rough mounting the fit starts from, and when it runs: the node's own.
+               {"initial", "tilt_deg", "height_m", "forward_m", "yaw_deg", "mode"}});
+  c.push_back({"eval.perception",
+               [] {
+                 eval::PerceptionEvaluator* n;
+                 auto inst = bound_with_defaults(n);
+                 const eval::PerceptionMatching& o = n->options();
+                 return RunsWith{{"head_radius_m", o.head_radius_m},
+                                 {"object_radius_m", o.object_radius_m},
+                                 {"person_radius_m", o.person_radius_m}};
+               },
+               {}});
+  c.push_back({"sensor.synthetic_demo",
+               [] {
+                 sensors::SyntheticDemoSource* n;
+                 auto inst = bound_with_defaults(n);
+                 const sensors::DemoWorldOptions& o = n->options();
+                 return RunsWith{{"clutter_objects", integer(o.clutter_objects)},
+                                 {"noise", o.noise},
+                                 {"supersample", integer(o.supersample)}};
+               },
+               // The demonstrations (how many, which, how varied) and the simulated selection: the source's
+               // own; cloud_stride: the sensor role's (SensorDriver).
+               {"cloud_stride", "demonstrations", "first_demonstration", "selection_margin", "spatial_variation",
+                "click_jitter_px"}});
+#ifdef PERSPECTA_TEST_OPENCV_TRACKER
+  c.push_back({"tracker.opencv",
+               [] {
+                 tracking::OpenCvTrackerNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const tracking::KcfSettings& k = n->options().kcf;
+                 const tracking::CsrtSettings& c = n->options().csrt;
+                 return RunsWith{
+                                 {"algorithm",
+                                  std::string(n->algorithm() == tracking::OpenCvTrackerKind::kcf ? "kcf" : "csrt")},
+                                 {"kcf_detect_thresh", k.detect_thresh},
+                                 {"kcf_sigma", k.sigma},
+                                 {"kcf_lambda", k.lambda},
+                                 {"kcf_interp_factor", k.interp_factor},
+                                 {"kcf_output_sigma_factor", k.output_sigma_factor},
+                                 {"kcf_pca_learning_rate", k.pca_learning_rate},
+                                 {"kcf_resize", k.resize},
+                                 {"kcf_max_patch_size", integer(k.max_patch_size)},
+                                 {"kcf_split_coeff", k.split_coeff},
+                                 {"kcf_wrap_kernel", k.wrap_kernel},
+                                 {"kcf_compress_feature", k.compress_feature},
+                                 {"kcf_compressed_size", integer(k.compressed_size)},
+                                 {"kcf_features", k.features},
+                                 {"kcf_compressed_features", k.compressed_features},
+                                 {"csrt_use_hog", c.use_hog},
+                                 {"csrt_use_color_names", c.use_color_names},
+                                 {"csrt_use_gray", c.use_gray},
+                                 {"csrt_use_rgb", c.use_rgb},
+                                 {"csrt_use_channel_weights", c.use_channel_weights},
+                                 {"csrt_use_segmentation", c.use_segmentation},
+                                 {"csrt_window_function", c.window_function},
+                                 {"csrt_kaiser_alpha", c.kaiser_alpha},
+                                 {"csrt_cheb_attenuation", c.cheb_attenuation},
+                                 {"csrt_padding", c.padding},
+                                 {"csrt_template_size", c.template_size},
+                                 {"csrt_gsl_sigma", c.gsl_sigma},
+                                 {"csrt_filter_lr", c.filter_lr},
+                                 {"csrt_weights_lr", c.weights_lr},
+                                 {"csrt_admm_iterations", integer(c.admm_iterations)},
+                                 {"csrt_histogram_bins", integer(c.histogram_bins)},
+                                 {"csrt_histogram_lr", c.histogram_lr},
+                                 {"csrt_background_ratio", integer(c.background_ratio)},
+                                 {"csrt_number_of_scales", integer(c.number_of_scales)},
+                                 {"csrt_scale_step", c.scale_step},
+                                 {"csrt_scale_lr", c.scale_lr},
+                                 {"csrt_scale_sigma_factor", c.scale_sigma_factor},
+                                 {"csrt_psr_threshold", c.psr_threshold}};
+               },
+               {"init_rect", "init_point"}});
+#endif
 #ifdef PERSPECTA_TEST_OPENNI2
   c.push_back({"sensor.openni2",
                [] {
@@ -412,17 +541,14 @@ const std::map<std::string, std::string> kExcluded = {
     {"dds.subscribe", "a DDS participant's QoS, domain and topic (transport/dds); no algorithm options"},
 };
 const std::map<std::string, std::string> kNotConverted = {
-    {"calibration.floor_extrinsics", "binds 6 of 12 into its options; no options() accessor"},
     {"demos.lasa", "no options struct: file, selection and scale go to read_lasa as they are"},
     {"eval.head_pose", "no options struct (plugins/eval)"},
-    {"eval.perception", "binds into its options; no options() accessor (plugins/eval)"},
     {"eval.sides", "no options struct (plugins/eval/sides: another engineer's area this session)"},
     {"eval.tracking", "no options struct (plugins/eval)"},
     {"eval.trajectory", "no options struct (plugins/eval)"},
     {"eval.visibility", "no options struct (plugins/eval/visibility: another engineer's area this session)"},
     {"head_pose.forest", "max_distance_m is copied into its options at open (plugins/head_pose/forest: another "
                          "engineer's area this session)"},
-    {"head_pose.smooth", "binds into its options; no options() accessor"},
     {"learner.dtw_mean", "no options struct: dtw_band goes to dtw_mean_trajectory as it is"},
     {"occlusion.field_of_view", "tracer parameters of the SDK's occlusion role (plugins/occlusion: another "
                                 "engineer's area this session)"},
@@ -430,17 +556,15 @@ const std::map<std::string, std::string> kNotConverted = {
     {"occlusion.surface_march", "pixel_mrad is copied into its options (plugins/occlusion)"},
     {"occlusion.voxel_traversal", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
     {"perspective.matrix", "no options struct"},
-    {"perspective.mental_rotation", "binds 8 of 11 into its options; no options() accessor"},
     {"sensor.biwi", "a dataset player (DatasetPlayer; sensors players: another engineer's area this session)"},
     {"sensor.pcd_player", "a dataset player (DatasetPlayer; sensors players)"},
-    {"sensor.synthetic_demo", "binds 3 of 8 into its options; no options() accessor"},
     {"sensor.synthetic_world", "sensors/synthetic_world: another engineer's area this session"},
-    {"sink.images", "binds 7 of 8 into its options; no options() accessor"},
+    {"sink.images", "binds 7 of 8 into DrawingOptions (their defaults) and has options(), but its algorithm library "
+                    "and sink.trajectory's both define perspecta::sinks::write_png, so this test cannot link both"},
     {"sink.json", "no options struct"},
     {"sink.mcap", "no options struct"},
     {"sink.pcd", "no options struct"},
     {"spatial.left_right", "no options struct"},
-    {"tracker.opencv", "binds 37 of 38 into its options; no options() accessor"},
     {"truth.heads", "no options struct (plugins/truth/split)"},
     {"truth.objects", "no options struct (plugins/truth/split)"},
 };
