@@ -59,8 +59,9 @@ class HeadPoseEvaluator : public Evaluator {
   std::optional<Metrics> final_metrics(Context& c) override;
 
  private:
-  double radius_m_ = 0.25;
-  bool per_head_ = false;
+  // The parameters, bound in setup (their defaults are the declarations).
+  double radius_m_{};
+  bool per_head_{};
   std::string focal_prefix_;
   std::int64_t truths_ = 0, detected_ = 0, false_positives_ = 0;
   double sum_position_ = 0, sum_yaw_ = 0, sum_pitch_ = 0, sum_angle_ = 0;

@@ -35,7 +35,7 @@ class TrackingEvaluator final : public Evaluator {
   std::optional<Metrics> evaluate(Context& c) override;
 
  private:
-  double lost_px_ = 10.0;
+  double lost_px_{};   // bound in setup (its default is the declaration)
 };
 
 }  // namespace perspecta::eval

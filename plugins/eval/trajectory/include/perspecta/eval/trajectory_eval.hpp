@@ -39,9 +39,10 @@ class TrajectoryEvaluator : public Evaluator {
   std::optional<Metrics> final_metrics(Context& c) override;
 
  private:
+  // The parameters, bound in setup (their defaults are the declarations).
   std::vector<std::string> columns_;
-  std::string pairing_ = "nearest_start";
-  double dtw_band_ = -1.0;
+  std::string pairing_;
+  double dtw_band_{};
   std::shared_ptr<const Trajectory> trajectory_, reference_one_;
   std::shared_ptr<const TrajectorySet> references_, candidates_;
   std::int64_t index_ = 0;

@@ -24,7 +24,7 @@ class DtwMeanLearner : public TrajectoryLearner {
   }
 
  private:
-  double dtw_band_ = -1.0;
+  double dtw_band_{};   // bound in setup (its default is the declaration)
 };
 
 }  // namespace perspecta

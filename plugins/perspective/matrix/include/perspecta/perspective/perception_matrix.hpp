@@ -29,8 +29,9 @@ class PerceptionMatrixNode : public Node {
   void close() override;
 
  private:
-  bool print_ = true;
-  std::string json_file_ = "perception.jsonl";
+  // The parameters, bound in setup (their defaults are the declarations).
+  bool print_{};
+  std::string json_file_;
   std::ofstream json_;
 };
 

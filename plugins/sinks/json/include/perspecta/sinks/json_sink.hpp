@@ -32,7 +32,8 @@ class JsonSink : public Sink {
  private:
   std::ofstream& stream_for(const std::string& port);
 
-  std::string layout_ = "combined";
+  // The parameters, bound in setup (their defaults are the declarations).
+  std::string layout_;
   std::vector<std::string> ports_;
   std::filesystem::path folder_, combined_file_;
   std::ofstream combined_;

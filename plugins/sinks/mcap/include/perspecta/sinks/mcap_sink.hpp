@@ -57,10 +57,11 @@ class McapSink : public Sink {
   void stop_thread();
   void rethrow_writer_error(Context& c);
 
+  // The parameters, bound in setup (their defaults are the declarations).
   std::string path_, compression_, encoding_, depth_encoding_name_;
-  ros2::DepthEncoding depth_encoding_ = ros2::DepthEncoding::Float32;
-  int chunk_kb_ = 1024, queue_ticks_ = 4, cloud_stride_ = 1;
-  bool threaded_ = true;
+  int chunk_kb_{}, queue_ticks_{}, cloud_stride_{};
+  bool threaded_{};
+  ros2::DepthEncoding depth_encoding_ = ros2::DepthEncoding::Float32;   // from depth_encoding_name_ at open
   std::filesystem::path file_;
   std::unique_ptr<mcap::Writer> writer_;
   std::map<std::string, std::uint16_t> channel_of_topic_;

@@ -26,8 +26,9 @@ class PcdSink : public Sink {
   void process(Context& c) override;
 
  private:
-  std::string coordinates_ = "body";
-  bool compressed_ = false;
+  // The parameters, bound in setup (their defaults are the declarations).
+  std::string coordinates_;
+  bool compressed_{};
   std::filesystem::path folder_;
 };
 

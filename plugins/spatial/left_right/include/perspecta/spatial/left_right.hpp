@@ -42,8 +42,8 @@ class LeftRightJudge : public SpatialJudge {
   void open(Context& c) override;
 
  private:
-  double theta_deg_ = 7.5;
-  double theta_ = deg2rad(7.5);
+  double theta_deg_{};   // bound in setup (its default is the declaration)
+  double theta_{};       // theta_deg_ in radians, from open
 };
 
 }  // namespace perspecta::spatial

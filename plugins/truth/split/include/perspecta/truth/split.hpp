@@ -23,7 +23,8 @@ class TruthHeads : public Node {
   void process(Context& c) override;
 
  private:
-  double noise_position_m_ = 0.0, noise_angle_deg_ = 0.0;
+  // The parameters, bound in setup (their defaults are the declarations).
+  double noise_position_m_{}, noise_angle_deg_{};
   std::mt19937_64 rng_;
 };
 
@@ -34,7 +35,8 @@ class TruthObjects : public Node {
   void process(Context& c) override;
 
  private:
-  double noise_position_m_ = 0.0;
+  // The parameters, bound in setup (their defaults are the declarations).
+  double noise_position_m_{};
   std::vector<std::string> labels_;
   std::mt19937_64 rng_;
 };
