@@ -533,44 +533,49 @@ TEST(DefaultsByBehaviour, EachConvertedKindRunsWithItsDescribedDefaults) {
 
 // Kinds with parameters that have no case above, each with the reason. Excluded: the kinds whose
 // parameters are not an algorithm's options (what they configure is a connection, not a
-// computation). Not converted: kinds of this build that still lack an options() accessor (and some
-// still copy members into options); issue 14's "defaults declared once" holds for them only
-// through test_defaults.cpp (the bound value is the described default), not by behaviour yet.
+// computation). Own parameters only: kinds with no algorithm options struct, every parameter a
+// member of the node handed to the algorithm as it is, its one default the declaration (the
+// member has none): nothing can disagree, and test_defaults.cpp checks each binds as described.
+// Not converted: kinds still without an options() accessor (and some still copying members into
+// options); issue 14's "defaults declared once" holds for them only through test_defaults.cpp (the
+// bound value is the described default), not by behaviour yet.
 const std::map<std::string, std::string> kExcluded = {
     {"dds.publish", "a DDS participant's QoS, domain and topic (transport/dds); no algorithm options"},
     {"dds.subscribe", "a DDS participant's QoS, domain and topic (transport/dds); no algorithm options"},
 };
+const std::map<std::string, std::string> kOwnParametersOnly = {
+    {"demos.lasa", "file, selection and scale go to read_lasa as they are"},
+    {"eval.head_pose", "radius_m and per_head are the evaluator's matching and reporting"},
+    {"eval.tracking", "lost_px goes to the tracking figures as it is"},
+    {"eval.trajectory", "columns, pairing and dtw_band go to the comparison as they are"},
+    {"learner.dtw_mean", "dtw_band goes to dtw_mean_trajectory as it is"},
+    {"perspective.matrix", "print and json_file: what the node writes"},
+    {"sink.json", "path, layout, ports: what the sink writes"},
+    {"sink.mcap", "the file, encodings, compression and writer thread of the recording"},
+    {"sink.pcd", "path, coordinates, compressed: what the sink writes"},
+    {"spatial.left_right", "theta_deg goes to side_from_azimuth (in radians) as it is"},
+    {"truth.heads", "the noise added to the true heads"},
+    {"truth.objects", "the noise added to the true objects, and their labels"},
+};
 const std::map<std::string, std::string> kNotConverted = {
-    {"demos.lasa", "no options struct: file, selection and scale go to read_lasa as they are"},
-    {"eval.head_pose", "no options struct (plugins/eval)"},
-    {"eval.sides", "no options struct (plugins/eval/sides: another engineer's area this session)"},
-    {"eval.tracking", "no options struct (plugins/eval)"},
-    {"eval.trajectory", "no options struct (plugins/eval)"},
-    {"eval.visibility", "no options struct (plugins/eval/visibility: another engineer's area this session)"},
+    {"eval.sides", "plugins/eval/sides: another engineer's area this session"},
+    {"eval.visibility", "plugins/eval/visibility: another engineer's area this session"},
     {"head_pose.forest", "max_distance_m is copied into its options at open (plugins/head_pose/forest: another "
                          "engineer's area this session)"},
-    {"learner.dtw_mean", "no options struct: dtw_band goes to dtw_mean_trajectory as it is"},
     {"occlusion.field_of_view", "tracer parameters of the SDK's occlusion role (plugins/occlusion: another "
                                 "engineer's area this session)"},
     {"occlusion.octomap", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
     {"occlusion.surface_march", "pixel_mrad is copied into its options (plugins/occlusion)"},
     {"occlusion.voxel_traversal", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
-    {"perspective.matrix", "no options struct"},
     {"sensor.biwi", "a dataset player (DatasetPlayer; sensors players: another engineer's area this session)"},
     {"sensor.pcd_player", "a dataset player (DatasetPlayer; sensors players)"},
     {"sensor.synthetic_world", "sensors/synthetic_world: another engineer's area this session"},
     {"sink.images", "binds 7 of 8 into DrawingOptions (their defaults) and has options(), but its algorithm library "
                     "and sink.trajectory's both define perspecta::sinks::write_png, so this test cannot link both"},
-    {"sink.json", "no options struct"},
-    {"sink.mcap", "no options struct"},
-    {"sink.pcd", "no options struct"},
-    {"spatial.left_right", "no options struct"},
-    {"truth.heads", "no options struct (plugins/truth/split)"},
-    {"truth.objects", "no options struct (plugins/truth/split)"},
 };
 
-// The cases above, the exclusions and the kinds not converted are every kind of the build that
-// has parameters, each in one of them: a new kind (or a new parameter of a kind without any) fails
+// The cases above and the three lists are every kind of the build that has parameters, each in
+// one of them: a new kind (or a new parameter of a kind without any) fails
 // here until it has a case or a reason.
 TEST(DefaultsByBehaviour, EveryKindWithParametersIsCoveredOrListedWithAReason) {
   core::PluginRegistry registry;
@@ -582,17 +587,20 @@ TEST(DefaultsByBehaviour, EveryKindWithParametersIsCoveredOrListedWithAReason) {
     if (!registry.create(kind, kind)->spec().params().empty()) with_parameters.insert(kind);
   ASSERT_GE(with_parameters.size(), 20u) << "the build's plugins were not found";
   for (const auto& kind : with_parameters) {
-    const int in = int(covered.count(kind)) + int(kExcluded.count(kind)) + int(kNotConverted.count(kind));
-    EXPECT_EQ(in, 1) << kind << (in == 0 ? ": has parameters but neither a case nor a reason it has none"
-                                         : ": in more than one of the cases, kExcluded and kNotConverted");
+    const int in = int(covered.count(kind)) + int(kExcluded.count(kind)) + int(kOwnParametersOnly.count(kind)) +
+                   int(kNotConverted.count(kind));
+    EXPECT_EQ(in, 1) << kind
+                     << (in == 0 ? ": has parameters but neither a case nor a reason it has none"
+                                 : ": in more than one of the cases, kExcluded, kOwnParametersOnly and kNotConverted");
   }
-  for (const auto* listed : {&kExcluded, &kNotConverted})
+  for (const auto* listed : {&kExcluded, &kOwnParametersOnly, &kNotConverted})
     for (const auto& [kind, why] : *listed)
       EXPECT_TRUE(with_parameters.count(kind) || !registry.has(kind))
           << kind << " is listed (" << why << ") but has no parameters";
   for (const auto& kind : covered) EXPECT_TRUE(with_parameters.count(kind)) << kind << ": a case without parameters";
   std::cout << "[ coverage ] " << covered.size() << " kinds by behaviour, " << kExcluded.size() << " excluded, "
-            << kNotConverted.size() << " not converted, of " << with_parameters.size() << " with parameters\n";
+            << kOwnParametersOnly.size() << " with their own parameters only, " << kNotConverted.size()
+            << " not converted, of " << with_parameters.size() << " with parameters\n";
 }
 
 // The bug this test is for, planted: the declared default (5) reaches the member, but the
