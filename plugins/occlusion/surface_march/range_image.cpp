@@ -23,8 +23,11 @@ RangeImage::RangeImage(const RangeImageParams& p) : p_(p) {
   height_ = 2 * int(std::ceil(f_ * std::tan(p.half_fov_v_rad)));
   cx_ = width_ / 2.0;
   cy_ = height_ / 2.0;
-  px_.assign(std::size_t(width_) * std::size_t(height_), Pixel{kNone, 0.0f});
-  band_.assign(px_.size(), kNone);
+  depth_.assign(std::size_t(width_) * std::size_t(height_), kNone);
+  back_.assign(depth_.size(), 0.0f);
+  band_.assign(depth_.size(), kNone);
+  row_.assign(std::size_t(width_), kNone);
+  columns_.assign(3 * std::size_t(width_), 0.0f);
   for (int l = 0; l < kLevels; ++l) {
     const int size = 1 << block_shift(l);
     blocks_w_[l] = (width_ + size - 1) / size;
@@ -34,90 +37,144 @@ RangeImage::RangeImage(const RangeImageParams& p) : p_(p) {
 }
 
 void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const Eigen::Isometry3d& T_K_cloud) {
-  std::fill(px_.begin(), px_.end(), Pixel{kNone, 0.0f});
+  std::fill(depth_.begin(), depth_.end(), kNone);
+  std::fill(back_.begin(), back_.end(), 0.0f);
   std::fill(band_.begin(), band_.end(), kNone);
-  std::size_t filled = 0;   // a local: the member's increments would be stores per point
   const float bc = float(p_.band_const_m), bq = float(p_.band_quad_per_m);
   const bool identity = T_K_cloud.matrix().isIdentity(0.0);
   const Eigen::Matrix3f R = T_K_cloud.linear().cast<float>();
   const Eigen::Vector3f t = T_K_cloud.translation().cast<float>();
   const float f = float(f_), cx = float(cx_), cy = float(cy_), near = float(p_.near_m);
   const float w = float(width_), h = float(height_);
-  for (std::size_t i = 0; i < count; ++i) {
-    const Eigen::Vector3f p = identity ? points[i] : Eigen::Vector3f(R * points[i] + t);
-    if (!(p.x() > near && p.x() <= std::numeric_limits<float>::max())) continue;   // NaN fails too
-    const float inv = 1.0f / p.x();
-    // Pixel (u, v) covers [u, u + 1) x [v, v + 1): u = cx - f y / x (y left), v = cy - f z / x.
-    // A non-finite y or z gives a non-finite u or v, which fails the bounds.
-    const float u = cx - f * p.y() * inv, v = cy - f * p.z() * inv;
-    if (!(u >= 0.0f && u < w && v >= 0.0f && v < h)) continue;
-    const std::size_t at = std::size_t(v) * std::size_t(width_) + std::size_t(u);
-    float &d = px_[at].depth, &b = px_[at].back, &bd = band_[at];
-    const float x = p.x();
-    // The span's update without branches (the point's side of the nearest is noise: a
-    // branch on it mispredicts about every other point). The new nearest n = min(d, x);
-    // the new back is the farthest of {back, nearest, x} within band(n) of n. This is the
-    // sequential rule exactly: a first point (d = kNone, b = 0) gives n = b = x; a nearer
-    // one keeps b if b - x <= band(x), else d if d - x <= band(x), else x; a farther one
-    // gives max(b, x) if x - d <= band(d), else b (b - d <= band(d) holds by construction,
-    // with the same float expression). band(d) is kept beside the pixel (band_, set with
-    // d): the chain from one point of a pixel to the next is then a few selects, not the
-    // band's products (consecutive points often share a pixel; the demo frame's level-1
-    // step under load: 2.82 ms with the products here, 2.58 ms with band_).
-    filled += d == kNone;
-    // band(n) = min(band(x), band(d)): the band's float expression is monotonic in the
-    // depth (bd is infinite while the pixel has no point).
-    const float n = std::min(x, d);
-    const float band = std::min(bc + bq * x * x, bd);
-    const float keep_x = x - n <= band ? x : 0.0f;
-    const float keep_d = d - n <= band ? d : 0.0f;   // d = kNone: inf - x > band
-    const float keep_b = b - n <= band ? b : 0.0f;
-    b = std::max(std::max(keep_x, keep_d), keep_b);
-    d = n;
-    bd = band;
+  const int W = width_;
+  float* const depth = depth_.data();
+  float* const back = back_.data();
+  float* const bands = band_.data();
+  // The points in chunks: first each point's pixel (or -1: not represented) and depth, over
+  // coordinates laid out one array each so that four points are projected at once; then
+  // the spans' updates in the points' order (consecutive points often share a pixel).
+  constexpr std::size_t kChunk = 256;
+  float xs[kChunk], ys[kChunk], zs[kChunk];
+  int index[kChunk];
+  for (std::size_t c0 = 0; c0 < count; c0 += kChunk) {
+    const std::size_t m = std::min(kChunk, count - c0);
+    const Eigen::Vector3f* q = points + c0;
+    if (identity) {
+      for (std::size_t i = 0; i < m; ++i) xs[i] = q[i].x(), ys[i] = q[i].y(), zs[i] = q[i].z();
+    } else {
+      for (std::size_t i = 0; i < m; ++i) {
+        const Eigen::Vector3f p = R * q[i] + t;
+        xs[i] = p.x(), ys[i] = p.y(), zs[i] = p.z();
+      }
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      const float x = xs[i];
+      const float inv = 1.0f / x;
+      // Pixel (u, v) covers [u, u + 1) x [v, v + 1): u = cx - f y / x (y left), v = cy - f z / x.
+      // Points nearer than near_m or non-finite (NaN fails every comparison; a non-finite y
+      // or z gives a non-finite u or v) and points outside the image are not represented.
+      const float u = cx - f * ys[i] * inv, v = cy - f * zs[i] * inv;
+      const bool in = (x > near) & (x <= std::numeric_limits<float>::max()) & (u >= 0.0f) & (u < w) & (v >= 0.0f) &
+                      (v < h);
+      const int iu = int(in ? u : 0.0f), iv = int(in ? v : 0.0f);   // converted only where defined
+      index[i] = in ? iv * W + iu : -1;
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      if (index[i] < 0) continue;
+      const std::size_t at = std::size_t(index[i]);
+      float &d = depth[at], &b = back[at], &bd = bands[at];
+      const float x = xs[i];
+      // The span's update without branches (the point's side of the nearest is noise: a
+      // branch on it mispredicts about every other point). The new nearest n = min(d, x);
+      // the new back is the farthest of {back, nearest, x} within band(n) of n. This is the
+      // sequential rule exactly: a first point (d = kNone, b = 0) gives n = b = x; a nearer
+      // one keeps b if b - x <= band(x), else d if d - x <= band(x), else x; a farther one
+      // gives max(b, x) if x - d <= band(d), else b (b - d <= band(d) holds by construction,
+      // with the same float expression). Of x and d, the nearer is n (kept: the band is not
+      // negative), the farther is kept when within the band of n (else n stands for it: n
+      // is positive, a discarded back 0). band(d) is kept beside the pixel (band_, set with
+      // d): the chain from one point of a pixel to the next is then a few selects, not the
+      // band's products (the demo frame's level-1 step under load: 2.82 ms with the
+      // products here, 2.58 ms with band_).
+      // band(n) = min(band(x), band(d)): the band's float expression is monotonic in the
+      // depth (bd is infinite while the pixel has no point).
+      const float n = std::min(x, d), far = std::max(x, d);
+      const float band = std::min(bc + bq * x * x, bd);
+      const float keep_far = far - n <= band ? far : n;   // d = kNone: inf - x > band
+      const float keep_b = b - n <= band ? b : 0.0f;
+      b = std::max(keep_far, keep_b);
+      d = n;
+      bd = band;
+    }
   }
   // Single-pixel holes between two measured pixels (a cloud slightly sparser than the
   // pixels) take the farther neighbour: a hole is not a wall, and silhouettes do not grow.
   // (A pixel filled in a pass has measured neighbours along it, so no fill of that pass
-  // depends on another: the passes are order-free, and written without branches.)
-  const auto fill = [&](std::size_t i, std::size_t step) {
-    float& d = px_[i].depth;
-    const float a = px_[i - step].depth, b = px_[i + step].depth;
-    const bool hole = d == kNone && a != kNone && b != kNone;
-    d = hole ? std::max(a, b) : d;   // back stays 0: no point
-    filled += hole;
+  // depends on another: the passes are order-free. Along a row the fills read a copy of
+  // the row, across rows the rows above and below; both run four pixels at a time.)
+  const std::size_t Wz = std::size_t(W);
+  const auto fill = [](float d, float a, float b) {
+    const bool hole = (d == kNone) & (a != kNone) & (b != kNone);
+    return hole ? std::max(a, b) : d;   // back stays 0: no point
   };
-  const std::size_t W = std::size_t(width_);
-  for (std::size_t v = 0; v < std::size_t(height_); ++v)
-    for (std::size_t u = 1; u + 1 < W; ++u) fill(v * W + u, 1);
-  for (std::size_t v = 1; v + 1 < std::size_t(height_); ++v)
-    for (std::size_t u = 0; u < W; ++u) fill(v * W + u, W);
-  filled_ = filled;
-  // The blocks' bounds: the finest level from the pixels (four at a time along a row, in
-  // registers), each coarser one from the 16 blocks of the next finer.
+  float* const row = row_.data();
+  for (std::size_t v = 0; v < std::size_t(height_); ++v) {
+    float* const r = depth + v * Wz;
+    std::copy(r, r + Wz, row);
+    for (std::size_t u = 1; u + 1 < Wz; ++u) r[u] = fill(row[u], row[u - 1], row[u + 1]);
+  }
+  for (std::size_t v = 1; v + 1 < std::size_t(height_); ++v) {
+    float* const r = depth + v * Wz;
+    const float* const above = r - Wz;
+    const float* const below = r + Wz;
+    for (std::size_t u = 0; u < Wz; ++u) r[u] = fill(r[u], above[u], below[u]);
+  }
+  // The blocks' bounds: the finest level from the pixels (per column over a block's rows,
+  // four columns at a time, then per block over its columns), each coarser one from the 16
+  // blocks of the next finer; the pixels with a measurement counted on the way.
   constexpr int kFine = kLevels - 1, kFineShift = block_shift(kFine), kFineSize = 1 << kFineShift;
   std::vector<Tile>& fine = blocks_[kFine];
-  std::fill(fine.begin(), fine.end(), Tile{kNone, 0.0f, false});
   const int fw = blocks_w_[kFine];
-  for (int v = 0; v < height_; ++v) {
-    const Pixel* row = &px_[std::size_t(v) * W];
-    Tile* blocks = &fine[std::size_t(v >> kFineShift) * std::size_t(fw)];
-    for (int b = 0; b < fw; ++b) {
-      float nearest = kNone, farthest = 0.0f;
-      bool holes = false;
-      for (int u = b * kFineSize, u1 = std::min(width_, u + kFineSize); u < u1; ++u) {
-        const float d = row[u].depth;
+  // Per column of the current block row: nearest depth, farthest depth or back, and the
+  // number of pixels without a measurement.
+  float* const col_near = columns_.data();
+  float* const col_far = col_near + Wz;
+  float* const col_holes = col_far + Wz;
+  std::size_t holes_total = 0;
+  for (int bv = 0; bv < blocks_h_[kFine]; ++bv) {
+    std::fill(col_near, col_near + Wz, kNone);
+    std::fill(col_far, col_far + Wz, 0.0f);
+    std::fill(col_holes, col_holes + Wz, 0.0f);
+    for (int v = bv * kFineSize, v1 = std::min(height_, v + kFineSize); v < v1; ++v) {
+      const float* const rd = depth + std::size_t(v) * Wz;
+      const float* const rb = back + std::size_t(v) * Wz;
+      for (std::size_t u = 0; u < Wz; ++u) {
+        // All read, selects on values: no branch in the loop. kNone is infinite: no
+        // change to the nearest.
+        const float d = rd[u], b = rb[u], cn = col_near[u], cf = col_far[u];
         const bool none = d == kNone;
-        holes = holes || none;
-        nearest = std::min(nearest, d);   // kNone is infinite: no change
-        farthest = std::max(farthest, none ? 0.0f : std::max(d, row[u].back));
+        const float reach = none ? 0.0f : (d < b ? b : d);
+        col_near[u] = d < cn ? d : cn;
+        col_far[u] = cf < reach ? reach : cf;
+        col_holes[u] += none ? 1.0f : 0.0f;
       }
-      Tile& t = blocks[b];
-      t.holes = t.holes || holes;
-      t.nearest = std::min(t.nearest, nearest);
-      t.farthest = std::max(t.farthest, farthest);
+    }
+    Tile* const blocks = &fine[std::size_t(bv) * std::size_t(fw)];
+    for (int b = 0; b < fw; ++b) {
+      Tile t{kNone, 0.0f, false};
+      float holes = 0.0f;
+      for (int u = b * kFineSize, u1 = std::min(width_, u + kFineSize); u < u1; ++u) {
+        t.nearest = std::min(t.nearest, col_near[u]);
+        t.farthest = std::max(t.farthest, col_far[u]);
+        holes += col_holes[u];
+      }
+      t.holes = holes > 0.0f;
+      holes_total += std::size_t(holes);
+      blocks[b] = t;
     }
   }
+  const std::size_t filled = depth_.size() - holes_total;
+  filled_ = filled;
   for (int l = kFine - 1; l >= 0; --l) {
     std::vector<Tile>& coarse = blocks_[l];
     std::fill(coarse.begin(), coarse.end(), Tile{kNone, 0.0f, false});
@@ -145,10 +202,10 @@ RangeImage::Local RangeImage::local(int u, int v, int r, float band) const {
   float sum = 0.0f;
   int n = 0;
   for (int vv = v0; vv <= v1; ++vv) {
-    const Pixel* row = &px_[std::size_t(vv) * std::size_t(width_)];
+    const float* row = &depth_[std::size_t(vv) * std::size_t(width_)];
     const bool near_v = std::abs(vv - v) <= 1;
     for (int uu = u0; uu <= u1; ++uu) {
-      const float d = row[uu].depth;
+      const float d = row[uu];
       if (std::abs(d - d0) <= band) sum += d, ++n;   // kNone (infinite) is never within the band
       else if (near_v && std::abs(uu - u) <= 1 && d > d0) l.edge = true;
     }

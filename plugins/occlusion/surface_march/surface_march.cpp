@@ -115,7 +115,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   // the line is inside pixel (pu, pv) at a depth of its span, or -1; [xlo, xhi] bounds the
   // line's depth there, widened by a millionth for rounding.
   const auto hit = [&](int pu, int pv, double ta, double tb, double xlo, double xhi) -> double {
-    const RangeImage::Pixel& px = img.pixel(pu, pv);
+    const RangeImage::Pixel px = img.pixel(pu, pv);
     if (px.back < xlo || px.depth > xhi) return -1.0;   // no point (back 0), or all in front of or behind the line
     const float Db = px.back, Dn = px.depth;
     double t0 = std::max(0.0, ta), t1 = std::min(double(n), tb);

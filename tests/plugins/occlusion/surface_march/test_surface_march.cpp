@@ -310,3 +310,99 @@ TEST(RangeImage, TheBranchFreeBuildKeepsTheSequentialSpans) {
   EXPECT_GT(wide, pixels / 4);   // the span rule is exercised
   EXPECT_EQ(differ, 0);
 }
+
+TEST(RangeImage, TheBuildIsThePixelByPixelReference) {
+  // The build projects four points at a time and fills holes and bounds blocks four pixels
+  // at a time; against the same rules written pixel by pixel: the spans (sequential rule),
+  // single-pixel holes filled in place along rows and then across them, every block's
+  // nearest, farthest and holes from its own pixels, the count of pixels with a depth.
+  // A noisy cloud with gaps (holes to fill, some pixels left empty), NaNs, points behind
+  // the camera and outside the view, seen from a camera that is moved (the transformed
+  // path) and from one that is not.
+  PointCloud c;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<float> noise(0.0f, 0.006f);
+  std::uniform_real_distribution<float> y(-2.2f, 2.2f), z(-1.6f, 1.6f), pick(0.0f, 1.0f);
+  for (int i = 0; i < 60000; ++i) {
+    const float yy = y(rng), zz = z(rng), r = pick(rng);
+    const float x = r < 0.02f ? -1.0f : r < 0.3f ? 1.2f + 0.1f * yy : 2.5f;
+    c.points.emplace_back(x + noise(rng), yy, zz);
+    if (i % 5000 == 0) c.points.emplace_back(std::nanf(""), yy, zz);
+  }
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  moved.translation() = Eigen::Vector3d(0.05, -0.1, 0.02);
+  for (const Eigen::Isometry3d& T : {Eigen::Isometry3d(Eigen::Isometry3d::Identity()), moved}) {
+    RangeImage img;
+    img.build(c.points.data(), c.points.size(), T);
+    const RangeImageParams p;
+    const int W = img.width(), H = img.height();
+    std::vector<RangeImage::Pixel> ref(std::size_t(W) * std::size_t(H), {RangeImage::kNone, 0.0f});
+    const auto at = [&](int u, int v) -> RangeImage::Pixel& { return ref[std::size_t(v) * std::size_t(W) + std::size_t(u)]; };
+    const float bc = float(p.band_const_m), bq = float(p.band_quad_per_m), f = float(img.focal());
+    const Eigen::Matrix3f R = T.linear().cast<float>();
+    const Eigen::Vector3f t = T.translation().cast<float>();
+    const bool identity = T.matrix().isIdentity(0.0);
+    for (const auto& pt : c.points) {
+      const Eigen::Vector3f q = identity ? pt : Eigen::Vector3f(R * pt + t);
+      if (!(q.x() > float(p.near_m))) continue;
+      const float u = float(img.cx()) - f * q.y() * (1.0f / q.x()), v = float(img.cy()) - f * q.z() * (1.0f / q.x());
+      if (!(u >= 0 && u < float(W) && v >= 0 && v < float(H))) continue;
+      RangeImage::Pixel& px = at(int(u), int(v));
+      const float x = q.x();
+      if (px.depth == RangeImage::kNone) {
+        px.depth = px.back = x;
+      } else if (x < px.depth) {
+        const float band = bc + bq * x * x;
+        px.back = px.back - x <= band ? px.back : px.depth - x <= band ? px.depth : x;
+        px.depth = x;
+      } else if (x - px.depth <= bc + bq * px.depth * px.depth) {
+        px.back = std::max(px.back, x);
+      }
+    }
+    const auto fill = [&](RangeImage::Pixel& px, const RangeImage::Pixel& a, const RangeImage::Pixel& b) {
+      if (px.depth == RangeImage::kNone && a.depth != RangeImage::kNone && b.depth != RangeImage::kNone)
+        px.depth = std::max(a.depth, b.depth);
+    };
+    for (int v = 0; v < H; ++v)
+      for (int u = 1; u + 1 < W; ++u) fill(at(u, v), at(u - 1, v), at(u + 1, v));
+    for (int v = 1; v + 1 < H; ++v)
+      for (int u = 0; u < W; ++u) fill(at(u, v), at(u, v - 1), at(u, v + 1));
+    std::size_t filled = 0, holes_filled = 0, differ = 0;
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const RangeImage::Pixel& r = at(u, v);
+        filled += r.depth != RangeImage::kNone;
+        holes_filled += r.depth != RangeImage::kNone && r.back == 0.0f;
+        differ += img.depth(u, v) != r.depth || img.back(u, v) != r.back;
+      }
+    EXPECT_EQ(differ, 0u);
+    EXPECT_EQ(img.filled(), filled);
+    EXPECT_GT(holes_filled, 100u);                          // the fills are exercised
+    EXPECT_LT(filled, std::size_t(W) * std::size_t(H));     // and pixels stay empty
+    std::size_t tiles_differ = 0, tiles_with_holes = 0;
+    for (int l = 0; l < RangeImage::kLevels; ++l) {
+      const int B = 1 << RangeImage::block_shift(l);
+      for (int bv = 0; bv * B < H; ++bv)
+        for (int bu = 0; bu * B < W; ++bu) {
+          float nearest = RangeImage::kNone, farthest = 0.0f;
+          bool holes = false;
+          for (int v = bv * B; v < std::min(H, (bv + 1) * B); ++v)
+            for (int u = bu * B; u < std::min(W, (bu + 1) * B); ++u) {
+              const RangeImage::Pixel& r = at(u, v);
+              if (r.depth == RangeImage::kNone) {
+                holes = true;
+              } else {
+                nearest = std::min(nearest, r.depth);
+                farthest = std::max({farthest, r.depth, r.back});
+              }
+            }
+          const RangeImage::Tile& tile = img.block(l, bu * B, bv * B);
+          tiles_differ += tile.nearest != nearest || tile.farthest != farthest || tile.holes != holes;
+          tiles_with_holes += holes;
+        }
+    }
+    EXPECT_EQ(tiles_differ, 0u);
+    EXPECT_GT(tiles_with_holes, 100u);
+  }
+}

@@ -52,10 +52,11 @@ class RangeImage {
   struct Pixel {
     float depth, back;
   };
-  const Pixel& pixel(int u, int v) const { return px_[std::size_t(v) * std::size_t(width_) + std::size_t(u)]; }
-  // No bounds check.
-  float depth(int u, int v) const { return pixel(u, v).depth; }
-  float back(int u, int v) const { return pixel(u, v).back; }
+  // No bounds check. (Depths and backs are kept in two planes: the build's passes over
+  // pixels run four at a time.)
+  Pixel pixel(int u, int v) const { return Pixel{depth_[at(u, v)], back_[at(u, v)]}; }
+  float depth(int u, int v) const { return depth_[at(u, v)]; }
+  float back(int u, int v) const { return back_[at(u, v)]; }
 
   // The surface about pixel (u, v) (measured): the mean of the depths within `band` of the
   // pixel's own over the (2r+1)² window (the depth noise averaged down), and whether one of
@@ -89,8 +90,12 @@ class RangeImage {
   RangeImageParams p_;
   int width_ = 0, height_ = 0;
   double f_ = 0, cx_ = 0, cy_ = 0;
-  std::vector<Pixel> px_;
+  std::size_t at(int u, int v) const { return std::size_t(v) * std::size_t(width_) + std::size_t(u); }
+
+  std::vector<float> depth_, back_;
   std::vector<float> band_;   // build only: the noise band of each pixel's nearest depth
+  std::vector<float> row_;    // build only: one row of depths before its holes are filled
+  std::vector<float> columns_;   // build only: per column of a row of blocks, their bounds
   std::size_t filled_ = 0;
   int blocks_w_[kLevels] = {}, blocks_h_[kLevels] = {};
   std::vector<Tile> blocks_[kLevels];
