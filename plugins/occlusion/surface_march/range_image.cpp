@@ -33,6 +33,7 @@ RangeImage::RangeImage(const RangeImageParams& p) : p_(p) {
     blocks_w_[l] = (width_ + size - 1) / size;
     blocks_h_[l] = (height_ + size - 1) / size;
     blocks_[l].assign(std::size_t(blocks_w_[l]) * std::size_t(blocks_h_[l]), Tile{kNone, 0.0f, true});
+    limits_[l].assign(blocks_[l].size(), Limits{0.0, 0.0});
   }
 }
 
@@ -188,6 +189,12 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
         t.farthest = std::max(t.farthest, c.farthest);
       }
   }
+  const double bcd = p_.band_const_m, bqd = p_.band_quad_per_m;
+  for (int l = 0; l < kLevels; ++l)
+    for (std::size_t i = 0; i < blocks_[l].size(); ++i) {
+      const double n = blocks_[l][i].nearest, fa = blocks_[l][i].farthest;
+      limits_[l][i] = Limits{std::min(n - noise_band(bcd, bqd, n), fa - noise_band(bcd, bqd, fa)), fa + noise_band(bcd, bqd, fa)};
+    }
 }
 
 RangeImage::Local RangeImage::local(int u, int v, int r, float band) const {

@@ -98,7 +98,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   const auto pixel_v = [&](int k) { return std::clamp(int(v0 + k * dv), 0, h - 1); };
   // The noise band's front limit g(D) = D - τ(D); concave, so over a block's depths
   // [nearest, farthest] it is least at one of the two. Its back limit D + τ(D) grows with D.
-  const auto tau_of = [&](double D) { return p.tau_const_m + p.tau_quad_per_m * D * D; };
+  const auto tau_of = [&](double D) { return RangeImage::noise_band(p.tau_const_m, p.tau_quad_per_m, D); };
   const auto front_limit = [&](double D) { return D - tau_of(D); };
   const double inv_du = du != 0 ? 1.0 / du : 0.0, inv_dv = dv != 0 ? 1.0 / dv : 0.0;
   int tried[RangeImage::kLevels][2];   // per level, the block of the last attempt
@@ -147,14 +147,20 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   // Tries to skip from sample k (its corners with k - 1 already judged) to the last sample
   // in block b (2^shift pixels square) that holds pixel (iu, iv); on success the state is
   // that after the run's last sample, k that sample (the loop goes on after it).
-  const auto skip = [&](const RangeImage::Tile& b, int shift, int& k, int& iu, int& iv) {
+  // The image's blocks carry the limits for its own noise band: read where τ is that band.
+  const bool own_band = p.tau_const_m == img.params().band_const_m && p.tau_quad_per_m == img.params().band_quad_per_m;
+  const auto skip = [&](const RangeImage::Tile& b, const RangeImage::Limits& lim, int shift, int& k, int& iu, int& iv) {
     // The sides the run may be on, first from the line's depth at k - 1 alone (the run's
     // depths over [k - 1, ke + 1] below include it): most attempts fail here, cheaply.
     const bool none = b.nearest == RangeImage::kNone;   // no measurement in the block
     double front = 0, back = 0;
     if (!none) {
-      front = std::min(front_limit(b.nearest), front_limit(b.farthest));
-      back = double(b.farthest) + tau_of(b.farthest);
+      if (own_band) {
+        front = lim.front, back = lim.back;
+      } else {
+        front = std::min(front_limit(b.nearest), front_limit(b.farthest));
+        back = double(b.farthest) + tau_of(b.farthest);
+      }
       const bool may_front = last != kBehind && x_prev * (1 + 1e-6) < front;
       const bool may_behind = last != kFront && x_prev * (1 - 1e-6) - back > p.thickness_m;
       if (!may_front && !may_behind) return false;
@@ -203,9 +209,24 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     int last_measured = -1;
     if (b.holes || run == kNone) {
       int holes = 0;
-      for (int kk = k; kk <= ke; ++kk)
-        if (img.depth(pixel_u(kk), pixel_v(kk)) == RangeImage::kNone) holes += kk <= k_zone;
-        else last_measured = kk;
+      // A sample's pixel coordinates are monotonic in its index (products and sums of
+      // doubles round monotonically, so does the truncation): when both ends of the run are
+      // inside the image unclamped, so is every sample between them, and the walk reads
+      // the depths without clamping.
+      const int ua = int(u0 + k * du), ub = int(u0 + ke * du), va = int(v0 + k * dv), vb = int(v0 + ke * dv);
+      if (std::min(ua, ub) >= 0 && std::max(ua, ub) < w && std::min(va, vb) >= 0 && std::max(va, vb) < h) {
+        const float* const depths = img.depths();
+        const std::size_t W = std::size_t(w);
+        for (int kk = k; kk <= ke; ++kk)
+          if (depths[std::size_t(int(v0 + kk * dv)) * W + std::size_t(int(u0 + kk * du))] == RangeImage::kNone)
+            holes += kk <= k_zone;
+          else
+            last_measured = kk;
+      } else {
+        for (int kk = k; kk <= ke; ++kk)
+          if (img.depth(pixel_u(kk), pixel_v(kk)) == RangeImage::kNone) holes += kk <= k_zone;
+          else last_measured = kk;
+      }
       if (run != kBehind) unobserved += holes;
     } else {
       last_measured = ke;
@@ -250,13 +271,17 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     // no measurement at all. Pixels without a measurement count as unobserved in front too
     // (walked). Nothing is skipped while a blocking event is provisional; smoothing reads
     // pixels outside the block: no skipping then.
-    if (p.skip_empty && radius == 0 && !provisional) {
+    // The line's pixels are monotonic in u and v, so it never returns to a block it left:
+    // when the finest block was tried, so were the coarser ones that hold it.
+    constexpr int kFinest = RangeImage::kLevels - 1, kFinestShift = RangeImage::block_shift(kFinest);
+    if (p.skip_empty && radius == 0 && !provisional &&
+        !((iu >> kFinestShift) == tried[kFinest][0] && (iv >> kFinestShift) == tried[kFinest][1])) {
       bool skipped = false;
       for (int l = 0; l < RangeImage::kLevels && !skipped; ++l) {
         const int sh = RangeImage::block_shift(l);
         if ((iu >> sh) == tried[l][0] && (iv >> sh) == tried[l][1]) continue;
         tried[l][0] = iu >> sh, tried[l][1] = iv >> sh;   // one attempt per block
-        skipped = skip(img.block(l, iu, iv), sh, k, iu, iv);
+        skipped = skip(img.block(l, iu, iv), img.limits(l, iu, iv), sh, k, iu, iv);
       }
       if (skipped) continue;
     }

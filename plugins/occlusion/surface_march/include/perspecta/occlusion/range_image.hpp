@@ -57,6 +57,7 @@ class RangeImage {
   Pixel pixel(int u, int v) const { return Pixel{depth_[at(u, v)], back_[at(u, v)]}; }
   float depth(int u, int v) const { return depth_[at(u, v)]; }
   float back(int u, int v) const { return back_[at(u, v)]; }
+  const float* depths() const { return depth_.data(); }   // row by row, width() per row
 
   // The surface about pixel (u, v) (measured): the mean of the depths within `band` of the
   // pixel's own over the (2r+1)² window (the depth noise averaged down), and whether one of
@@ -81,15 +82,28 @@ class RangeImage {
     float nearest, farthest;
     bool holes;
   };
-  const Tile& block(int level, int u, int v) const {
-    const int s = block_shift(level);
-    return blocks_[level][std::size_t(v >> s) * std::size_t(blocks_w_[level]) + std::size_t(u >> s)];
-  }
+  const Tile& block(int level, int u, int v) const { return blocks_[level][block_index(level, u, v)]; }
+
+  // The noise band band(D) = band_const_m + band_quad_per_m D² (in double, as the march
+  // computes its τ), and its limits over a block's depths [nearest, farthest]: in front,
+  // min(g(nearest), g(farthest)) with g(D) = D - band(D) (concave: least at an end of the
+  // interval); behind, farthest + band(farthest) (D + band(D) grows with D). Computed with
+  // the blocks, so that a march whose τ is this band reads them instead of computing them
+  // at every attempt to skip a block. Meaningless for a block without a measurement.
+  static double noise_band(double band_const, double band_quad, double D) { return band_const + band_quad * D * D; }
+  struct Limits {
+    double front, back;
+  };
+  const Limits& limits(int level, int u, int v) const { return limits_[level][block_index(level, u, v)]; }
 
  private:
   RangeImageParams p_;
   int width_ = 0, height_ = 0;
   double f_ = 0, cx_ = 0, cy_ = 0;
+  std::size_t block_index(int level, int u, int v) const {
+    const int s = block_shift(level);
+    return std::size_t(v >> s) * std::size_t(blocks_w_[level]) + std::size_t(u >> s);
+  }
   std::size_t at(int u, int v) const { return std::size_t(v) * std::size_t(width_) + std::size_t(u); }
 
   std::vector<float> depth_, back_;
@@ -99,6 +113,7 @@ class RangeImage {
   std::size_t filled_ = 0;
   int blocks_w_[kLevels] = {}, blocks_h_[kLevels] = {};
   std::vector<Tile> blocks_[kLevels];
+  std::vector<Limits> limits_[kLevels];
 };
 
 }  // namespace perspecta::occlusion
