@@ -18,6 +18,22 @@ using perspecta::testing::conformance::add_wall_x;
 using perspecta::testing::conformance::make_head;
 
 namespace {
+// The one-pass span rule written sample by sample (point x into pixel px, band(D) = bc +
+// bq D²): a first point opens the span; a nearer one keeps the back if within its band,
+// else the old nearest if within, else itself; a farther one within the nearest's band
+// widens the back.
+void sequential_span(RangeImage::Pixel& px, float x, float bc, float bq) {
+  if (px.depth == RangeImage::kNone) {
+    px.depth = px.back = x;
+  } else if (x < px.depth) {
+    const float band = bc + bq * x * x;
+    px.back = px.back - x <= band ? px.back : px.depth - x <= band ? px.depth : x;
+    px.depth = x;
+  } else if (x - px.depth <= bc + bq * px.depth * px.depth) {
+    px.back = std::max(px.back, x);
+  }
+}
+
 // A board at x = 1.5 (y in [-0.2, 0.2], z in [-0.3, 0.1]) in front of a far wall at x = 3,
 // seen by the camera at the origin of K.
 RangeImage board_scene() {
@@ -286,16 +302,7 @@ TEST(RangeImage, TheBranchFreeBuildKeepsTheSequentialSpans) {
     const float u = float(img.cx()) - f * q.y() / q.x(), v = float(img.cy()) - f * q.z() / q.x();
     if (!(u >= 0 && u < float(img.width()) && v >= 0 && v < float(img.height()))) continue;
     RangeImage::Pixel& px = ref[std::size_t(v) * std::size_t(img.width()) + std::size_t(u)];
-    const float x = q.x();
-    if (px.depth == RangeImage::kNone) {
-      px.depth = px.back = x;
-    } else if (x < px.depth) {
-      const float band = bc + bq * x * x;
-      px.back = px.back - x <= band ? px.back : px.depth - x <= band ? px.depth : x;
-      px.depth = x;
-    } else if (x - px.depth <= bc + bq * px.depth * px.depth) {
-      px.back = std::max(px.back, x);
-    }
+    sequential_span(px, q.x(), bc, bq);
   }
   int pixels = 0, wide = 0, differ = 0;
   for (int v = 0; v < img.height(); ++v)
@@ -349,16 +356,7 @@ TEST(RangeImage, TheBuildIsThePixelByPixelReference) {
       const float u = float(img.cx()) - f * q.y() * (1.0f / q.x()), v = float(img.cy()) - f * q.z() * (1.0f / q.x());
       if (!(u >= 0 && u < float(W) && v >= 0 && v < float(H))) continue;
       RangeImage::Pixel& px = at(int(u), int(v));
-      const float x = q.x();
-      if (px.depth == RangeImage::kNone) {
-        px.depth = px.back = x;
-      } else if (x < px.depth) {
-        const float band = bc + bq * x * x;
-        px.back = px.back - x <= band ? px.back : px.depth - x <= band ? px.depth : x;
-        px.depth = x;
-      } else if (x - px.depth <= bc + bq * px.depth * px.depth) {
-        px.back = std::max(px.back, x);
-      }
+      sequential_span(px, q.x(), bc, bq);
     }
     const auto fill = [&](RangeImage::Pixel& px, const RangeImage::Pixel& a, const RangeImage::Pixel& b) {
       if (px.depth == RangeImage::kNone && a.depth != RangeImage::kNone && b.depth != RangeImage::kNone)
