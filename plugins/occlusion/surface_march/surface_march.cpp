@@ -172,7 +172,12 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     if (dv > 0) kf = std::min(kf, ((bv + 1) * B - v0) * inv_dv);
     else if (dv < 0) kf = std::min(kf, (bv * B - v0) * inv_dv);
     int ke = std::clamp(int(kf), k, n);
-    const auto inside = [&](int kk) { return (pixel_u(kk) >> shift) == bu && (pixel_v(kk) >> shift) == bv; };
+    // The pixel of sample ke_px, kept from the test (the state after the run reads it).
+    int ke_px = -1, ue = 0, ve = 0;
+    const auto inside = [&](int kk) {
+      ke_px = kk, ue = pixel_u(kk), ve = pixel_v(kk);
+      return (ue >> shift) == bu && (ve >> shift) == bv;
+    };
     while (ke > k && !inside(ke)) --ke;   // rounding at the block's face: at most a step or two
     if (ke <= k) return false;
     // x is monotonic along the line (and so is its rounding); the in-pixel test looks half
@@ -232,8 +237,9 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       last_measured = ke;
     }
     if (run == kBehind) unobserved += outside_zone(k, ke);
+    if (ke_px != ke) ke_px = ke, ue = pixel_u(ke), ve = pixel_v(ke);
     if (last_measured >= 0) {
-      const float raw = img.depth(pixel_u(last_measured), pixel_v(last_measured));
+      const float raw = last_measured == ke ? img.depth(ue, ve) : img.depth(pixel_u(last_measured), pixel_v(last_measured));
       last = run;
       prev_depth = raw;
       prev_D = double(raw), prev_inv = inv0 + last_measured * dinv;
@@ -244,7 +250,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       prev_depth = RangeImage::kNone;
     }
     k = ke;
-    iu = pixel_u(k), iv = pixel_v(k);
+    iu = ue, iv = ve;
     x_prev = depth_at(k), x_cur = xb;
     prev_u = iu, prev_v = iv;
     return true;
