@@ -322,7 +322,8 @@ TEST(RangeImage, TheBuildIsThePixelByPixelReference) {
   // The build projects four points at a time and fills holes and bounds blocks four pixels
   // at a time; against the same rules written pixel by pixel: the spans (sequential rule),
   // single-pixel holes filled in place along rows and then across them, every block's
-  // nearest, farthest and holes from its own pixels, the count of pixels with a depth.
+  // nearest, farthest and holes from its own pixels (and its noise band's limits), the
+  // count of pixels with a depth.
   // A noisy cloud with gaps (holes to fill, some pixels left empty), NaNs, points behind
   // the camera and outside the view, seen from a camera that is moved (the transformed
   // path) and from one that is not.
@@ -397,6 +398,12 @@ TEST(RangeImage, TheBuildIsThePixelByPixelReference) {
             }
           const RangeImage::Tile& tile = img.block(l, bu * B, bv * B);
           tiles_differ += tile.nearest != nearest || tile.farthest != farthest || tile.holes != holes;
+          if (nearest != RangeImage::kNone) {   // the noise band's limits, as the march computes them
+            const auto band = [&](double D) { return p.band_const_m + p.band_quad_per_m * D * D; };
+            const double n = nearest, fa = farthest;
+            const RangeImage::Limits& lim = img.limits(l, bu * B, bv * B);
+            tiles_differ += lim.front != std::min(n - band(n), fa - band(fa)) || lim.back != fa + band(fa);
+          }
           tiles_with_holes += holes;
         }
     }
