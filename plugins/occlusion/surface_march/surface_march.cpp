@@ -101,6 +101,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   const auto tau_of = [&](double D) { return RangeImage::noise_band(p.tau_const_m, p.tau_quad_per_m, D); };
   const auto front_limit = [&](double D) { return D - tau_of(D); };
   const double inv_du = du != 0 ? 1.0 / du : 0.0, inv_dv = dv != 0 ? 1.0 / dv : 0.0;
+  const int exit_u = du > 0 ? 1 : 0, exit_v = dv > 0 ? 1 : 0;   // a block's far face along u, v: + 1
   int tried[RangeImage::kLevels][2];   // per level, the block of the last attempt
   for (auto& t : tried) t[0] = t[1] = -1;
   const double k_zone = sigma_zone * n;   // samples past it lie in the target's zone
@@ -167,10 +168,8 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     }
     const int bu = iu >> shift, bv = iv >> shift, B = 1 << shift;
     double kf = n;   // the last sample in the block (or one before it): from its faces, checked
-    if (du > 0) kf = std::min(kf, ((bu + 1) * B - u0) * inv_du);
-    else if (du < 0) kf = std::min(kf, (bu * B - u0) * inv_du);
-    if (dv > 0) kf = std::min(kf, ((bv + 1) * B - v0) * inv_dv);
-    else if (dv < 0) kf = std::min(kf, (bv * B - v0) * inv_dv);
+    if (du != 0) kf = std::min(kf, ((bu + exit_u) * B - u0) * inv_du);   // the face the line leaves by
+    if (dv != 0) kf = std::min(kf, ((bv + exit_v) * B - v0) * inv_dv);
     int ke = std::clamp(int(kf), k, n);
     // The pixel of sample ke_px, kept from the test (the state after the run reads it).
     int ke_px = -1, ue = 0, ve = 0;
@@ -222,9 +221,10 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       if (std::min(ua, ub) >= 0 && std::max(ua, ub) < w && std::min(va, vb) >= 0 && std::max(va, vb) < h) {
         const float* const depths = img.depths();
         const std::size_t W = std::size_t(w);
-        for (int kk = k; kk <= ke; ++kk)
-          if (depths[std::size_t(int(v0 + kk * dv)) * W + std::size_t(int(u0 + kk * du))] == RangeImage::kNone)
-            holes += kk <= k_zone;
+        double kd = k;   // kk as a double, exactly (counted, not converted per sample)
+        for (int kk = k; kk <= ke; ++kk, kd += 1.0)
+          if (depths[std::size_t(int(v0 + kd * dv)) * W + std::size_t(int(u0 + kd * du))] == RangeImage::kNone)
+            holes += kd <= k_zone;
           else
             last_measured = kk;
       } else {
@@ -255,6 +255,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     prev_u = iu, prev_v = iv;
     return true;
   };
+  const bool skipping = p.skip_empty && radius == 0;
   for (int k = 0; k <= n; ++k) {
     double inv = inv0 + k * dinv;
     int iu = pixel_u(k), iv = pixel_v(k);
@@ -280,7 +281,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     // The line's pixels are monotonic in u and v, so it never returns to a block it left:
     // when the finest block was tried, so were the coarser ones that hold it.
     constexpr int kFinest = RangeImage::kLevels - 1, kFinestShift = RangeImage::block_shift(kFinest);
-    if (p.skip_empty && radius == 0 && !provisional &&
+    if (skipping && !provisional &&
         !((iu >> kFinestShift) == tried[kFinest][0] && (iv >> kFinestShift) == tried[kFinest][1])) {
       bool skipped = false;
       for (int l = 0; l < RangeImage::kLevels && !skipped; ++l) {
