@@ -98,9 +98,10 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   const auto pixel_v = [&](int k) { return std::clamp(int(v0 + k * dv), 0, h - 1); };
   // The noise band's front limit g(D) = D - τ(D); concave, so over a block's depths
   // [nearest, farthest] it is least at one of the two. Its back limit D + τ(D) grows with D.
-  const auto tau_of = [&](double D) { return p.tau_const_m + p.tau_quad_per_m * D * D; };
+  const auto tau_of = [&](double D) { return RangeImage::noise_band(p.tau_const_m, p.tau_quad_per_m, D); };
   const auto front_limit = [&](double D) { return D - tau_of(D); };
   const double inv_du = du != 0 ? 1.0 / du : 0.0, inv_dv = dv != 0 ? 1.0 / dv : 0.0;
+  const int exit_u = du > 0 ? 1 : 0, exit_v = dv > 0 ? 1 : 0;   // a block's far face along u, v: + 1
   int tried[RangeImage::kLevels][2];   // per level, the block of the last attempt
   for (auto& t : tried) t[0] = t[1] = -1;
   const double k_zone = sigma_zone * n;   // samples past it lie in the target's zone
@@ -115,7 +116,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   // the line is inside pixel (pu, pv) at a depth of its span, or -1; [xlo, xhi] bounds the
   // line's depth there, widened by a millionth for rounding.
   const auto hit = [&](int pu, int pv, double ta, double tb, double xlo, double xhi) -> double {
-    const RangeImage::Pixel& px = img.pixel(pu, pv);
+    const RangeImage::Pixel px = img.pixel(pu, pv);
     if (px.back < xlo || px.depth > xhi) return -1.0;   // no point (back 0), or all in front of or behind the line
     const float Db = px.back, Dn = px.depth;
     double t0 = std::max(0.0, ta), t1 = std::min(double(n), tb);
@@ -147,26 +148,35 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
   // Tries to skip from sample k (its corners with k - 1 already judged) to the last sample
   // in block b (2^shift pixels square) that holds pixel (iu, iv); on success the state is
   // that after the run's last sample, k that sample (the loop goes on after it).
-  const auto skip = [&](const RangeImage::Tile& b, int shift, int& k, int& iu, int& iv) {
+  // The image's blocks carry the limits for its own noise band: read where τ is that band.
+  const bool own_band = p.tau_const_m == img.params().band_const_m && p.tau_quad_per_m == img.params().band_quad_per_m;
+  const auto skip = [&](const RangeImage::Tile& b, const RangeImage::Limits& lim, int shift, int& k, int& iu, int& iv) {
     // The sides the run may be on, first from the line's depth at k - 1 alone (the run's
     // depths over [k - 1, ke + 1] below include it): most attempts fail here, cheaply.
     const bool none = b.nearest == RangeImage::kNone;   // no measurement in the block
     double front = 0, back = 0;
     if (!none) {
-      front = std::min(front_limit(b.nearest), front_limit(b.farthest));
-      back = double(b.farthest) + tau_of(b.farthest);
+      if (own_band) {
+        front = lim.front, back = lim.back;
+      } else {
+        front = std::min(front_limit(b.nearest), front_limit(b.farthest));
+        back = double(b.farthest) + tau_of(b.farthest);
+      }
       const bool may_front = last != kBehind && x_prev * (1 + 1e-6) < front;
       const bool may_behind = last != kFront && x_prev * (1 - 1e-6) - back > p.thickness_m;
       if (!may_front && !may_behind) return false;
     }
     const int bu = iu >> shift, bv = iv >> shift, B = 1 << shift;
     double kf = n;   // the last sample in the block (or one before it): from its faces, checked
-    if (du > 0) kf = std::min(kf, ((bu + 1) * B - u0) * inv_du);
-    else if (du < 0) kf = std::min(kf, (bu * B - u0) * inv_du);
-    if (dv > 0) kf = std::min(kf, ((bv + 1) * B - v0) * inv_dv);
-    else if (dv < 0) kf = std::min(kf, (bv * B - v0) * inv_dv);
+    if (du != 0) kf = std::min(kf, ((bu + exit_u) * B - u0) * inv_du);   // the face the line leaves by
+    if (dv != 0) kf = std::min(kf, ((bv + exit_v) * B - v0) * inv_dv);
     int ke = std::clamp(int(kf), k, n);
-    const auto inside = [&](int kk) { return (pixel_u(kk) >> shift) == bu && (pixel_v(kk) >> shift) == bv; };
+    // The pixel of sample ke_px, kept from the test (the state after the run reads it).
+    int ke_px = -1, ue = 0, ve = 0;
+    const auto inside = [&](int kk) {
+      ke_px = kk, ue = pixel_u(kk), ve = pixel_v(kk);
+      return (ue >> shift) == bu && (ve >> shift) == bv;
+    };
     while (ke > k && !inside(ke)) --ke;   // rounding at the block's face: at most a step or two
     if (ke <= k) return false;
     // x is monotonic along the line (and so is its rounding); the in-pixel test looks half
@@ -203,16 +213,33 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     int last_measured = -1;
     if (b.holes || run == kNone) {
       int holes = 0;
-      for (int kk = k; kk <= ke; ++kk)
-        if (img.depth(pixel_u(kk), pixel_v(kk)) == RangeImage::kNone) holes += kk <= k_zone;
-        else last_measured = kk;
+      // A sample's pixel coordinates are monotonic in its index (products and sums of
+      // doubles round monotonically, so does the truncation): when both ends of the run are
+      // inside the image unclamped, so is every sample between them, and the walk reads
+      // the depths without clamping.
+      const int ua = int(u0 + k * du), ub = int(u0 + ke * du), va = int(v0 + k * dv), vb = int(v0 + ke * dv);
+      if (std::min(ua, ub) >= 0 && std::max(ua, ub) < w && std::min(va, vb) >= 0 && std::max(va, vb) < h) {
+        const float* const depths = img.depths();
+        const std::size_t W = std::size_t(w);
+        double kd = k;   // kk as a double, exactly (counted, not converted per sample)
+        for (int kk = k; kk <= ke; ++kk, kd += 1.0)
+          if (depths[std::size_t(int(v0 + kd * dv)) * W + std::size_t(int(u0 + kd * du))] == RangeImage::kNone)
+            holes += kd <= k_zone;
+          else
+            last_measured = kk;
+      } else {
+        for (int kk = k; kk <= ke; ++kk)
+          if (img.depth(pixel_u(kk), pixel_v(kk)) == RangeImage::kNone) holes += kk <= k_zone;
+          else last_measured = kk;
+      }
       if (run != kBehind) unobserved += holes;
     } else {
       last_measured = ke;
     }
     if (run == kBehind) unobserved += outside_zone(k, ke);
+    if (ke_px != ke) ke_px = ke, ue = pixel_u(ke), ve = pixel_v(ke);
     if (last_measured >= 0) {
-      const float raw = img.depth(pixel_u(last_measured), pixel_v(last_measured));
+      const float raw = last_measured == ke ? img.depth(ue, ve) : img.depth(pixel_u(last_measured), pixel_v(last_measured));
       last = run;
       prev_depth = raw;
       prev_D = double(raw), prev_inv = inv0 + last_measured * dinv;
@@ -223,11 +250,12 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       prev_depth = RangeImage::kNone;
     }
     k = ke;
-    iu = pixel_u(k), iv = pixel_v(k);
+    iu = ue, iv = ve;
     x_prev = depth_at(k), x_cur = xb;
     prev_u = iu, prev_v = iv;
     return true;
   };
+  const bool skipping = p.skip_empty && radius == 0;
   for (int k = 0; k <= n; ++k) {
     double inv = inv0 + k * dinv;
     int iu = pixel_u(k), iv = pixel_v(k);
@@ -250,13 +278,17 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
     // no measurement at all. Pixels without a measurement count as unobserved in front too
     // (walked). Nothing is skipped while a blocking event is provisional; smoothing reads
     // pixels outside the block: no skipping then.
-    if (p.skip_empty && radius == 0 && !provisional) {
+    // The line's pixels are monotonic in u and v, so it never returns to a block it left:
+    // when the finest block was tried, so were the coarser ones that hold it.
+    constexpr int kFinest = RangeImage::kLevels - 1, kFinestShift = RangeImage::block_shift(kFinest);
+    if (skipping && !provisional &&
+        !((iu >> kFinestShift) == tried[kFinest][0] && (iv >> kFinestShift) == tried[kFinest][1])) {
       bool skipped = false;
       for (int l = 0; l < RangeImage::kLevels && !skipped; ++l) {
         const int sh = RangeImage::block_shift(l);
         if ((iu >> sh) == tried[l][0] && (iv >> sh) == tried[l][1]) continue;
         tried[l][0] = iu >> sh, tried[l][1] = iv >> sh;   // one attempt per block
-        skipped = skip(img.block(l, iu, iv), sh, k, iu, iv);
+        skipped = skip(img.block(l, iu, iv), img.limits(l, iu, iv), sh, k, iu, iv);
       }
       if (skipped) continue;
     }
