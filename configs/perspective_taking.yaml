@@ -3,7 +3,8 @@
 # heads turning. From the robot's RGB-D camera alone the graph finds the floor (camera
 # extrinsics, §III-E), builds the map Omega (§III-B), estimates every head pose (forest +
 # viewpoint normalisation, §III-D), finds, labels and tracks the objects on the table
-# (§III-C), traces the lines of sight (level 1, Algorithm 1) and judges left / central /
+# (§III-C), traces the lines of sight (level 1: Algorithm 1's trace against the observed
+# surface, occlusion.surface_march, docs/perspective_taking.md) and judges left / central /
 # right (level 2, Eq. 13), and prints P for every frame and person: each object in the
 # person's head frame (Eq. 14), visible / occluded, left / central / right.
 #
@@ -18,6 +19,8 @@
 #   true_heads    the heads from the truth (truth.heads), everything else estimated
 #   true_objects  the objects from the truth (truth.objects), everything else estimated
 #   truth         heads and objects from the truth: what the tracer and the judge alone cost
+#   tracer_voxel  the graph as written with the voxel grid tracer of Algorithm 1
+#                 (occlusion.voxel_traversal, xi 2 cm) in place of the surface march
 #
 # Outputs in the run folder: perception/perception.jsonl (P per frame), json/records.jsonl
 # (P and the metrics), images/ (overlay, depth, top-down and each person's view).
@@ -45,9 +48,9 @@ nodes:
     inputs: { cloud: extrinsics.cloud, heads: heads.heads }
     params: { model: ../models/objects.json }
   visibility:
-    plugin: occlusion.voxel_traversal
+    plugin: occlusion.surface_march
     inputs: { cloud: extrinsics.cloud, heads: heads.heads, objects: objects.objects }
-    params: { leaf_m: 0.02, delta_m: 0.03, head_clearance_m: 0.08 }
+    params: { delta_m: 0.03, head_clearance_m: 0.08 }
   sides:
     plugin: spatial.left_right
     inputs: { heads: heads.heads, objects: objects.objects }
@@ -106,3 +109,5 @@ variants:
     views: { inputs: { heads: true_heads.heads } }
     evaluate: { inputs: { heads: true_heads.heads, objects: true_objects.objects } }
     images: { inputs: { heads: true_heads.heads, objects: true_objects.objects } }
+  tracer_voxel:
+    visibility: { plugin: occlusion.voxel_traversal, params: { leaf_m: 0.02, delta_m: 0.03, head_clearance_m: 0.08 } }

@@ -21,8 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr int kScenes = 50, kFrames = 2;
-// The config's four variants, on the same rendered frames of each scene (`perspecta ab`).
-const std::vector<std::string> kVariants = {"markerless", "true_heads", "true_objects", "truth",
+// The config's five variants, on the same rendered frames of each scene (`perspecta ab`):
+// tracer_voxel is the markerless graph with the demo's tracer until session 6
+// (occlusion.voxel_traversal in place of occlusion.surface_march).
+const std::vector<std::string> kVariants = {"markerless", "true_heads", "true_objects", "truth", "tracer_voxel",
                                            "markerless_line_of_sight"};
 // Added to the copy: head_pose.normalise with P turned to the camera's line of sight (`axis`),
 // the remedy of the heads beyond the forest's training views found on the development seeds
