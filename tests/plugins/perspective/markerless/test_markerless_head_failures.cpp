@@ -251,15 +251,17 @@ TEST(HeadFailures, PerHeadOnDevelopmentSeeds) {
   print_table(rows);
   std::printf("\naxis line_of_sight:\n");
   print_table(rows_los);
-  // Measured (deterministic; session 5, models/heads.forest of session 4; 6-13 min wall, 1.3 min
-  // CPU on the loaded 2-core machine): robot_x P 938/1314 = 0.714, 251 entries lost to the head,
-  // 23 head-frames with an angle error >= 45 deg (all turned 71-100 deg from R's -x);
-  // line_of_sight P 1049/1314 = 0.798, 137 lost, no gross error.
+  // Measured (deterministic; session 6, the demo's tracer occlusion.surface_march,
+  // models/heads.forest of session 4; 7.4 min wall on the loaded 2-core machine): robot_x P
+  // 1038/1314 = 0.790, 259 entries lost to the head, 23 head-frames with an angle error >= 45 deg
+  // (all turned 71-100 deg from R's -x); line_of_sight P 1153/1314 = 0.877, 141 lost, no gross
+  // error. (Session 5, with occlusion.voxel_traversal: 938 and 251; 1049 and 137: the surface
+  // march gets more entries right with the true head, so more can be lost to the estimate.)
   const Totals a = totals(rows), b = totals(rows_los);
   EXPECT_EQ(a.entries, 1314);
-  EXPECT_GE(a.p_right, 938);
-  EXPECT_LE(a.lost_p, 251);
-  EXPECT_GE(b.p_right, 1049);
-  EXPECT_LE(b.lost_p, 137);
+  EXPECT_GE(a.p_right, 1038);
+  EXPECT_LE(a.lost_p, 259);
+  EXPECT_GE(b.p_right, 1153);
+  EXPECT_LE(b.lost_p, 141);
   EXPECT_LE(b.gross, 0);
 }
