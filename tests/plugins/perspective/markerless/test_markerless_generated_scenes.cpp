@@ -39,9 +39,11 @@ const std::vector<perspecta_test::ParamVariant> kExtra = {
 // point gaps, the brightness-spread feature, object permanence, heads low over the table
 // ignored by the person filter):
 //   ctest --test-dir build -R GeneratedScenes --output-on-failure
-// Measured: heads 172/172; objects 677/702 (0.964; target 0.95 met; session 2: 652, 0.929),
-// 23 spurious, labels 1.000 (target 0.95 met), person parts in 0 of 100 frames (target <= 1%
-// met), entries 1236: S 0.811, L 0.762, P 0.678 (target 0.85 missed). With run E's trees and
+// Measured (session 6, the demo's tracer occlusion.surface_march): heads 172/172; objects
+// 677/702 (0.964; target 0.95 met; session 2: 652, 0.929), 23 spurious, labels 1.000 (target
+// 0.95 met), person parts in 0 of 100 frames (target <= 1% met), entries 1236: S 0.892, L 0.762,
+// P 0.741 (916/1236; target 0.85 missed). Session 4-5 with occlusion.voxel_traversal (the
+// variant tracer_voxel now, which reproduces it): S 0.811, L 0.762, P 0.678. With run E's trees and
 // the release's mean of the votes (session 3): S 0.824, L 0.719, P 0.646. Each session-3
 // branch alone: the new objects with the camera-view forest P 0.561; run E with the session-2
 // objects P 0.616.
@@ -50,15 +52,20 @@ const std::vector<perspecta_test::ParamVariant> kExtra = {
 constexpr double kObjectRecall = 0.964;
 constexpr double kLabelAccuracy = 0.995;
 constexpr double kPersonPartFrames = 0.01;
-constexpr double kPAccuracy = 0.67;
-// P of the other variants (same run, same frames; measured 1000/1214 = 0.824, 867/1204 = 0.720,
-// 1029/1182 = 0.871 and 878/1236 = 0.710, less 0.005 for rounding): what the estimated objects
-// (true_heads), the estimated heads (true_objects) and the tracer and judge alone (truth) cost,
-// and the markerless graph with P turned to the line of sight (head angle error 12.27 -> 5.69 deg).
-// Session 5: the per-stage table of docs/perspective_taking.md; 50 scenes x 5 variants took 14.4 min
-// wall, 1.6 min CPU (user + sys) on the 2-core machine loaded by 7 engineers (load 18).
-const std::map<std::string, double> kVariantP = {
-    {"true_heads", 0.819}, {"true_objects", 0.715}, {"truth", 0.866}, {"markerless_line_of_sight", 0.705}};
+constexpr double kPAccuracy = 0.736;
+// P of the other variants (same run, same frames; measured 1096/1214 = 0.903, 960/1204 = 0.797,
+// 1148/1182 = 0.971, 838/1236 = 0.678 and 960/1236 = 0.777, less 0.005 for rounding): what the
+// estimated objects (true_heads), the estimated heads (true_objects) and the tracer and judge
+// alone (truth) cost, the markerless graph with the voxel tracer (tracer_voxel: session 5's
+// 0.678 to the entry), and the markerless graph with P turned to the line of sight (head angle
+// error 12.27 -> 5.69 deg). Session 6: the per-stage table of docs/perspective_taking.md; 50
+// scenes x 6 variants took 9.6 min wall on the 2-core machine loaded by 5 engineers (load 11-16).
+// Session 5 (voxel tracer in every variant): 0.824, 0.720, 0.871, -, 0.710.
+const std::map<std::string, double> kVariantP = {{"true_heads", 0.898},
+                                                 {"true_objects", 0.792},
+                                                 {"truth", 0.966},
+                                                 {"tracer_voxel", 0.673},
+                                                 {"markerless_line_of_sight", 0.772}};
 }  // namespace
 
 TEST(GeneratedScenes, MarkerlessOnFiftyUnseenScenes) {
