@@ -60,7 +60,9 @@ INSTANTIATE_TEST_SUITE_P(Configs, UserConfig, ::testing::ValuesIn(user_configs()
 //   build/bin/perspecta run configs/perspective_taking.yaml --frames 10 --out runs/demo
 // (node `evaluate`'s final lines in runs/demo/metrics.jsonl). The head figures depend on
 // models/heads.forest (measured with session 4's: run E's trees, mode of the angle votes and
-// the trainer's calibration, 2026-12-22): re-measure after a new forest.
+// the trainer's calibration, 2026-12-22): re-measure after a new forest. Session 6 switched the
+// demo's tracer to occlusion.surface_march (variant tracer_voxel: the voxel tracer before):
+// re-measured, every figure here and in the two tests below the same to the entry.
 constexpr double kDemoHeadDetection = 1.0;        // measured 20/20
 constexpr double kDemoMaxHeadAngleDeg = 4.5;      // measured 4.06 deg, yaw 1.99 (run E's mean: 8.5; cfbfa9f's: 14.5)
 constexpr double kDemoObjectRecall = 1.0;         // measured 60/60
