@@ -15,6 +15,8 @@
 #include "perspecta/core/plugin_registry.hpp"
 #include "perspecta/calibration/floor_extrinsics.hpp"
 #include "perspecta/eval/perception_eval.hpp"
+#include "perspecta/eval/sides_eval.hpp"
+#include "perspecta/eval/visibility_eval.hpp"
 #include "perspecta/head_pose/normalise_node.hpp"
 #include "perspecta/head_pose/smooth_node.hpp"
 #include "perspecta/host/node_instance.hpp"
@@ -451,6 +453,25 @@ std::vector<Case> cases() {
                // own; cloud_stride: the sensor role's (SensorDriver).
                {"cloud_stride", "demonstrations", "first_demonstration", "selection_margin", "spatial_variation",
                 "click_jitter_px"}});
+  // eval.sides and eval.visibility: the head matching of MatrixEvaluator.
+  const auto matching = [](const eval::HeadMatching& o) {
+    return RunsWith{{"match", std::string(o.pairing == eval::HeadPairing::position ? "position" : "id")},
+                    {"match_radius_m", o.radius_m}};
+  };
+  c.push_back({"eval.sides",
+               [matching] {
+                 eval::SidesEvaluator* n;
+                 auto inst = bound_with_defaults(n);
+                 return matching(n->options());
+               },
+               {}});
+  c.push_back({"eval.visibility",
+               [matching] {
+                 eval::VisibilityEvaluator* n;
+                 auto inst = bound_with_defaults(n);
+                 return matching(n->options());
+               },
+               {}});
 #ifdef PERSPECTA_TEST_OPENCV_TRACKER
   c.push_back({"tracker.opencv",
                [] {
@@ -558,8 +579,6 @@ const std::map<std::string, std::string> kOwnParametersOnly = {
     {"truth.objects", "the noise added to the true objects, and their labels"},
 };
 const std::map<std::string, std::string> kNotConverted = {
-    {"eval.sides", "plugins/eval/sides: another engineer's area this session"},
-    {"eval.visibility", "plugins/eval/visibility: another engineer's area this session"},
     {"head_pose.forest", "max_distance_m is copied into its options at open (plugins/head_pose/forest: another "
                          "engineer's area this session)"},
     {"occlusion.field_of_view", "tracer parameters of the SDK's occlusion role (plugins/occlusion: another "

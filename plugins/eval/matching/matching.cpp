@@ -38,7 +38,7 @@ std::vector<int> nearest_pairs(const std::vector<Eigen::Vector3d>& a, const std:
 std::vector<int> match_heads(const std::vector<int>& est_ids, const std::vector<Eigen::Vector3d>& est_noses,
                              const std::vector<int>& true_ids, const std::vector<Eigen::Vector3d>& true_noses,
                              const HeadMatching& matching) {
-  if (matching.by_position) {
+  if (matching.by_position()) {
     std::vector<int> out = nearest_pairs(est_noses, true_noses, matching.radius_m);
     out.resize(est_ids.size(), -1);
     return out;

@@ -36,7 +36,7 @@ SideCounts compare_sides(const SideMatrix& est, const SideMatrix& truth, bool by
   if (by_position && (est_noses.size() != std::size_t(est.heads) || true_noses.size() != std::size_t(truth.heads)))
     throw RuntimeFailure("eval.sides: position matching needs one nose tip per head of the estimate and the truth");
   SideCounts c;
-  compare_entries(est, est_noses, truth, true_noses, {by_position, radius_m}, c, [&](int j, int i, int tj, int ti) {
+  compare_entries(est, est_noses, truth, true_noses, {by_position ? HeadPairing::position : HeadPairing::id, radius_m}, c, [&](int j, int i, int tj, int ti) {
     const std::size_t ke = std::size_t(j) * std::size_t(est.objects) + std::size_t(i);
     const std::size_t kt = std::size_t(tj) * std::size_t(truth.objects) + std::size_t(ti);
     ++c.confusion[std::size_t(truth.sides[kt])][std::size_t(est.sides[ke])];
@@ -60,8 +60,8 @@ void SidesEvaluator::configure(Spec& s) {
 
 SideCounts SidesEvaluator::compare(Context& c, const SceneTruth& truth) {
   auto est = c.get<SideMatrix>("sides");
-  const HeadMatching hm = matching();
-  if (!hm.by_position) return compare_sides(*est, truth.sides);
+  const HeadMatching& hm = options();
+  if (!hm.by_position()) return compare_sides(*est, truth.sides);
   auto heads = c.get_if<HeadPoses>("heads");
   if (!heads) throw InvalidInput(c.node_name() + ": match: position needs the `heads` input connected");
   std::vector<Eigen::Vector3d> en, tn;

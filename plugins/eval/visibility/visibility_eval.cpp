@@ -46,7 +46,7 @@ void VisibilityEvaluator::configure(Spec& s) {
 }
 
 VisibilityCounts VisibilityEvaluator::compare(Context& c, const SceneTruth& truth) {
-  return compare_visibility(*c.get<VisibilityMatrix>("visibility"), truth.visibility, matching());
+  return compare_visibility(*c.get<VisibilityMatrix>("visibility"), truth.visibility, options());
 }
 
 void VisibilityEvaluator::report(const VisibilityCounts& k, Metrics& m) const {

@@ -59,10 +59,10 @@ TEST(VisibilityEval, MatchesEstimatedHeadsByNosePosition) {
   // An estimator numbering heads 0, 1 in the other order, 3 cm off.
   const VisibilityMatrix est = matrix({0, 1}, {5}, {false, true}, {{2.02, -0.48, 0}, {2.0, 0.53, 0}});
   EXPECT_EQ(compare_visibility(est, truth).total(), 1);   // by id: only "1" pairs, wrongly
-  const VisibilityCounts c = compare_visibility(est, truth, {true, 0.1});
+  const VisibilityCounts c = compare_visibility(est, truth, {HeadPairing::position, 0.1});
   EXPECT_EQ(c.total(), 2);
   EXPECT_DOUBLE_EQ(c.accuracy(), 1.0);
-  const VisibilityCounts far = compare_visibility(est, truth, {true, 0.01});
+  const VisibilityCounts far = compare_visibility(est, truth, {HeadPairing::position, 0.01});
   EXPECT_EQ(far.total(), 0);
   EXPECT_EQ(far.unmatched, 2);
 }

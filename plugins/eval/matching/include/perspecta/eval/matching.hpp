@@ -13,9 +13,11 @@ namespace perspecta::eval {
 
 // How estimated heads are paired with true heads: by id, or each estimated head with the
 // nearest true nose tip within `radius_m` (estimators whose ids are arbitrary).
+enum class HeadPairing { id, position };
 struct HeadMatching {
-  bool by_position = false;
+  HeadPairing pairing = HeadPairing::id;
   double radius_m = 0.3;
+  bool by_position() const { return pairing == HeadPairing::position; }
 };
 
 // Pairs estimated heads (by id or nose position) with true heads: index into the truth's

@@ -31,20 +31,22 @@ class MatrixEvaluator : public Evaluator {
   }
   // The run's totals so far.
   const Counts& totals() const { return totals_; }
+  // The head matching the comparison runs with: what `match` and `match_radius_m` bound.
+  const HeadMatching& options() const { return matching_; }
 
  protected:
   using Evaluator::Evaluator;
 
   // Declares `match` (id | position) and `match_radius_m`; `estimated_noses` says where
   // position matching finds the estimated nose tips.
+  // Both bind into the head matching (their defaults are HeadMatching's).
   void declare_matching(Spec& s, const std::string& estimated_noses) {
-    s.param(match_, "match", "pair heads by id, or by nearest nose tip (" + estimated_noses + ")", "id")
-        .choices({"id", "position"});
-    s.param(radius_m_, "match_radius_m", "largest nose-tip distance for position matching (m)", 0.3)
+    const HeadMatching d;
+    s.param(matching_.pairing, "match", "pair heads by id, or by nearest nose tip (" + estimated_noses + ")",
+            d.pairing, {{HeadPairing::id, "id"}, {HeadPairing::position, "position"}});
+    s.param(matching_.radius_m, "match_radius_m", "largest nose-tip distance for position matching (m)", d.radius_m)
         .range(0.0, 5.0);
   }
-  // The head matching the parameters bound.
-  HeadMatching matching() const { return {match_ == "position", radius_m_}; }
   // Frames compared so far.
   std::int64_t frames() const { return frames_; }
 
@@ -66,8 +68,7 @@ class MatrixEvaluator : public Evaluator {
   }
 
  private:
-  std::string match_ = "id";
-  double radius_m_ = 0.3;
+  HeadMatching matching_;
   Counts totals_{};
   std::int64_t frames_ = 0;
 };
