@@ -29,12 +29,15 @@
 #include "perspecta/objects/tabletop.hpp"
 #include "perspecta/perspective/mental_rotation.hpp"
 #include "perspecta/pose/rgbd_object_pose_node.hpp"
+#include "perspecta/sensors/biwi_player.hpp"
 #include "perspecta/sensors/icl_nuim_player.hpp"
+#include "perspecta/sensors/pcd_player.hpp"
 #include "perspecta/sensors/reproject_node.hpp"
 #include "perspecta/sensors/rosbag2_player.hpp"
 #include "perspecta/sensors/synthetic_demo_source.hpp"
 #include "perspecta/sensors/tum_rgbd_player.hpp"
 #include "perspecta/sinks/foxglove_sink.hpp"
+#include "perspecta/synthetic/synthetic_world_node.hpp"
 #include "perspecta/sinks/trajectory_sink.hpp"
 #include "perspecta/tracking/template_tracker_node.hpp"
 #ifdef PERSPECTA_TEST_OPENCV_TRACKER
@@ -453,6 +456,38 @@ std::vector<Case> cases() {
                // own; cloud_stride: the sensor role's (SensorDriver).
                {"cloud_stride", "demonstrations", "first_demonstration", "selection_margin", "spatial_variation",
                 "click_jitter_px"}});
+  c.push_back({"sensor.biwi",
+               [] {
+                 sensors::BiwiPlayer* n;
+                 auto inst = bound_with_defaults(n);
+                 const sensors::BiwiPlayerOptions& o = n->options();
+                 const Eigen::Vector3d& v = o.nose_offset_H;
+                 return RunsWith{{"calibration", o.calibration}, {"nose_offset_H_m", list({v.x(), v.y(), v.z()})}};
+               },
+               // The frames played: the player's own.
+               with(kPlayerParams, {"path"})});
+  c.push_back({"sensor.pcd_player",
+               [] {
+                 sensors::PcdPlayer* n;
+                 auto inst = bound_with_defaults(n);
+                 const sensors::PcdFrameOptions& o = n->options();
+                 return RunsWith{{"intrinsics", list(o.intrinsics)},
+                                 {"image_size", list(o.image_size)},
+                                 {"project_unorganized", o.project_unorganized},
+                                 {"max_fit_rms_px", o.max_fit_rms_px}};
+               },
+               // The files played and DatasetPlayer's parameters (its `intrinsics` is this player's option).
+               {"path", "fps", "mount_height_m", "mount_tilt_deg", "mount_forward_m", "first_frame", "max_frames",
+                "sequence", "cloud_stride"}});
+  c.push_back({"sensor.synthetic_world",
+               [] {
+                 synthetic::SyntheticWorldNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const synthetic::WorldStreamOptions& o = n->options();
+                 return RunsWith{{"frames", integer(o.frames)}, {"noise", o.noise}};
+               },
+               // The scene file; cloud_stride: the sensor role's (SensorDriver).
+               {"scene", "cloud_stride"}});
   // eval.sides and eval.visibility: the head matching of MatrixEvaluator.
   const auto matching = [](const eval::HeadMatching& o) {
     return RunsWith{{"match", std::string(o.pairing == eval::HeadPairing::position ? "position" : "id")},
@@ -586,9 +621,6 @@ const std::map<std::string, std::string> kNotConverted = {
     {"occlusion.octomap", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
     {"occlusion.surface_march", "pixel_mrad is copied into its options (plugins/occlusion)"},
     {"occlusion.voxel_traversal", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
-    {"sensor.biwi", "a dataset player (DatasetPlayer; sensors players: another engineer's area this session)"},
-    {"sensor.pcd_player", "a dataset player (DatasetPlayer; sensors players)"},
-    {"sensor.synthetic_world", "sensors/synthetic_world: another engineer's area this session"},
     {"sink.images", "binds 7 of 8 into DrawingOptions (their defaults) and has options(), but its algorithm library "
                     "and sink.trajectory's both define perspecta::sinks::write_png, so this test cannot link both"},
 };

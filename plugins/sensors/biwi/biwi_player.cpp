@@ -13,13 +13,16 @@ void BiwiPlayer::configure(Spec& s) {
       "centre in K (metres), nose-tip frame H with x along the gaze.");
   s.output<HeadPoses>("truth", "the released head pose of the frame (only when its _pose.bin exists)");
   s.param(path_, "path", "a folder of Biwi frames or one frame_NNNNN_depth.bin", "").required().input_path();
-  s.param(calibration_, "calibration", "depth.cal to use (default: depth.cal beside the frames, else `intrinsics`)", "")
+  BiwiPlayerOptions& o = options_;
+  const BiwiPlayerOptions d;
+  s.param(o.calibration, "calibration", "depth.cal to use (default: depth.cal beside the frames, else `intrinsics`)",
+          d.calibration)
       .input_file();
   declare_intrinsics(s, "[fx, fy, cx, cy] when there is no depth.cal (pixels)", {575.816, 575.816, 320.0, 240.0});
-  s.param(nose_offset_H_, "nose_offset_H_m",
+  s.param(o.nose_offset_H, "nose_offset_H_m",
           "nose tip relative to the released head centre in head axes [gaze, left, up] (m); the default is "
           "measured on the released frames (docs/readers_and_sinks.md)",
-          biwi_default_nose_offset_H())
+          d.nose_offset_H)
       .range(-0.3, 0.3);
   declare_player_params(s, "position (in sorted order) of the first frame played", "stamp = frame number / fps");
 }
@@ -28,8 +31,9 @@ std::size_t BiwiPlayer::open_dataset(Context&) {
   frames_ = list_biwi_frames(path_);
   std::error_code ec;
   const fs::path folder = fs::is_directory(path_, ec) ? fs::path(path_) : fs::path(path_).parent_path();
-  fs::path cal = calibration_.empty() ? folder / "depth.cal" : fs::path(calibration_);
-  if (!calibration_.empty() || fs::exists(cal, ec)) {
+  const std::string& calibration = options_.calibration;
+  fs::path cal = calibration.empty() ? folder / "depth.cal" : fs::path(calibration);
+  if (!calibration.empty() || fs::exists(cal, ec)) {
     K_ = read_biwi_calibration(cal);
     calibration_used_ = cal.string();
   } else {
@@ -60,7 +64,7 @@ std::shared_ptr<RgbdFrame> BiwiPlayer::read_frame(Context& c, std::size_t i, std
     HeadPoses truth;
     truth.index = index;
     truth.T_R_K = T_R_K_;
-    truth.heads.push_back(biwi_head_pose(read_biwi_pose(*files.pose), nose_offset_H_, 0));
+    truth.heads.push_back(biwi_head_pose(read_biwi_pose(*files.pose), options_.nose_offset_H, 0));
     c.emit("truth", std::move(truth));
   }
   return f;

@@ -15,9 +15,17 @@
 
 namespace perspecta::synthetic {
 
+// How the node plays its World.
+struct WorldStreamOptions {
+  int frames = 0;      // frames emitted (0: the scene's `frames`)
+  bool noise = true;   // render with the scene's depth noise model (World::render; false: exact depth)
+};
+
 class SyntheticWorldNode : public SensorDriver {
  public:
   const World* world() const { return world_.get(); }
+  // The options the world is played with: what the parameters bound.
+  const WorldStreamOptions& options() const { return options_; }
 
  protected:
   void configure(Spec& s) override {
@@ -30,16 +38,18 @@ class SyntheticWorldNode : public SensorDriver {
     s.output<Objects>("objects", "true object centres in the robot frame R, with labels and bounding radii");
     s.output<HeadPoses>("heads", "true head poses (nose-tip frames H_j in K)");
     s.param(scene_file_, "scene", "scene file (YAML)", "").required().input_file();
-    s.param(frames_, "frames", "number of frames to emit (0: the scene's `frames`, which defaults to 1)", 0)
+    WorldStreamOptions& o = options_;
+    const WorldStreamOptions d;
+    s.param(o.frames, "frames", "number of frames to emit (0: the scene's `frames`, which defaults to 1)", d.frames)
         .range(0, 1e7);
-    s.param(noise_, "noise", "apply the scene's depth noise model (false: exact depth)", true);
+    s.param(o.noise, "noise", "apply the scene's depth noise model (false: exact depth)", d.noise);
   }
 
   void open(Context&) override {
     SceneLoadOptions o;
     o.makehuman_dir = data_path("makehuman");
     world_ = std::make_unique<World>(load_scene(scene_file_, o));
-    total_ = frames_ > 0 ? frames_ : world_->scene().frames;
+    total_ = options_.frames > 0 ? options_.frames : world_->scene().frames;
     next_ = 0;
     restart_stream();
   }
@@ -47,7 +57,7 @@ class SyntheticWorldNode : public SensorDriver {
   std::shared_ptr<const RgbdFrame> grab(Context& c) override {
     if (next_ >= total_) return nullptr;
     const std::int64_t k = next_++;
-    RenderedFrame r = world_->render(k, noise_, c.seed(), false);
+    RenderedFrame r = world_->render(k, options_.noise, c.seed(), false);
     auto frame = std::make_shared<RgbdFrame>();
     frame->index = k;
     frame->stamp = r.stamp;
@@ -69,8 +79,7 @@ class SyntheticWorldNode : public SensorDriver {
 
  private:
   std::string scene_file_;
-  int frames_ = 0;
-  bool noise_ = true;
+  WorldStreamOptions options_;   // bound in configure (each default is the struct's)
   std::unique_ptr<World> world_;
   std::int64_t total_ = 0, next_ = 0;
 };
