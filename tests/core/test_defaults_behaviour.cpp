@@ -37,6 +37,7 @@
 #include "perspecta/sensors/synthetic_demo_source.hpp"
 #include "perspecta/sensors/tum_rgbd_player.hpp"
 #include "perspecta/sinks/foxglove_sink.hpp"
+#include "perspecta/sinks/images_sink.hpp"
 #include "perspecta/synthetic/synthetic_world_node.hpp"
 #include "perspecta/sinks/trajectory_sink.hpp"
 #include "perspecta/tracking/template_tracker_node.hpp"
@@ -374,6 +375,21 @@ std::vector<Case> cases() {
                },
                // What is written where, and the plot's title and columns (settled by the trajectory at the end).
                {"path", "name", "format", "plot", "write_demonstrations", "title", "x_column", "y_column"}});
+  c.push_back({"sink.images",
+               [] {
+                 sinks::ImagesSink* n;
+                 auto inst = bound_with_defaults(n);
+                 const sinks::DrawingOptions& o = n->options();
+                 return RunsWith{{"gaze_length_m", o.gaze_length_m},
+                                 {"head_radius_m", o.head_radius_m},
+                                 {"depth_range_m", list(o.depth_range_m)},
+                                 {"topdown_extent_m", list(o.topdown_extent_m)},
+                                 {"topdown_size_px", integer(o.topdown_size_px)},
+                                 {"min_width_px", integer(o.min_width_px)},
+                                 {"cloud_points_max", integer(o.cloud_points_max)}};
+               },
+               // Where the pictures go and which are written: the sink's own.
+               {"path", "write"}});
   c.push_back({"sink.foxglove",
                [] {
                  sinks::FoxgloveSink* n;
@@ -621,8 +637,6 @@ const std::map<std::string, std::string> kNotConverted = {
     {"occlusion.octomap", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
     {"occlusion.surface_march", "pixel_mrad is copied into its options (plugins/occlusion)"},
     {"occlusion.voxel_traversal", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
-    {"sink.images", "binds 7 of 8 into DrawingOptions (their defaults) and has options(), but its algorithm library "
-                    "and sink.trajectory's both define perspecta::sinks::write_png, so this test cannot link both"},
 };
 
 // The cases above and the three lists are every kind of the build that has parameters, each in

@@ -6,14 +6,12 @@
 #include <cstdio>
 #include <optional>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "perspecta/errors.hpp"
 #include "perspecta/geometry.hpp"
 
 namespace perspecta::sinks {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -636,17 +634,6 @@ ColorImage draw_topdown(const SceneInputs& in, const DrawingOptions& opt) {
   if (in.truth) item("ground truth", kTruthDark, 2);
   if (!cloud_R.empty()) item("cloud (colour = height)", cv::Scalar(200, 200, 170), 0);
   return from_mat(img);
-}
-
-void write_png(const fs::path& file, const ColorImage& image) {
-  if (image.empty()) throw RuntimeFailure(file.string() + ": nothing to write (empty image)");
-  bool ok = false;
-  try {
-    ok = cv::imwrite(file.string(), to_mat(image));
-  } catch (const cv::Exception& e) {
-    throw InvalidInput(file.string() + ": cannot write the PNG: " + e.what());
-  }
-  if (!ok) throw InvalidInput(file.string() + ": cannot write the PNG");
 }
 
 std::string safe_file_name(const std::string& name) {

@@ -7,7 +7,6 @@
 #include <fstream>
 #include <limits>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -329,18 +328,6 @@ ColorImage render_trajectory_plot(const TrajectoryPlotData& data, const Trajecto
   ColorImage out(o.width, o.height);
   std::copy(img.data, img.data + out.data.size(), out.data.begin());
   return out;
-}
-
-void write_png(const std::filesystem::path& file, const ColorImage& image) {
-  if (image.empty()) throw InvalidInput(file.string() + ": empty image");
-  const cv::Mat m(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(file.string(), m);
-  } catch (const cv::Exception& e) {
-    throw InvalidInput(file.string() + ": cannot write PNG (" + e.what() + ")");
-  }
-  if (!ok) throw InvalidInput(file.string() + ": cannot write PNG");
 }
 
 void write_trajectory_csv(const std::filesystem::path& file, const Trajectory& t) {

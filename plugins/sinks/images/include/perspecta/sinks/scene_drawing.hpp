@@ -10,6 +10,7 @@
 
 #include "perspecta/image.hpp"
 #include "perspecta/messages.hpp"
+#include "perspecta/sinks/png_writer.hpp"   // write_png, for the pictures drawn here
 
 namespace perspecta::sinks {
 
@@ -42,8 +43,6 @@ ColorImage draw_depth(const RgbdFrame& frame, const DrawingOptions& opt);
 // Top-down plot in R: x forward is up, y left is left. Empty when there is nothing to draw.
 ColorImage draw_topdown(const SceneInputs& in, const DrawingOptions& opt);
 
-// PNG writer (throws InvalidInput naming the file when it cannot be written).
-void write_png(const std::filesystem::path& file, const ColorImage& image);
 // A file-name-safe version of a name ("view of H1" -> "view_of_H1"); "image" if empty.
 std::string safe_file_name(const std::string& name);
 

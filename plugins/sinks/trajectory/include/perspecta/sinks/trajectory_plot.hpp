@@ -9,6 +9,7 @@
 
 #include "perspecta/image.hpp"
 #include "perspecta/messages/trajectory.hpp"
+#include "perspecta/sinks/png_writer.hpp"   // write_png, for the plots rendered here
 
 namespace perspecta::sinks {
 
@@ -35,8 +36,6 @@ struct TrajectoryPlotData {
 
 // Throws InvalidInput when there is nothing to plot or a column does not exist.
 ColorImage render_trajectory_plot(const TrajectoryPlotData& data, const TrajectoryPlotOptions& options);
-// Writes a PNG (throws InvalidInput naming the file when it cannot be written).
-void write_png(const std::filesystem::path& file, const ColorImage& image);
 
 // "t,<dims...>" header, one row per sample, 17 significant digits (demos.csv reads it back).
 void write_trajectory_csv(const std::filesystem::path& file, const Trajectory& t);
