@@ -275,6 +275,35 @@ TEST(ImagesSink, BadParametersAreRejected) {
   }
 }
 
+// write_png (png_writer, shared with sink.trajectory): the pixels as they are, in BGR; a file it
+// cannot write and an empty image are errors naming the file.
+TEST(WritePng, WritesThePixelsAndNamesTheFileItCannotWrite) {
+  const fs::path d = fresh_dir("write-png");
+  ColorImage im(3, 2);
+  for (std::size_t k = 0; k < im.data.size(); ++k) im.data[k] = std::uint8_t(10 * k + 1);
+  write_png(d / "p.png", im);
+  const cv::Mat back = cv::imread((d / "p.png").string(), cv::IMREAD_COLOR);
+  ASSERT_EQ(back.cols, 3);
+  ASSERT_EQ(back.rows, 2);
+  for (int v = 0; v < 2; ++v)
+    for (int u = 0; u < 3; ++u)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(back.at<cv::Vec3b>(v, u)[c], im.at(u, v, c)) << u << "," << v << "," << c;
+  const fs::path missing = d / "no_such_folder" / "p.png";
+  try {
+    write_png(missing, im);
+    ADD_FAILURE() << "no error for " << missing;
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos) << e.what();
+  }
+  try {
+    write_png(d / "empty.png", ColorImage());
+    ADD_FAILURE() << "no error for an empty image";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("empty.png: nothing to write"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(d / "empty.png"));
+}
+
 }  // namespace
 
 // The sink role's conformance suite (perspecta/testing/conformance/sink.hpp).
