@@ -15,6 +15,8 @@
 #include "perspecta/core/plugin_registry.hpp"
 #include "perspecta/calibration/floor_extrinsics.hpp"
 #include "perspecta/eval/perception_eval.hpp"
+#include "perspecta/eval/sides_eval.hpp"
+#include "perspecta/eval/visibility_eval.hpp"
 #include "perspecta/head_pose/normalise_node.hpp"
 #include "perspecta/head_pose/smooth_node.hpp"
 #include "perspecta/host/node_instance.hpp"
@@ -27,12 +29,16 @@
 #include "perspecta/objects/tabletop.hpp"
 #include "perspecta/perspective/mental_rotation.hpp"
 #include "perspecta/pose/rgbd_object_pose_node.hpp"
+#include "perspecta/sensors/biwi_player.hpp"
 #include "perspecta/sensors/icl_nuim_player.hpp"
+#include "perspecta/sensors/pcd_player.hpp"
 #include "perspecta/sensors/reproject_node.hpp"
 #include "perspecta/sensors/rosbag2_player.hpp"
 #include "perspecta/sensors/synthetic_demo_source.hpp"
 #include "perspecta/sensors/tum_rgbd_player.hpp"
 #include "perspecta/sinks/foxglove_sink.hpp"
+#include "perspecta/sinks/images_sink.hpp"
+#include "perspecta/synthetic/synthetic_world_node.hpp"
 #include "perspecta/sinks/trajectory_sink.hpp"
 #include "perspecta/tracking/template_tracker_node.hpp"
 #ifdef PERSPECTA_TEST_OPENCV_TRACKER
@@ -369,6 +375,21 @@ std::vector<Case> cases() {
                },
                // What is written where, and the plot's title and columns (settled by the trajectory at the end).
                {"path", "name", "format", "plot", "write_demonstrations", "title", "x_column", "y_column"}});
+  c.push_back({"sink.images",
+               [] {
+                 sinks::ImagesSink* n;
+                 auto inst = bound_with_defaults(n);
+                 const sinks::DrawingOptions& o = n->options();
+                 return RunsWith{{"gaze_length_m", o.gaze_length_m},
+                                 {"head_radius_m", o.head_radius_m},
+                                 {"depth_range_m", list(o.depth_range_m)},
+                                 {"topdown_extent_m", list(o.topdown_extent_m)},
+                                 {"topdown_size_px", integer(o.topdown_size_px)},
+                                 {"min_width_px", integer(o.min_width_px)},
+                                 {"cloud_points_max", integer(o.cloud_points_max)}};
+               },
+               // Where the pictures go and which are written: the sink's own.
+               {"path", "write"}});
   c.push_back({"sink.foxglove",
                [] {
                  sinks::FoxgloveSink* n;
@@ -451,6 +472,57 @@ std::vector<Case> cases() {
                // own; cloud_stride: the sensor role's (SensorDriver).
                {"cloud_stride", "demonstrations", "first_demonstration", "selection_margin", "spatial_variation",
                 "click_jitter_px"}});
+  c.push_back({"sensor.biwi",
+               [] {
+                 sensors::BiwiPlayer* n;
+                 auto inst = bound_with_defaults(n);
+                 const sensors::BiwiPlayerOptions& o = n->options();
+                 const Eigen::Vector3d& v = o.nose_offset_H;
+                 return RunsWith{{"calibration", o.calibration}, {"nose_offset_H_m", list({v.x(), v.y(), v.z()})}};
+               },
+               // The frames played: the player's own.
+               with(kPlayerParams, {"path"})});
+  c.push_back({"sensor.pcd_player",
+               [] {
+                 sensors::PcdPlayer* n;
+                 auto inst = bound_with_defaults(n);
+                 const sensors::PcdFrameOptions& o = n->options();
+                 return RunsWith{{"intrinsics", list(o.intrinsics)},
+                                 {"image_size", list(o.image_size)},
+                                 {"project_unorganized", o.project_unorganized},
+                                 {"max_fit_rms_px", o.max_fit_rms_px}};
+               },
+               // The files played and DatasetPlayer's parameters (its `intrinsics` is this player's option).
+               {"path", "fps", "mount_height_m", "mount_tilt_deg", "mount_forward_m", "first_frame", "max_frames",
+                "sequence", "cloud_stride"}});
+  c.push_back({"sensor.synthetic_world",
+               [] {
+                 synthetic::SyntheticWorldNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const synthetic::WorldStreamOptions& o = n->options();
+                 return RunsWith{{"frames", integer(o.frames)}, {"noise", o.noise}};
+               },
+               // The scene file; cloud_stride: the sensor role's (SensorDriver).
+               {"scene", "cloud_stride"}});
+  // eval.sides and eval.visibility: the head matching of MatrixEvaluator.
+  const auto matching = [](const eval::HeadMatching& o) {
+    return RunsWith{{"match", std::string(o.pairing == eval::HeadPairing::position ? "position" : "id")},
+                    {"match_radius_m", o.radius_m}};
+  };
+  c.push_back({"eval.sides",
+               [matching] {
+                 eval::SidesEvaluator* n;
+                 auto inst = bound_with_defaults(n);
+                 return matching(n->options());
+               },
+               {}});
+  c.push_back({"eval.visibility",
+               [matching] {
+                 eval::VisibilityEvaluator* n;
+                 auto inst = bound_with_defaults(n);
+                 return matching(n->options());
+               },
+               {}});
 #ifdef PERSPECTA_TEST_OPENCV_TRACKER
   c.push_back({"tracker.opencv",
                [] {
@@ -558,8 +630,6 @@ const std::map<std::string, std::string> kOwnParametersOnly = {
     {"truth.objects", "the noise added to the true objects, and their labels"},
 };
 const std::map<std::string, std::string> kNotConverted = {
-    {"eval.sides", "plugins/eval/sides: another engineer's area this session"},
-    {"eval.visibility", "plugins/eval/visibility: another engineer's area this session"},
     {"head_pose.forest", "max_distance_m is copied into its options at open (plugins/head_pose/forest: another "
                          "engineer's area this session)"},
     {"occlusion.field_of_view", "tracer parameters of the SDK's occlusion role (plugins/occlusion: another "
@@ -567,11 +637,6 @@ const std::map<std::string, std::string> kNotConverted = {
     {"occlusion.octomap", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
     {"occlusion.surface_march", "pixel_mrad is copied into its options (plugins/occlusion)"},
     {"occlusion.voxel_traversal", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
-    {"sensor.biwi", "a dataset player (DatasetPlayer; sensors players: another engineer's area this session)"},
-    {"sensor.pcd_player", "a dataset player (DatasetPlayer; sensors players)"},
-    {"sensor.synthetic_world", "sensors/synthetic_world: another engineer's area this session"},
-    {"sink.images", "binds 7 of 8 into DrawingOptions (their defaults) and has options(), but its algorithm library "
-                    "and sink.trajectory's both define perspecta::sinks::write_png, so this test cannot link both"},
 };
 
 // The cases above and the three lists are every kind of the build that has parameters, each in
