@@ -7,20 +7,21 @@
 namespace perspecta {
 
 void declare_trace_params(Spec& s, TraceParams& p) {
-  s.param(p.delta_m, "delta_m", "δ: the target is reached once the trace is within δ of it (Algorithm 1)", 0.03)
+  const TraceParams d;   // the one default of each: TraceParams'
+  s.param(p.delta_m, "delta_m", "δ: the target is reached once the trace is within δ of it (Algorithm 1)", d.delta_m)
       .range(0.0, 10.0);
   s.param(p.head_clearance_m, "head_clearance_m",
-          "surface within this distance of the nose tip is the person's own head, not an occluder", 0.08)
+          "surface within this distance of the nose tip is the person's own head, not an occluder", d.head_clearance_m)
       .range(0.0, 1.0);
   s.param(p.use_target_radius, "use_target_radius",
           "the object's own surface (inside its radius + target_margin_m; voxel tracers: connected to the voxels "
           "nearest its centre) counts as reaching it",
-          true);
+          d.use_target_radius);
   s.param(p.target_margin_m, "target_margin_m",
-          "added to the object's radius: covers voxelisation and the depth noise of its surface", 0.02)
+          "added to the object's radius: covers voxelisation and the depth noise of its surface", d.target_margin_m)
       .range(0.0, 1.0);
   s.param(p.support_layer_m, "support_layer_m",
-          "the lowest layer of the object's bounding sphere (the table) joins the object but connects nothing", 0.03)
+          "the lowest layer of the object's bounding sphere (the table) joins the object but connects nothing", d.support_layer_m)
       .range(0.0, 1.0);
 }
 

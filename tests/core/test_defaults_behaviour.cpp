@@ -25,8 +25,15 @@
 #include "perspecta/learning/hmm_keypoints_node.hpp"
 #include "perspecta/learning/multimodal_node.hpp"
 #include "perspecta/learning/promp_node.hpp"
+#include "perspecta/head_pose/forest_node.hpp"
 #include "perspecta/mapping/cloud_map.hpp"
 #include "perspecta/objects/tabletop.hpp"
+#include "perspecta/occlusion/field_of_view_tracer.hpp"
+#include "perspecta/occlusion/surface_march_tracer.hpp"
+#include "perspecta/occlusion/voxel_traversal_tracer.hpp"
+#ifdef PERSPECTA_TEST_OCTOMAP
+#include "perspecta/occlusion/octomap_tracer.hpp"
+#endif
 #include "perspecta/perspective/mental_rotation.hpp"
 #include "perspecta/pose/rgbd_object_pose_node.hpp"
 #include "perspecta/sensors/biwi_player.hpp"
@@ -91,6 +98,22 @@ struct Case {
   std::function<RunsWith()> runs_with;   // binds a fresh node with no parameters and reads its options
   std::set<std::string> own;
 };
+
+// The occlusion role's shared rules (declare_trace_params) as a tracer runs with them.
+RunsWith trace_rules(const TraceParams& t) {
+  return RunsWith{{"delta_m", t.delta_m},
+                  {"head_clearance_m", t.head_clearance_m},
+                  {"use_target_radius", t.use_target_radius},
+                  {"target_margin_m", t.target_margin_m},
+                  {"support_layer_m", t.support_layer_m}};
+}
+
+// A grid tracer's options (the rules and the grid's leaf and range) as it runs with them.
+RunsWith grid_rules(const occlusion::GridTraceOptions& o) {
+  RunsWith r = trace_rules(o.trace);
+  r.insert({{"leaf_m", o.leaf_m}, {"max_range_m", o.max_range_m}});
+  return r;
+}
 
 const std::set<std::string> kPlayerParams = {"intrinsics", "fps", "mount_height_m", "mount_tilt_deg",
                                              "mount_forward_m", "first_frame", "max_frames", "sequence",
@@ -285,6 +308,75 @@ std::vector<Case> cases() {
                                  {"height", integer(K.height)}};
                },
                {}});
+  c.push_back({"occlusion.surface_march",
+               [] {
+                 occlusion::SurfaceMarchTracer* n;
+                 auto inst = bound_with_defaults(n);
+                 const occlusion::SurfaceMarchTracerOptions& o = n->options();
+                 RunsWith r = trace_rules(o.trace);
+                 r.insert({{"pixel_mrad", o.pixel_mrad},
+                           {"half_fov_h_deg", o.half_fov_h_deg},
+                           {"half_fov_v_deg", o.half_fov_v_deg},
+                           {"tau_const_m", o.march.tau_const_m},
+                           {"tau_quad_per_m", o.march.tau_quad_per_m},
+                           {"jump_const_m", o.march.jump_const_m},
+                           {"jump_quad_per_m", o.march.jump_quad_per_m},
+                           {"unknown_min_m", o.march.unknown_min_m},
+                           {"smooth_radius_px", integer(o.march.smooth_radius_px)},
+                           {"thickness_m", o.march.thickness_m},
+                           {"body_radius_m", o.body_radius_m},
+                           {"head_back_angle_deg", o.head_back_angle_deg}});
+                 return r;
+               },
+               {}});
+  c.push_back({"occlusion.voxel_traversal",
+               [] {
+                 occlusion::VoxelTraversalTracer* n;
+                 auto inst = bound_with_defaults(n);
+                 return grid_rules(n->options());
+               },
+               {}});
+  c.push_back({"occlusion.field_of_view",
+               [] {
+                 occlusion::FieldOfViewTracer* n;
+                 auto inst = bound_with_defaults(n);
+                 const occlusion::FieldOfViewTracerOptions o = n->options();
+                 RunsWith r = grid_rules(o.grid);
+                 r.insert({{"horizontal_fov_deg", o.fov.horizontal_fov_deg},
+                           {"vertical_up_deg", o.fov.vertical_up_deg},
+                           {"vertical_down_deg", o.fov.vertical_down_deg}});
+                 return r;
+               },
+               {}});
+#ifdef PERSPECTA_TEST_OCTOMAP
+  c.push_back({"occlusion.octomap",
+               [] {
+                 occlusion::OctomapTracer* n;
+                 auto inst = bound_with_defaults(n);
+                 return grid_rules(n->options());
+               },
+               {}});
+#endif
+  c.push_back({"head_pose.forest",
+               [] {
+                 head_pose::ForestHeadPoseNode* n;
+                 auto inst = bound_with_defaults(n);
+                 const head_pose::EstimatorParams& o = n->options();
+                 return RunsWith{{"stride", integer(o.stride)},
+                                 {"max_variance", o.max_variance},
+                                 {"prob_threshold", o.prob_threshold},
+                                 {"larger_radius_ratio", o.larger_radius_ratio},
+                                 {"smaller_radius_ratio", o.smaller_radius_ratio},
+                                 {"head_threshold", o.head_threshold},
+                                 {"max_distance_m", o.max_distance_m},
+                                 {"suppress_duplicates", o.suppress_duplicates},
+                                 {"angle_weight_floor_deg", o.angle_weight_floor_deg},
+                                 {"max_angle_spread_deg", o.max_angle_spread_deg},
+                                 {"angle_mode_radius_deg", o.angle_mode_radius_deg},
+                                 {"calibrate", o.calibrate}};
+               },
+               // Which forest, how many of its trees, where the nose is: what the node loads at open.
+               {"forest", "trees", "nose_offset_m"}});
   c.push_back({"mapping.cloud_map",
                [] {
                  mapping::CloudMapNode* n;
@@ -608,9 +700,10 @@ TEST(DefaultsByBehaviour, EachConvertedKindRunsWithItsDescribedDefaults) {
 // computation). Own parameters only: kinds with no algorithm options struct, every parameter a
 // member of the node handed to the algorithm as it is, its one default the declaration (the
 // member has none): nothing can disagree, and test_defaults.cpp checks each binds as described.
-// Not converted: kinds still without an options() accessor (and some still copying members into
-// options); issue 14's "defaults declared once" holds for them only through test_defaults.cpp (the
-// bound value is the described default), not by behaviour yet.
+// Not converted: kinds still without an options() accessor (or still copying members into
+// options); issue 14's "defaults declared once" would hold for them only through test_defaults.cpp
+// (the bound value is the described default), not by behaviour. None are left: a kind added here
+// needs its reason.
 const std::map<std::string, std::string> kExcluded = {
     {"dds.publish", "a DDS participant's QoS, domain and topic (transport/dds); no algorithm options"},
     {"dds.subscribe", "a DDS participant's QoS, domain and topic (transport/dds); no algorithm options"},
@@ -630,13 +723,6 @@ const std::map<std::string, std::string> kOwnParametersOnly = {
     {"truth.objects", "the noise added to the true objects, and their labels"},
 };
 const std::map<std::string, std::string> kNotConverted = {
-    {"head_pose.forest", "max_distance_m is copied into its options at open (plugins/head_pose/forest: another "
-                         "engineer's area this session)"},
-    {"occlusion.field_of_view", "tracer parameters of the SDK's occlusion role (plugins/occlusion: another "
-                                "engineer's area this session)"},
-    {"occlusion.octomap", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
-    {"occlusion.surface_march", "pixel_mrad is copied into its options (plugins/occlusion)"},
-    {"occlusion.voxel_traversal", "tracer parameters of the SDK's occlusion role (plugins/occlusion)"},
 };
 
 // The cases above and the three lists are every kind of the build that has parameters, each in

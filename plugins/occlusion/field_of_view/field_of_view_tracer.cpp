@@ -20,23 +20,37 @@ void FieldOfViewTracer::configure(Spec& s) {
       "Level-1 perspective taking with the person's field of view (paper A §VII, future work): an object outside "
       "the field about the head's gaze is not seen; inside it, Algorithm 1 traces the line of sight as "
       "occlusion.voxel_traversal does.");
-  s.param(horizontal_deg_, "horizontal_fov_deg", "total horizontal extent of the field of view (degrees)", 200.0)
+  const FieldOfViewDegrees d;
+  s.param(fov_deg_.horizontal_fov_deg, "horizontal_fov_deg", "total horizontal extent of the field of view (degrees)",
+          d.horizontal_fov_deg)
       .range(0.0, 360.0);
-  s.param(up_deg_, "vertical_up_deg", "extent above the gaze (degrees)", 60.0).range(0.0, 90.0);
-  s.param(down_deg_, "vertical_down_deg", "extent below the gaze (degrees)", 75.0).range(0.0, 90.0);
+  s.param(fov_deg_.vertical_up_deg, "vertical_up_deg", "extent above the gaze (degrees)", d.vertical_up_deg)
+      .range(0.0, 90.0);
+  s.param(fov_deg_.vertical_down_deg, "vertical_down_deg", "extent below the gaze (degrees)", d.vertical_down_deg)
+      .range(0.0, 90.0);
+}
+
+FieldOfView FieldOfViewDegrees::field() const {
+  FieldOfView f;
+  f.horizontal = deg2rad(horizontal_fov_deg);
+  f.up = deg2rad(vertical_up_deg);
+  f.down = deg2rad(vertical_down_deg);
+  return f;
+}
+
+FieldOfViewTracerOptions FieldOfViewTracer::options() const {
+  return FieldOfViewTracerOptions{VoxelTraversalTracer::options(), fov_deg_};
 }
 
 void FieldOfViewTracer::open(Context& c) {
   VoxelTraversalTracer::open(c);
-  fov_.horizontal = deg2rad(horizontal_deg_);
-  fov_.up = deg2rad(up_deg_);
-  fov_.down = deg2rad(down_deg_);
+  fov_ = fov_deg_.field();
 }
 
 LineOfSight FieldOfViewTracer::trace(const SightQuery& q) const {
   check_query(q, "occlusion.field_of_view");
   const Eigen::Vector3d o_H = q.T_K_H.inverse() * q.to_K;
-  if (!fov_.contains(o_H, params_.use_target_radius ? q.target_radius : 0.0)) {
+  if (!fov_.contains(o_H, o_.trace.use_target_radius ? q.target_radius : 0.0)) {
     LineOfSight los;
     los.visible = false;
     los.from_K = los.end_K = q.from_K;   // nothing traced

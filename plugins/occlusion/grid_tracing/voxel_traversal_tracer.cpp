@@ -6,11 +6,12 @@
 
 namespace perspecta::occlusion {
 
-void declare_trace_params(Spec& s, TraceParams& p, double& leaf_m, double& max_range_m) {
-  s.param(leaf_m, "leaf_m", "voxel leaf size ξ in metres (Eq. 8)", 0.02).range(0.001, 1.0);
-  perspecta::declare_trace_params(s, p);
-  s.param(max_range_m, "max_range_m", "cloud points farther than this from the camera are ignored (0 = no bound)",
-          0.0)
+void declare_trace_params(Spec& s, GridTraceOptions& o) {
+  const GridTraceOptions d;
+  s.param(o.leaf_m, "leaf_m", "voxel leaf size ξ in metres (Eq. 8)", d.leaf_m).range(0.001, 1.0);
+  perspecta::declare_trace_params(s, o.trace);
+  s.param(o.max_range_m, "max_range_m", "cloud points farther than this from the camera are ignored (0 = no bound)",
+          d.max_range_m)
       .range(0.0, 1000.0);
 }
 
@@ -18,13 +19,13 @@ void VoxelTraversalTracer::configure(Spec& s) {
   s.describe(
       "Level-1 perspective taking (paper A §IV, Algorithm 1): Amanatides-Woo traversal of a voxel grid of the "
       "cloud from each nose tip to each object; occluded at the first occupied voxel.");
-  declare_trace_params(s, params_, leaf_m_, max_range_m_);
+  declare_trace_params(s, o_);
 }
 
-void VoxelTraversalTracer::open(Context&) { grid_ = std::make_unique<VoxelGrid>(leaf_m_, max_range_m_); }
+void VoxelTraversalTracer::open(Context&) { grid_ = std::make_unique<VoxelGrid>(o_.leaf_m, o_.max_range_m); }
 
 void VoxelTraversalTracer::prepare(const PointCloud& cloud) {
-  if (!grid_) grid_ = std::make_unique<VoxelGrid>(leaf_m_, max_range_m_);
+  if (!grid_) grid_ = std::make_unique<VoxelGrid>(o_.leaf_m, o_.max_range_m);
   T_cloud_K_ = cloud_from_K(cloud, "occlusion.voxel_traversal");
   identity_ = cloud.frame == "K";
   up_ = cloud_up(cloud);
@@ -40,9 +41,9 @@ LineOfSight VoxelTraversalTracer::trace(const SightQuery& q) const {
   check_query(q, "occlusion.voxel_traversal");
   const Eigen::Vector3d from = identity_ ? q.from_K : T_cloud_K_ * q.from_K;
   const Eigen::Vector3d to = identity_ ? q.to_K : T_cloud_K_ * q.to_K;
-  const double radius = std::isfinite(q.target_radius) ? params_.own_radius(q.target_radius) : 0.0;
-  const TargetVoxels& own = own_.get(to, radius, [&] { return TargetVoxels(*grid_, to, radius, up_, params_.support_layer_m); });
-  const TraceResult r = trace_line(*grid_, from, to, &own, params_);
+  const double radius = std::isfinite(q.target_radius) ? o_.trace.own_radius(q.target_radius) : 0.0;
+  const TargetVoxels& own = own_.get(to, radius, [&] { return TargetVoxels(*grid_, to, radius, up_, o_.trace.support_layer_m); });
+  const TraceResult r = trace_line(*grid_, from, to, &own, o_.trace);
   los.visible = r.visible;
   los.end_K = identity_ ? r.end : T_cloud_K_.inverse() * r.end;
   return los;

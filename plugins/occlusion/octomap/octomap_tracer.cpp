@@ -148,13 +148,13 @@ void OctomapTracer::configure(Spec& s) {
       "Level-1 perspective taking (paper A §IV) with OctoMap: an OcTree of the cloud's occupied leaves and "
       "castRay from each nose tip to each object, with the same head clearance and target reach as "
       "occlusion.voxel_traversal (a peer for A/B runs and cross-checks; slower).");
-  declare_trace_params(s, params_, leaf_m_, max_range_m_);
+  declare_trace_params(s, o_);
 }
 
-void OctomapTracer::open(Context&) { tree_ = std::make_unique<OctomapOccupancy>(leaf_m_, max_range_m_); }
+void OctomapTracer::open(Context&) { tree_ = std::make_unique<OctomapOccupancy>(o_.leaf_m, o_.max_range_m); }
 
 void OctomapTracer::prepare(const PointCloud& cloud) {
-  if (!tree_) tree_ = std::make_unique<OctomapOccupancy>(leaf_m_, max_range_m_);
+  if (!tree_) tree_ = std::make_unique<OctomapOccupancy>(o_.leaf_m, o_.max_range_m);
   T_cloud_K_ = cloud_from_K(cloud, "occlusion.octomap");
   own_.clear();
   up_ = cloud_up(cloud);
@@ -168,11 +168,11 @@ LineOfSight OctomapTracer::trace(const SightQuery& q) const {
   los.from_K = q.from_K;
   los.to_K = q.to_K;
   const Eigen::Vector3d to = T_cloud_K_ * q.to_K;
-  const TargetVoxels& own = own_.get(to, params_.own_radius(q.target_radius),
+  const TargetVoxels& own = own_.get(to, o_.trace.own_radius(q.target_radius),
                                      [&] {
-    return tree_->target_voxels(to, params_.own_radius(q.target_radius), up_, params_.support_layer_m);
+    return tree_->target_voxels(to, o_.trace.own_radius(q.target_radius), up_, o_.trace.support_layer_m);
   });
-  const TraceResult r = tree_->trace(T_cloud_K_ * q.from_K, to, &own, params_);
+  const TraceResult r = tree_->trace(T_cloud_K_ * q.from_K, to, &own, o_.trace);
   los.visible = r.visible;
   los.end_K = T_cloud_K_.inverse() * r.end;
   return los;

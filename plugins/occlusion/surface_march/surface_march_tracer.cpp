@@ -53,52 +53,64 @@ void SurfaceMarchTracer::configure(Spec& s) {
       "where it passes through the depths a pixel's measured points span. "
       "Lines through unobserved space (camera shadows, holes, outside the view) are assumed free and flagged "
       "unknown.");
-  declare_trace_params(s, params_);
-  s.param(pixel_mrad_, "pixel_mrad", "angular size of a range-image pixel (milliradians; Kinect pixels: 1.9)", 3.0)
+  SurfaceMarchTracerOptions& o = o_;
+  const SurfaceMarchTracerOptions d;
+  declare_trace_params(s, o.trace);
+  s.param(o.pixel_mrad, "pixel_mrad", "angular size of a range-image pixel (milliradians; Kinect pixels: 1.9)",
+          d.pixel_mrad)
       .range(0.1, 50.0);
-  s.param(half_fov_h_deg_, "half_fov_h_deg", "half horizontal field of view of the range image (degrees)", 40.0)
+  s.param(o.half_fov_h_deg, "half_fov_h_deg", "half horizontal field of view of the range image (degrees)",
+          d.half_fov_h_deg)
       .range(1.0, 85.0);
-  s.param(half_fov_v_deg_, "half_fov_v_deg", "half vertical field of view of the range image (degrees)", 32.0)
+  s.param(o.half_fov_v_deg, "half_fov_v_deg", "half vertical field of view of the range image (degrees)",
+          d.half_fov_v_deg)
       .range(1.0, 85.0);
-  s.param(march_.tau_const_m, "tau_const_m", "noise band τ(D) = tau_const_m + tau_quad_per_m D² (metres)", 0.004)
+  s.param(o.march.tau_const_m, "tau_const_m", "noise band τ(D) = tau_const_m + tau_quad_per_m D² (metres)",
+          d.march.tau_const_m)
       .range(0.0, 1.0);
-  s.param(march_.tau_quad_per_m, "tau_quad_per_m", "quadratic growth of the noise band (per metre)", 0.004)
+  s.param(o.march.tau_quad_per_m, "tau_quad_per_m", "quadratic growth of the noise band (per metre)",
+          d.march.tau_quad_per_m)
       .range(0.0, 1.0);
-  s.param(march_.jump_const_m, "jump_const_m",
-          "neighbouring depths differing by more than J(D) = jump_const_m + jump_quad_per_m D² are an edge", 0.03)
+  s.param(o.march.jump_const_m, "jump_const_m",
+          "neighbouring depths differing by more than J(D) = jump_const_m + jump_quad_per_m D² are an edge",
+          d.march.jump_const_m)
       .range(0.0, 10.0);
-  s.param(march_.jump_quad_per_m, "jump_quad_per_m", "quadratic growth of the edge threshold (per metre)", 0.015)
+  s.param(o.march.jump_quad_per_m, "jump_quad_per_m", "quadratic growth of the edge threshold (per metre)",
+          d.march.jump_quad_per_m)
       .range(0.0, 10.0);
-  s.param(march_.unknown_min_m, "unknown_min_m",
-          "a line with more unobserved length than this is flagged unknown (metres)", 0.05)
+  s.param(o.march.unknown_min_m, "unknown_min_m",
+          "a line with more unobserved length than this is flagged unknown (metres)", d.march.unknown_min_m)
       .range(0.0, 100.0);
-  s.param(march_.smooth_radius_px, "smooth_radius_px",
-          "a sample's depth is the mean over the (2r+1)² pixels about it within J(D) of its own (0: the pixel)", 0)
+  s.param(o.march.smooth_radius_px, "smooth_radius_px",
+          "a sample's depth is the mean over the (2r+1)² pixels about it within J(D) of its own (0: the pixel)",
+          d.march.smooth_radius_px)
       .range(0, 8);
-  s.param(march_.thickness_m, "thickness_m",
+  s.param(o.march.thickness_m, "thickness_m",
           "solid-thickness prior: this far behind a continuous measured surface is solid (0: unobserved, as beyond)",
-          0.04)
+          d.march.thickness_m)
       .range(0.0, 1.0);
-  s.param(body_radius_m_, "body_radius_m",
+  s.param(o.body_radius_m, "body_radius_m",
           "the person's own head and torso: a vertical cylinder of this radius about the head centre is not judged",
-          0.25)
+          d.body_radius_m)
       .range(0.0, 2.0);
-  s.param(head_back_angle_deg_, "head_back_angle_deg",
+  s.param(o.head_back_angle_deg, "head_back_angle_deg",
           "lines leaving the nose tip more than this far from the gaze pass through the person's own head (180: "
           "never)",
-          120.0)
+          d.head_back_angle_deg)
       .range(90.0, 180.0);
 }
 
-void SurfaceMarchTracer::open(Context&) {
+RangeImageParams SurfaceMarchTracerOptions::range_image() const {
   RangeImageParams p;
-  p.pixel_rad = pixel_mrad_ * 1e-3;
-  p.half_fov_h_rad = deg2rad(half_fov_h_deg_);
-  p.half_fov_v_rad = deg2rad(half_fov_v_deg_);
-  p.band_const_m = march_.tau_const_m;   // a pixel's measured span: the noise band τ(D)
-  p.band_quad_per_m = march_.tau_quad_per_m;
-  image_ = std::make_unique<RangeImage>(p);
+  p.pixel_rad = pixel_mrad * 1e-3;
+  p.half_fov_h_rad = deg2rad(half_fov_h_deg);
+  p.half_fov_v_rad = deg2rad(half_fov_v_deg);
+  p.band_const_m = march.tau_const_m;   // a pixel's measured span: the noise band τ(D)
+  p.band_quad_per_m = march.tau_quad_per_m;
+  return p;
 }
+
+void SurfaceMarchTracer::open(Context&) { image_ = std::make_unique<RangeImage>(o_.range_image()); }
 
 void SurfaceMarchTracer::prepare(const PointCloud& cloud) {
   if (!image_) image_ = std::make_unique<RangeImage>();
@@ -113,7 +125,7 @@ LineOfSight SurfaceMarchTracer::trace(const SightQuery& q) const {
   LineOfSight los;
   los.from_K = q.from_K;
   los.to_K = q.to_K;
-  const JudgedPart part = judged_part(q, up_K_, params_, body_radius_m_, deg2rad(head_back_angle_deg_));
+  const JudgedPart part = judged_part(q, up_K_, o_.trace, o_.body_radius_m, deg2rad(o_.head_back_angle_deg));
   if (part.through_own_head) {
     los.visible = false;
     los.end_K = q.from_K;
@@ -127,7 +139,7 @@ LineOfSight SurfaceMarchTracer::trace(const SightQuery& q) const {
     return los;
   }
   const Eigen::Vector3d u = d / length;
-  const MarchResult r = march_line(*image_, q.from_K + part.begin_m * u, q.to_K, march_, part.end_m);
+  const MarchResult r = march_line(*image_, q.from_K + part.begin_m * u, q.to_K, o_.march, part.end_m);
   los.visible = r.visible;
   los.unknown = r.unknown;
   los.end_K = r.end;

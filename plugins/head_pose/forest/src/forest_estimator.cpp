@@ -41,7 +41,7 @@ std::vector<ForestHead> ForestEstimator::estimate(const DepthImage& depth_m, con
                                                   std::vector<Vote>* all_votes) const {
   if (depth_m.empty()) return {};
   std::vector<float> mm(depth_m.pixels(), 0.f);
-  const float max_mm = float(params_.max_distance_mm);
+  const float max_mm = float(params_.max_distance_m * 1000.0);
   for (std::size_t i = 0; i < mm.size(); ++i) {
     const float d = depth_m.data[i] * 1000.f;
     mm[i] = (d > 0.f && d < max_mm && std::isfinite(d)) ? d : 0.f;

@@ -20,40 +20,47 @@ void ForestHeadPoseNode::configure(Spec& s) {
           "")
       .input_path();
   s.param(trees_, "trees", "use only the first N trees (0 = all)", 0).range(0, 1000);
-  s.param(params_.stride, "stride", "patch grid step in pixels", 5).range(1, 64);
-  s.param(params_.max_variance, "max_variance", "leaves with a larger offset variance (mm^2) do not vote", 800.0)
+  EstimatorParams& o = params_;
+  const EstimatorParams d;
+  s.param(o.stride, "stride", "patch grid step in pixels", d.stride).range(1, 64);
+  s.param(o.max_variance, "max_variance", "leaves with a larger offset variance (mm^2) do not vote",
+          d.max_variance)
       .range(0, 1e9);
-  s.param(params_.prob_threshold, "prob_threshold", "leaves with a smaller head probability do not vote", 1.0)
+  s.param(o.prob_threshold, "prob_threshold", "leaves with a smaller head probability do not vote",
+          d.prob_threshold)
       .range(0, 1);
-  s.param(params_.larger_radius_ratio, "larger_radius_ratio", "vote grouping radius = 236.4 mm / ratio", 1.6)
+  s.param(o.larger_radius_ratio, "larger_radius_ratio", "vote grouping radius = 236.4 mm / ratio",
+          d.larger_radius_ratio)
       .range(0.1, 100);
-  s.param(params_.smaller_radius_ratio, "smaller_radius_ratio", "mean-shift radius = 236.4 mm / ratio", 5.0)
+  s.param(o.smaller_radius_ratio, "smaller_radius_ratio", "mean-shift radius = 236.4 mm / ratio",
+          d.smaller_radius_ratio)
       .range(0.1, 100);
-  s.param(params_.head_threshold, "head_threshold",
-          "votes a head needs = head_threshold * trees / stride^2", 700.0)
+  s.param(o.head_threshold, "head_threshold", "votes a head needs = head_threshold * trees / stride^2",
+          d.head_threshold)
       .range(0, 1e9);
-  s.param(max_distance_m_, "max_distance_m", "depth beyond this distance is ignored (release: 1.3 m)", 1.3)
+  s.param(o.max_distance_m, "max_distance_m", "depth beyond this distance is ignored (release: 1.3 m)",
+          d.max_distance_m)
       .range(0.1, 20);
-  s.param(params_.suppress_duplicates, "suppress_duplicates",
-          "drop a head closer than the grouping radius to one with more votes", true);
-  s.param(params_.angle_weight_floor_deg, "angle_weight_floor_deg",
+  s.param(o.suppress_duplicates, "suppress_duplicates",
+          "drop a head closer than the grouping radius to one with more votes", d.suppress_duplicates);
+  s.param(o.angle_weight_floor_deg, "angle_weight_floor_deg",
           "a vote's angles weigh 1 / (s^2 + floor^2), s = its leaf's pitch-yaw spread (forests that store "
           "spreads, file version 2); 0 = every vote weighs 1; -1 = the forest file's setting",
-          -1.0)
+          d.angle_weight_floor_deg)
       .range(-1, 180);
-  s.param(params_.max_angle_spread_deg, "max_angle_spread_deg",
+  s.param(o.max_angle_spread_deg, "max_angle_spread_deg",
           "votes of leaves with a larger pitch-yaw spread (deg) do not vote on the angles (forests that store "
           "spreads); 0 = none left out; -1 = the forest file's setting",
-          -1.0)
+          d.max_angle_spread_deg)
       .range(-1, 180);
-  s.param(params_.angle_mode_radius_deg, "angle_mode_radius_deg",
+  s.param(o.angle_mode_radius_deg, "angle_mode_radius_deg",
           "head angles = the mode of the votes' angles (mean shift, this radius in degrees); 0 = their mean (the "
           "release); -1 = the forest file's setting (the release's trees and version 1 files: 0)",
-          -1.0)
+          d.angle_mode_radius_deg)
       .range(-1, 180);
-  s.param(params_.calibrate, "calibrate",
+  s.param(o.calibrate, "calibrate",
           "apply the pitch / yaw calibration the forest file holds (fitted by the trainer on its held-out renders)",
-          true);
+          d.calibrate);
   s.param(nose_offset_, "nose_offset_m",
           "nose tip relative to the head centre in head axes (forward, left, up), metres; empty = the offset the "
           "forest file records (trained forests: their heads' mean), else the one measured on the Biwi frames "
@@ -64,7 +71,6 @@ void ForestHeadPoseNode::configure(Spec& s) {
 
 void ForestHeadPoseNode::open(Context&) {
   const std::filesystem::path path = forest_path_.empty() ? default_forest_path() : std::filesystem::path(forest_path_);
-  params_.max_distance_mm = max_distance_m_ * 1000.0;
   estimator_ = std::make_unique<ForestEstimator>(shared_forest(path, trees_), params_);
   if (nose_offset_.size() == 3) {
     nose_H_ = Eigen::Vector3d(nose_offset_[0], nose_offset_[1], nose_offset_[2]);

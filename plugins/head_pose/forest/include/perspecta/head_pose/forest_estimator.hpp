@@ -51,7 +51,7 @@ struct EstimatorParams {
   double larger_radius_ratio = 1.6;   // grouping radius = 236.4 mm / ratio
   double smaller_radius_ratio = 5.0;  // mean-shift radius = 236.4 mm / ratio
   double head_threshold = 700.0;      // votes per head = head_threshold * n_trees / stride^2
-  double max_distance_mm = 1300.0;    // depth beyond this is ignored
+  double max_distance_m = 1.3;        // depth beyond this is ignored (the release: 1.3 m)
   int max_clusters = 20;
   int mean_shift_iterations = 10;
   bool suppress_duplicates = true;

@@ -18,12 +18,13 @@ class ForestHeadPoseNode final : public HeadPoseEstimator {
   HeadPoses estimate(const RgbdFrame& frame, const HeadPositions* skeleton) override;
 
   const ForestEstimator& estimator() const { return *estimator_; }
+  // What the parameters bound: what the estimator is made with at open.
+  const EstimatorParams& options() const { return params_; }
 
  private:
   std::string forest_path_;
   int trees_ = 0;
-  EstimatorParams params_;
-  double max_distance_m_ = 1.3;
+  EstimatorParams params_;   // bound in configure (defaults: the struct's)
   std::vector<double> nose_offset_;
   Eigen::Vector3d nose_H_ = default_nose_offset_H();
   std::unique_ptr<ForestEstimator> estimator_;

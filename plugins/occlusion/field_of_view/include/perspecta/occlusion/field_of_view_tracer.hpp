@@ -19,17 +19,36 @@ struct FieldOfView {
   bool contains(const Eigen::Vector3d& o_H, double radius = 0.0) const;
 };
 
+// The field of view in the units of the parameters (degrees). The parameters bind here;
+// these are their defaults.
+struct FieldOfViewDegrees {
+  double horizontal_fov_deg = 200.0;   // total
+  double vertical_up_deg = 60.0;
+  double vertical_down_deg = 75.0;
+
+  // The field these make, in radians.
+  FieldOfView field() const;
+};
+
+// What occlusion.field_of_view runs with: the grid tracer's options and the field.
+struct FieldOfViewTracerOptions {
+  GridTraceOptions grid;
+  FieldOfViewDegrees fov;
+};
+
 class FieldOfViewTracer : public VoxelTraversalTracer {
  public:
   LineOfSight trace(const SightQuery& q) const override;
   const FieldOfView& field() const { return fov_; }
+  // What the parameters bound: what the tracer runs with.
+  FieldOfViewTracerOptions options() const;
 
  protected:
   void configure(Spec& s) override;
   void open(Context& c) override;
 
  private:
-  double horizontal_deg_ = 200.0, up_deg_ = 60.0, down_deg_ = 75.0;
+  FieldOfViewDegrees fov_deg_;   // bound in configure (defaults: the struct's)
   FieldOfView fov_;
 };
 

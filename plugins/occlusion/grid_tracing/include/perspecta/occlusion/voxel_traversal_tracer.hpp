@@ -11,9 +11,18 @@
 
 namespace perspecta::occlusion {
 
-// The role's shared parameters (declare_trace_params in the SDK) plus the grid's: leaf
-// size ξ and the range bound, bound to `leaf_m` and `max_range_m`.
-void declare_trace_params(Spec& s, TraceParams& p, double& leaf_m, double& max_range_m);
+// What a grid tracer (occlusion.voxel_traversal, .field_of_view, .octomap) runs with: the
+// role's shared rules and the grid's leaf size ξ and range bound. The parameters bind here;
+// these are their defaults.
+struct GridTraceOptions {
+  TraceParams trace;
+  double leaf_m = 0.02;        // voxel leaf size ξ (Eq. 8)
+  double max_range_m = 0.0;    // cloud points farther from the camera are ignored (0: no bound)
+};
+
+// The role's shared parameters (declare_trace_params in the SDK) plus the grid's leaf_m and
+// max_range_m, bound to `o`.
+void declare_trace_params(Spec& s, GridTraceOptions& o);
 using perspecta::check_query;
 using perspecta::cloud_from_K;
 using perspecta::cloud_up;
@@ -52,15 +61,14 @@ class VoxelTraversalTracer : public OcclusionTracer {
   LineOfSight trace(const SightQuery& q) const override;
 
   const VoxelGrid* grid() const { return grid_.get(); }
-  const TraceParams& trace_params() const { return params_; }
+  // What the parameters bound: what the tracer runs with.
+  const GridTraceOptions& options() const { return o_; }
 
  protected:
   void configure(Spec& s) override;
   void open(Context& c) override;
 
-  TraceParams params_;
-  double leaf_m_ = 0.02;
-  double max_range_m_ = 0.0;
+  GridTraceOptions o_;   // bound in configure (defaults: the struct's)
   std::unique_ptr<VoxelGrid> grid_;
   Eigen::Isometry3d T_cloud_K_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ();   // the robot's vertical in the cloud's frame

@@ -52,14 +52,15 @@ class OctomapTracer : public OcclusionTracer {
  public:
   void prepare(const PointCloud& cloud) override;
   LineOfSight trace(const SightQuery& q) const override;
+  // What the parameters bound: what the tracer runs with.
+  const GridTraceOptions& options() const { return o_; }
 
  protected:
   void configure(Spec& s) override;
   void open(Context& c) override;
 
  private:
-  TraceParams params_;
-  double leaf_m_ = 0.02, max_range_m_ = 0.0;
+  GridTraceOptions o_;   // bound in configure (defaults: the struct's)
   std::unique_ptr<OctomapOccupancy> tree_;
   Eigen::Isometry3d T_cloud_K_ = Eigen::Isometry3d::Identity();
   TargetVoxelCache own_;

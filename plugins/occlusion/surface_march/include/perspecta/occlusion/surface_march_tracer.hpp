@@ -26,22 +26,37 @@ struct JudgedPart {
 JudgedPart judged_part(const SightQuery& q, const Eigen::Vector3d& up_K, const TraceParams& params,
                        double body_radius_m, double head_back_angle_rad);
 
+// What the tracer runs with: the role's rules, the march's, the range image's (in the units
+// of the parameters: milliradians and degrees) and the person's own zone (judged_part).
+// The parameters bind here; these are their defaults.
+struct SurfaceMarchTracerOptions {
+  TraceParams trace;
+  SurfaceMarchParams march;
+  double pixel_mrad = 3.0;   // a range-image pixel (Kinect pixels: 1.9)
+  double half_fov_h_deg = 40.0;
+  double half_fov_v_deg = 32.0;
+  double body_radius_m = 0.25;          // the head-and-torso cylinder about the head centre
+  double head_back_angle_deg = 120.0;   // lines farther than this from the gaze: through the own head
+
+  // The range image these make: pixel and field in radians, a pixel's span the march's τ(D).
+  RangeImageParams range_image() const;
+};
+
 class SurfaceMarchTracer : public OcclusionTracer {
  public:
   void prepare(const PointCloud& cloud) override;
   LineOfSight trace(const SightQuery& q) const override;
 
   const RangeImage* image() const { return image_.get(); }
+  // What the parameters bound: what the tracer runs with.
+  const SurfaceMarchTracerOptions& options() const { return o_; }
 
  protected:
   void configure(Spec& s) override;
   void open(Context& c) override;
 
  private:
-  TraceParams params_;
-  SurfaceMarchParams march_;
-  double pixel_mrad_ = 3.0, half_fov_h_deg_ = 40, half_fov_v_deg_ = 32;
-  double body_radius_m_ = 0.25, head_back_angle_deg_ = 120;
+  SurfaceMarchTracerOptions o_;   // bound in configure (defaults: the struct's)
   std::unique_ptr<RangeImage> image_;
   Eigen::Vector3d up_K_ = Eigen::Vector3d::UnitZ();
 };
