@@ -221,7 +221,7 @@ const StepInput& step_input() {
 
 class BenchTracer : public VoxelTraversalTracer {
  public:
-  explicit BenchTracer(double leaf) { leaf_m_ = leaf; }
+  explicit BenchTracer(double leaf) { o_.leaf_m = leaf; }
 };
 
 void BM_Level1Level2Step(benchmark::State& state) {
