@@ -13,6 +13,8 @@
 #include <iterator>
 #include <map>
 #include <string>
+#include <sstream>
+#include <algorithm>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +24,7 @@
 #include "perspecta/ab/run_directory.hpp"
 #include "perspecta/data.hpp"
 #include "perspecta/errors.hpp"
+#include "../../tests/support/markdown_table.hpp"
 
 namespace fs = std::filesystem;
 
@@ -136,6 +139,56 @@ TEST(LasaTable, FourShapesThroughPerspectaAbGiveTheTable) {
   const std::string text((std::istreambuf_iterator<char>(err)), {});
   EXPECT_NE(text.find("cannot write " + (missing / "learning.md").string()), std::string::npos) << text;
   fs::remove_all(dir);
+}
+
+// The whole table of docs/learning.md (all 20 shapes, every column, the modes, the mean and
+// summary rows), as committed between its lasa-table markers, against the tool's loop run
+// now (lasa_table() writes the rows the doc holds): every number within one unit of its
+// rounding (0.01 mm, 0.1x) or 1 %, every count exact. About 23 s of CPU.
+TEST(LasaTable, AllTwentyShapesEqualTheDocsTable) {
+  const fs::path data = perspecta::data_path("lasa-handwriting");
+  if (!fs::is_directory(data)) GTEST_SKIP() << "needs " << data.string() << " (set PERSPECTA_DATA)";
+  const fs::path doc_path = fs::path(PERSPECTA_SOURCE_DIR) / "docs" / "learning.md";
+  std::ifstream doc_in(doc_path);
+  ASSERT_TRUE(doc_in) << doc_path;
+  std::vector<std::vector<std::string>> doc;
+  bool inside = false;
+  for (std::string line; std::getline(doc_in, line);) {
+    if (line.find("lasa-table:begin") != std::string::npos) inside = true;
+    else if (line.find("lasa-table:end") != std::string::npos) inside = false;
+    else if (inside && line.rfind("|", 0) == 0 && line.find("---") == std::string::npos)
+      doc.push_back(perspecta_test::markdown_cells(line));
+  }
+  ASSERT_GT(doc.size(), 21u) << "no LASA table between the markers of " << doc_path;
+  std::vector<perspecta::lasa::ShapeResult> rows;
+  for (std::size_t i = 1; i < doc.size(); ++i)
+    if (doc[i][0].rfind("**", 0) != 0) rows.push_back(perspecta::lasa::evaluate_shape(data / (doc[i][0] + ".mat"), {0, 1, 2, 3, 4}));
+  ASSERT_EQ(rows.size(), 20u);
+  std::vector<std::vector<std::string>> now;
+  std::istringstream table(perspecta::lasa::lasa_table(rows));
+  for (std::string line; std::getline(table, line);)
+    if (line.rfind("|", 0) == 0 && line.find("---") == std::string::npos) now.push_back(perspecta_test::markdown_cells(line));
+  ASSERT_EQ(now.size(), doc.size());
+  const auto number = [](std::string c, double* v) {
+    for (const char* strip : {"**", "x"})
+      for (std::size_t k; (k = c.find(strip)) != std::string::npos;) c.erase(k, std::string(strip).size());
+    char* end = nullptr;
+    *v = std::strtod(c.c_str(), &end);
+    return !c.empty() && end && *end == '\0';
+  };
+  for (std::size_t r = 0; r < doc.size(); ++r) {
+    for (auto* row : {&doc[r], &now[r]})   // the summary rows' empty "modes" cell (markdown_cells drops it)
+      if (row->size() + 1 == doc[0].size()) row->insert(row->begin() + 1, "");
+    ASSERT_EQ(now[r].size(), doc[r].size()) << doc[r][0];
+    for (std::size_t c = 0; c < doc[r].size(); ++c) {
+      double a = 0, b = 0;
+      const bool ratio = doc[r][c].find('x') != std::string::npos;
+      if (c > 1 && number(doc[r][c], &a) && number(now[r][c], &b))
+        EXPECT_NEAR(b, a, std::max(ratio ? 0.1 : 0.011, 0.01 * a)) << doc[r][0] << " column " << doc[0][c];
+      else
+        EXPECT_EQ(now[r][c], doc[r][c]) << doc[r][0] << " column " << doc[0][c];
+    }
+  }
 }
 
 // A folder that is not a lasa_learning.yaml ab run is a clear error naming it.
