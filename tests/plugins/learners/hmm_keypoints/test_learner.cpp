@@ -37,6 +37,11 @@ TEST(Learner, GeneralisedTrajectoryWithinOneCentimetreOfTruth) {
                 pos.rmse_aligned * 1000, ang.rmse_aligned * 180 / M_PI);
     EXPECT_LT(pos.rmse_aligned, 0.01) << "seed " << seed;
     EXPECT_LT(ang.rmse_aligned, 0.035) << "seed " << seed;   // 2 degrees
+    // At the measured level (docs/learning.md, "Plain classes"; deterministic, the tolerance is
+    // the doc's rounding): 2.89 / 2.10 / 2.34 mm and 0.34 / 0.35 / 0.40 degrees.
+    const double want_mm[] = {2.89, 2.10, 2.34}, want_deg[] = {0.34, 0.35, 0.40};
+    EXPECT_NEAR(pos.rmse_aligned * 1000, want_mm[seed - 1], 0.006) << "seed " << seed;
+    EXPECT_NEAR(ang.rmse_aligned * 180 / M_PI, want_deg[seed - 1], 0.006) << "seed " << seed;
     // Better than any single noisy demonstration.
     for (const auto& d : demos) EXPECT_LT(pos.rmse_aligned, compare_trajectories(d, truth, 0, 3).rmse_aligned);
     // The generalised trajectory starts and ends where the task does.
