@@ -2,6 +2,8 @@
 // Cyclone serialises for local readers too), in a private network namespace.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "perspecta/dds/codec.hpp"
 #include "perspecta/dds/domain.hpp"
 #include "perspecta/dds/publish_node.hpp"
@@ -118,6 +120,38 @@ TEST(DdsRoundTrip, PixelsAreDeserialisedIntoTheImagesOwnStorage) {
     // Colour and depth of every frame but the first (its size is not known before it arrives).
     EXPECT_EQ(zero_copy, 2.0 * (kFrames - 1)) << color << " / " << depth;
   }
+}
+
+// A ROS 2 camera marks missing 32FC1 depth with NaN (or infinity); perspecta's convention is
+// 0. Both receiving paths (the first frame copied, later ones deserialised into the image's own
+// storage) turn NaN, infinities and negative depths into 0 and leave valid ones bit-exact.
+TEST(DdsRoundTrip, InvalidDepthArrivesAsZeroOnBothPaths) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  const std::string topic = "/rt/invalid_depth";
+  Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
+  on_loopback(pub, topic, "perspecta.RgbdFrame").param("qos", "lossless");
+  pub.open();
+  Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
+  on_loopback(sub, topic, "perspecta.RgbdFrame").param("wait_for_publisher_s", 5.0).param("qos", "lossless");
+  sub.open();
+  const float bad[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                       -std::numeric_limits<float>::infinity(), -1.f, -1e-30f};
+  for (int i = 0; i < 3; ++i) {
+    auto f = dds::testing::test_frame(i);
+    std::vector<float> expected = f->depth.data;
+    for (std::size_t k = 0; k < f->depth.data.size(); k += 7) {
+      f->depth.data[k] = bad[(k / 7) % 5];
+      expected[k] = 0.f;
+    }
+    pub.push("in", f);
+    pub.tick();
+    ASSERT_TRUE(sub.tick()) << "frame " << i;
+    const auto g = sub.output<RgbdFrame>("out");
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->depth.data, expected) << "frame " << i;
+  }
+  pub.finish();
+  sub.finish();
 }
 
 // Once the graph lets go of a received frame, its pixel storage receives a later frame (no
