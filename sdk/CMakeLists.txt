@@ -4,6 +4,7 @@ add_library(perspecta_sdk SHARED
   src/data.cpp
   src/dataset_player.cpp
   src/harness.cpp
+  src/heap.cpp
   src/messages_json.cpp
   src/names.cpp
   src/node_instance.cpp

@@ -11,15 +11,13 @@
 #include <sstream>
 
 #include <time.h>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include "perspecta/heap.hpp"
 #include "perspecta/host/context_access.hpp"
 #include "perspecta/host/tick.hpp"
 #include "perspecta/messages/metrics.hpp"
@@ -92,18 +90,10 @@ json summary(const std::vector<double>& s) {
 // copies, images, z-buffers). glibc serves blocks above its mmap threshold (128 KiB at first)
 // with fresh mappings and returns freed memory at the top of a heap to the kernel, so every
 // tick faulted those pages in again and the kernel zeroed them: a tenth of the markerless
-// graph's CPU (perf, 2026-12-22). A run keeps them instead: blocks below 32 MiB (glibc's
-// upper bound for the threshold on 64-bit) come from the heap, and up to 512 MiB of freed
-// memory stays in the process. Once per process, glibc only.
-void keep_freed_buffers() {
-#if defined(__GLIBC__)
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TRIM_THRESHOLD, 512 << 20);
-  });
-#endif
-}
+// graph's CPU (perf, 2026-12-22). A run keeps them instead: blocks below 32 MiB from the heap,
+// up to 512 MiB of freed memory in the process (perspecta/heap.hpp: never lowered by a plugin
+// asking for less).
+void keep_freed_buffers() { (void)keep_freed_memory(512); }
 
 // Lets nodes create nested nodes from the run's plugin registry.
 class RegistryHost : public NodeHost {

@@ -1,6 +1,7 @@
 perspecta_add_test(test_sdk SOURCES test_params.cpp test_harness.cpp test_messages.cpp test_ports.cpp
                             test_dataset_player.cpp test_param_binder.cpp test_param_kinds.cpp)
 perspecta_add_test(test_sdk_data_text SOURCES test_data_text.cpp)
+perspecta_add_test(test_sdk_heap SOURCES test_heap.cpp)
 
 # The host boundary: a TU including every plugin-facing SDK header (all of sdk/include/perspecta
 # but host/, testing/ and the optional interop/ headers), generated here so that a new header is

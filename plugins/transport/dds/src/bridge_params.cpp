@@ -29,8 +29,9 @@ void BridgeParams::declare(Spec& s) {
       .range(64, 1 << 20);
   s.param(heap_keep_mb, "heap_keep_mb", "process-wide (glibc malloc, set with the first bridge): freed memory up to "
                                         "this many MiB stays in the process and blocks below 32 MiB come from the heap, "
-                                        "so that megabyte messages do not fault in fresh pages every time (0 = glibc's "
-                                        "defaults)", 256)
+                                        "so that megabyte messages do not fault in fresh pages every time (never lowers "
+                                        "what the process set already, e.g. perspecta run's 512 MiB; 0 = ask for "
+                                        "nothing)", 256)
       .range(0, 1 << 20);
   s.param(config_file, "cyclone_config", "a Cyclone DDS XML file to use instead of the generated configuration", "");
   s.param(ticks, "ticks", "tick markers for the parts of a split graph (inserted by perspecta run --process)", false);

@@ -1,7 +1,5 @@
 #include "perspecta/dds/domain.hpp"
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -10,6 +8,7 @@
 #include <sstream>
 
 #include "perspecta/errors.hpp"
+#include "perspecta/heap.hpp"
 
 namespace perspecta::dds {
 
@@ -59,21 +58,6 @@ std::string NetworkSettings::cyclone_xml() const {
   return x.str();
 }
 
-std::string keep_heap(int mb) {
-#if defined(__GLIBC__)
-  if (mb <= 0) return {};
-  constexpr int kMmapThreshold = 32 << 20;   // glibc's upper bound for M_MMAP_THRESHOLD on 64-bit
-  const long keep = std::min<long>(long(mb) << 20, 1L << 30);
-  if (mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 || mallopt(M_TRIM_THRESHOLD, int(keep)) != 1)
-    return "malloc settings for large messages could not be applied (mallopt refused them)";
-  return "malloc: blocks below 32 MiB from the heap, up to " + std::to_string(keep >> 20) +
-         " MiB of freed memory kept (heap_keep_mb), for megabyte messages without page faults";
-#else
-  (void)mb;
-  return {};
-#endif
-}
-
 std::shared_ptr<Participant> Participant::get(const NetworkSettings& s, std::string* note) {
   static std::mutex m;
   static std::map<int, std::string> configured;   // domain id -> the XML it was created with
@@ -91,7 +75,7 @@ std::shared_ptr<Participant> Participant::get(const NetworkSettings& s, std::str
   static bool heap_set = false;
   if (!heap_set) {
     heap_set = true;
-    const std::string what = keep_heap(s.heap_keep_mb);
+    const std::string what = keep_freed_memory(s.heap_keep_mb);
     if (note) *note = what;
   }
   auto it = configured.find(s.domain_id);

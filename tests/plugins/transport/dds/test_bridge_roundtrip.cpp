@@ -194,19 +194,6 @@ TEST(DdsRoundTrip, ReleasedFramesPixelStorageReceivesLaterFrames) {
   EXPECT_EQ(recycled, 2.0 * (kFrames - 4));
 }
 
-// heap_keep_mb: glibc keeps freed memory up to the value (capped at 1 GiB) and serves blocks
-// below 32 MiB from its heap; 0 leaves glibc's defaults and says nothing.
-TEST(DdsDomain, HeapKeepSettingsAreAppliedAndReported) {
-#if defined(__GLIBC__)
-  EXPECT_EQ(dds::keep_heap(0), "");
-  EXPECT_NE(dds::keep_heap(64).find("up to 64 MiB of freed memory kept"), std::string::npos) << dds::keep_heap(64);
-  EXPECT_NE(dds::keep_heap(1 << 20).find("up to 1024 MiB"), std::string::npos) << dds::keep_heap(1 << 20);
-  EXPECT_EQ(dds::keep_heap(256).rfind("malloc: blocks below 32 MiB from the heap", 0), 0u);
-#else
-  GTEST_SKIP() << "heap_keep_mb applies to glibc only";
-#endif
-}
-
 TEST(DdsRoundTrip, Rgb8And16UC1AreRos2sConventions) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   auto f = dds::testing::test_frame(3);

@@ -24,7 +24,9 @@ struct NetworkSettings {
   // much freed memory (M_TRIM_THRESHOLD) and serves blocks below 32 MiB from its heap instead of
   // mmap (M_MMAP_THRESHOLD). With glibc's defaults the 1-2 MB samples of a frame (Cyclone's
   // serialised data on both sides, the pixels) were mapped and unmapped, or the heap trimmed,
-  // for every frame: fresh pages faulted in and zeroed each time. 0 leaves glibc's defaults.
+  // for every frame: fresh pages faulted in and zeroed each time. 0 asks for nothing (glibc's
+  // defaults, unless the process asked for more already: perspecta run keeps 512 MiB for its
+  // nodes' buffers; perspecta/heap.hpp never lowers the setting).
   int heap_keep_mb = 256;
 
   // The Cyclone XML these settings stand for (what `domain()` passes to dds_create_domain).
@@ -46,11 +48,6 @@ class Participant {
   explicit Participant(dds_entity_t p) : participant_(p) {}
   dds_entity_t participant_;
 };
-
-// NetworkSettings::heap_keep_mb's malloc settings (Participant::get applies them once, with the
-// first participant of the process). Returns what was done for the log: "" for mb <= 0 (and
-// where the C library is not glibc); the kept memory is capped at 1 GiB.
-std::string keep_heap(int mb);
 
 // "topic 'x': <dds_strretcode>" when rc < 0.
 void check(dds_return_t rc, const std::string& what);

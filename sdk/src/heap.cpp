@@ -1,0 +1,33 @@
+#include "perspecta/heap.hpp"
+
+#include <algorithm>
+#include <mutex>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+namespace perspecta {
+
+std::string keep_freed_memory(int mb) {
+#if defined(__GLIBC__)
+  static std::mutex m;
+  static long kept = 0;   // bytes of freed memory glibc keeps, as set by the largest request so far
+  std::lock_guard<std::mutex> lock(m);
+  const long want = mb > 0 ? std::min<long>(long(mb) << 20, 1L << 30) : 0;
+  if (want > kept) {
+    constexpr int kMmapThreshold = 32 << 20;
+    if (mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 || mallopt(M_TRIM_THRESHOLD, int(want)) != 1)
+      return "malloc settings for large buffers could not be applied (mallopt refused them)";
+    kept = want;
+  }
+  if (kept == 0) return {};
+  return "malloc: blocks below 32 MiB from the heap, up to " + std::to_string(kept >> 20) +
+         " MiB of freed memory kept, for megabyte buffers without page faults";
+#else
+  (void)mb;
+  return {};
+#endif
+}
+
+}  // namespace perspecta
