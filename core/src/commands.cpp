@@ -199,7 +199,15 @@ int run_cli(int argc, char** argv) {
       // With --variant, `cfg` is that variant's graph and has no variants of its own.
       const CheckedConfig checked = check_config(cfg, reg, CheckOptions{overrides, {}, false});
       std::cout << config << ": valid (" << checked.base.nodes.size() << " nodes";
-      if (!checked.names.empty()) std::cout << ", " << checked.names.size() << " variants";
+      if (sweep_changes_source(cfg)) {
+        // A source sweep is an outer loop (ab_runner.hpp): every variant runs on every value's
+        // recording, so the runs are the product, not the sum of the names `ab --list` prints.
+        const std::size_t values = sweep_names(cfg).size(), variants = checked.names.size() - values;
+        std::cout << ", " << variants << " variants x " << values << " values of a source sweep: " << variants * values
+                  << " runs";
+      } else if (!checked.names.empty()) {
+        std::cout << ", " << checked.names.size() << " variants";
+      }
       std::cout << ")\n";
       return kOk;
     }

@@ -198,6 +198,19 @@ TEST(AbCommand, ASweepOverASourceRunsTheGraphOncePerValueWithTheVariantsInside) 
   EXPECT_EQ(summary["values"][1]["metrics"]["m.value"]["b"]["n"], 5);
 }
 
+// validate counts what ab runs: every variant on every value's recording (the product), not
+// the names `ab --list` prints (values and variants, each selectable on its own).
+TEST(AbCommand, ValidateCountsTheRunsOfASourceSweep) {
+  const auto dir = perspecta_test::temp_dir("ab-source-sweep-validate");
+  std::ofstream(dir / "g.yaml") << std::string(kSourceSweep) + "  c: { add: { params: { offset: 2 } } }\n";
+  const auto r = run_perspecta("validate " + (dir / "g.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("valid (3 nodes, 3 variants x 2 values of a source sweep: 6 runs)"), std::string::npos) << r.out;
+  const auto list = run_perspecta("ab " + (dir / "g.yaml").string() + " --list");
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  EXPECT_EQ(list.out, "a\nb\nc\nframes=3\nframes=5\n");
+}
+
 TEST(AbCommand, VariantsSelectsTheValuesOfASourceSweepAndTheVariantsInThem) {
   const auto dir = perspecta_test::temp_dir("ab-source-sweep-select");
   std::ofstream(dir / "g.yaml") << kSourceSweep;
