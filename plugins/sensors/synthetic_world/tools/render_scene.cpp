@@ -25,6 +25,15 @@
 using namespace perspecta;
 using namespace perspecta::synthetic;
 
+namespace {
+
+// OpenCV reports a failed write (a missing --out folder, no permission) only by its result.
+void write_or_fail(const std::string& file, const cv::Mat& img) {
+  if (!cv::imwrite(file, img)) throw InvalidInput(file + ": cannot write the picture (does the --out folder exist?)");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: " << argv[0] << " SCENE.yaml [--frame K] [--noise] [--seed S] [--out DIR]\n";
@@ -53,13 +62,13 @@ int main(int argc, char** argv) {
     const RenderedFrame r = world.render(frame, noise, seed);
     const std::string stem = (out / (world.scene().name + "_" + std::to_string(frame))).string();
     cv::Mat rgb(r.buffers.rgb.height, r.buffers.rgb.width, CV_8UC3, const_cast<std::uint8_t*>(r.buffers.rgb.data.data()));
-    cv::imwrite(stem + "_rgb.png", rgb);
+    write_or_fail(stem + "_rgb.png", rgb);
     cv::Mat depth(r.buffers.depth.height, r.buffers.depth.width, CV_32FC1, const_cast<float*>(r.buffers.depth.data.data()));
     cv::Mat d8, colour;
     depth.convertTo(d8, CV_8UC1, 255.0 / 5.0);
     cv::applyColorMap(d8, colour, cv::COLORMAP_JET);
     colour.setTo(cv::Scalar(0, 0, 0), depth == 0);
-    cv::imwrite(stem + "_depth.png", colour);
+    write_or_fail(stem + "_depth.png", colour);
 
     const FrameTruth t = world.truth(frame, seed);
     std::printf("scene %s frame %ld: %zu heads, %zu objects\n", world.scene().name.c_str(), frame, t.heads.size(),
