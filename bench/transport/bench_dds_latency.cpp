@@ -1,6 +1,7 @@
 // One-way latency, throughput, loss and CPU of 640x480 RGB-D frames between two processes
 // (dds.publish -> dds.subscribe, reliable keep-all), and Cyclone's ddsperf ping/pong with
-// the same payload size and the same Cyclone configuration, in the same run. Prints a table.
+// the same payload size and the same Cyclone configuration, in the same run (in its default
+// listener mode and in waitset mode). Prints a table.
 //
 //   bench_dds_latency [--frames 300] [--rate 30] [--burst 150] [--ddsperf-seconds 10]
 //                     [--cyclone-config FILE] [--heap-keep-mb N]
@@ -162,12 +163,16 @@ json publish(const std::string& topic, std::int64_t frames, double rate) {
 }
 
 // ddsperf's per-second lines: "... size S mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N".
-json ddsperf(const std::string& xml_file, std::size_t size, int seconds) {
+// `mode`: ddsperf's triggering, "listener" (its default: ping and pong answer on Cyclone's receive
+// thread, one thread wake per one-way trip) or "waitset" (an application thread waits on a
+// waitset and is woken by the receive thread, as dds.subscribe's tick and a ROS 2 executor are:
+// two wakes per one-way trip).
+json ddsperf(const std::string& xml_file, std::size_t size, int seconds, const std::string& mode) {
   const std::string env = "CYCLONEDDS_URI=file://" + xml_file + " ";
-  const std::string pong = env + "ddsperf -D " + std::to_string(seconds + 2) + " pong > /dev/null 2>&1 &";
+  const std::string pong = env + "ddsperf -D " + std::to_string(seconds + 2) + " pong " + mode + " > /dev/null 2>&1 &";
   if (std::system(pong.c_str()) != 0) return {};
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const std::string ping = env + "ddsperf -D " + std::to_string(seconds) + " ping 30Hz size " + std::to_string(size) + " 2>&1";
+  const std::string ping = env + "ddsperf -D " + std::to_string(seconds) + " ping 30Hz size " + std::to_string(size) + " " + mode + " 2>&1";
   FILE* p = popen(ping.c_str(), "r");
   if (!p) return {};
   std::vector<double> p50, p99, means;
@@ -266,7 +271,8 @@ int main(int argc, char** argv) {
                                    ? "/tmp/perspecta-bench-dds-" + std::to_string(getpid()) + ".xml"
                                    : g_cyclone_config;
   if (g_cyclone_config.empty()) std::ofstream(xml_file) << n.cyclone_xml();
-  const json perf = ddsperf_seconds > 0 ? ddsperf(xml_file, kFrameBytes, ddsperf_seconds) : json();
+  const json perf = ddsperf_seconds > 0 ? ddsperf(xml_file, kFrameBytes, ddsperf_seconds, "listener") : json();
+  const json perf_ws = ddsperf_seconds > 0 ? ddsperf(xml_file, kFrameBytes, ddsperf_seconds, "waitset") : json();
   if (g_cyclone_config.empty()) std::remove(xml_file.c_str());
 
   const json& a = sub[0];
@@ -288,9 +294,17 @@ int main(int argc, char** argv) {
                 perf["rtt_max_ms"].get<double>() / 2);
     std::printf("| ddsperf round trip, 30 Hz | | | %.2f | %.2f | %.2f | | | |\n", perf["rtt_p50_ms"].get<double>(),
                 perf["rtt_p99_ms"].get<double>(), perf["rtt_max_ms"].get<double>());
+  }
+  if (!perf_ws.is_null() && perf_ws["windows"].get<int>() > 0)
+    std::printf("| ddsperf round trip / 2, waitset mode, 30 Hz, same size (median of %d 1-s windows) | | | %.2f | %.2f | %.2f | | | |\n",
+                perf_ws["windows"].get<int>(), perf_ws["rtt_p50_ms"].get<double>() / 2,
+                perf_ws["rtt_p99_ms"].get<double>() / 2, perf_ws["rtt_max_ms"].get<double>() / 2);
+  if (!perf.is_null() && perf["windows"].get<int>() > 0)
     std::printf("\nperspecta one-way p50 / (ddsperf round trip p50 / 2): %.2f\n",
                 a["p50_ms"].get<double>() / (perf["rtt_p50_ms"].get<double>() / 2));
-  }
+  if (!perf_ws.is_null() && perf_ws["windows"].get<int>() > 0)
+    std::printf("perspecta one-way p50 / (ddsperf waitset mode round trip p50 / 2): %.2f\n",
+                a["p50_ms"].get<double>() / (perf_ws["rtt_p50_ms"].get<double>() / 2));
   // Where the time of a frame goes, from the send stamp (the same steady clock in both processes).
   for (const auto& [name, pubside, subside] :
        {std::make_tuple(std::string("30 Hz"), paced, a), std::make_tuple(std::string("as fast as possible"), flat, b)}) {
@@ -305,7 +319,7 @@ int main(int argc, char** argv) {
                 (unsigned long long)pubside["throttled"].get<std::uint64_t>(), pubside["throttled_ms"].get<double>(),
                 (unsigned long long)pubside["retransmitted_bytes"].get<std::uint64_t>());
   }
-  json summary{{"paced", a}, {"burst", b}, {"ddsperf", perf}, {"pub_paced", paced}, {"pub_burst", flat}};
+  json summary{{"paced", a}, {"burst", b}, {"ddsperf", perf}, {"ddsperf_waitset", perf_ws}, {"pub_paced", paced}, {"pub_burst", flat}};
   std::printf("\n%s\n", summary.dump().c_str());
   return 0;
 }
