@@ -4,6 +4,8 @@
 #include <cstring>
 #include <thread>
 
+#include <dds/ddsi/ddsi_serdata.h>
+
 #include "perspecta/dds/ros_names.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta_msgs.h"
@@ -101,14 +103,26 @@ void BridgeReader::drain(PartReader& r, const Part& part, std::size_t index) {
         codec_.prime(index, *r.spare, r.last_pixel_size);
       }
     }
-    void* buf = r.spare->get();
+    // Taken serialised and deserialised here (what dds_take does in one call), so that a sample
+    // whose pixels did not fit the primed storage (the image grew: Cyclone fills the room and
+    // skips the rest) can be read again, whole, into a buffer of Cyclone's.
     dds_sample_info_t info;
-    const dds_return_t n = dds_take(r.reader, &buf, &info, 1, 1);
+    ddsi_serdata* sd = nullptr;
+    const dds_return_t n = dds_takecdr(r.reader, &sd, 1, &info, DDS_ANY_STATE);
     if (n <= 0) return;
     if (!info.valid_data) {
+      ddsi_serdata_unref(sd);
       if (info.instance_state != DDS_IST_ALIVE) r.writer_left = true;
       r.spare.reset();   // a fresh one for the next take
       continue;
+    }
+    bool read = ddsi_serdata_to_sample(sd, r.spare->get(), nullptr, nullptr);
+    if (read && pixels && codec_.unprime_if_cut_short(index, *r.spare))
+      read = ddsi_serdata_to_sample(sd, r.spare->get(), nullptr, nullptr);
+    ddsi_serdata_unref(sd);
+    if (!read) {
+      r.spare.reset();
+      throw InvalidInput("topic '" + topic_ + part.suffix + "': a " + part.ros_type + " sample could not be deserialised");
     }
     r.writer_left = false;
     r.spare->set_taken_s(clock_s());

@@ -46,6 +46,9 @@ class ImageCodec final : public Codec {
   void prime(std::size_t part, OwnedSample& s, PixelSize last) const override {
     if (part == 0) prime_color(*static_cast<sensor_msgs_msg_dds__Image_*>(s.get()), s.pixels(), last);
   }
+  bool unprime_if_cut_short(std::size_t part, OwnedSample& s) const override {
+    return part == 0 && dds::unprime_if_cut_short(*static_cast<sensor_msgs_msg_dds__Image_*>(s.get()), s.pixels());
+  }
   void reclaim(Message& m, std::vector<PixelBuffer>& into) const override {
     into[0].bytes = std::move(static_cast<ImageMessage&>(m).image.data);
   }

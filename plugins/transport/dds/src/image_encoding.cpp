@@ -95,6 +95,18 @@ void prime_depth(sensor_msgs_msg_dds__Image_& s, PixelBuffer& b, PixelSize last)
   s.data._release = false;
 }
 
+bool unprime_if_cut_short(sensor_msgs_msg_dds__Image_& s, const PixelBuffer& b) {
+  const auto* primed_bytes = b.bytes.empty() ? nullptr : b.bytes.data();
+  const auto* primed_floats = b.floats.empty() ? nullptr : reinterpret_cast<const std::uint8_t*>(b.floats.data());
+  if (s.data._release || !s.data._buffer || (s.data._buffer != primed_bytes && s.data._buffer != primed_floats))
+    return false;
+  if (std::uint64_t(s.step) * s.height <= s.data._length) return false;
+  s.data._buffer = nullptr;
+  s.data._maximum = 0;
+  s.data._length = 0;
+  return true;
+}
+
 PixelSize pixel_size(const sensor_msgs_msg_dds__Image_& s) {
   return {s.data._length, std::size_t(s.width) * s.height};
 }

@@ -118,6 +118,9 @@ class RgbdFrameCodec final : public Codec {
     if (part == 0) prime_color(img, s.pixels(), last);
     if (part == 1) prime_depth(img, s.pixels(), last);
   }
+  bool unprime_if_cut_short(std::size_t part, OwnedSample& s) const override {
+    return part < 2 && dds::unprime_if_cut_short(*static_cast<sensor_msgs_msg_dds__Image_*>(s.get()), s.pixels());
+  }
   void reclaim(Message& m, std::vector<PixelBuffer>& into) const override {
     auto& f = static_cast<RgbdFrame&>(m);
     into[0].bytes = std::move(f.rgb.data);

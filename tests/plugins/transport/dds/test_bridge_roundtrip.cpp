@@ -48,18 +48,6 @@ MessagePtr round_trip(const std::string& topic, MessagePtr m, const std::map<std
   return out;
 }
 
-std::shared_ptr<PerceptionMatrix> perception() {
-  auto p = std::make_shared<PerceptionMatrix>();
-  p->index = 17;
-  p->heads = 2;
-  p->objects = 3;
-  p->head_ids = {4, 9};
-  p->object_ids = {1, 2, 3};
-  p->object_labels = {"cup", "cereal box", "ball"};
-  for (int k = 0; k < 6; ++k)
-    p->entries.push_back(PerceptionEntry{Eigen::Vector3d(0.1 * k, -0.3 + k, 1.0 / 3.0 * k), k % 2 == 0, Side(k % 3)});
-  return p;
-}
 
 }  // namespace
 
@@ -119,6 +107,52 @@ TEST(DdsRoundTrip, PixelsAreDeserialisedIntoTheImagesOwnStorage) {
       if (k == "dds_zero_copy_images") zero_copy = v;
     // Colour and depth of every frame but the first (its size is not known before it arrives).
     EXPECT_EQ(zero_copy, 2.0 * (kFrames - 1)) << color << " / " << depth;
+  }
+}
+
+// A camera that changes its resolution mid-stream (a ROS 2 driver reconfigured): the storage
+// primed for the next take is sized like the last frame's, and Cyclone fills at most a primed
+// sequence's maximum. Larger frames must still arrive whole, smaller ones exactly, both
+// encodings, and the stream go on afterwards.
+TEST(DdsRoundTrip, FramesThatChangeSizeMidStreamArriveWhole) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  for (const auto& [color, depth] : {std::pair<const char*, const char*>{"bgr8", "32FC1"}, {"rgb8", "16UC1"}}) {
+    const std::string topic = std::string("/rt/resize_") + color;
+    Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
+    on_loopback(pub, topic, "perspecta.RgbdFrame").param("color_encoding", color).param("depth_encoding", depth);
+    pub.param("qos", "lossless");
+    pub.open();
+    Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
+    on_loopback(sub, topic, "perspecta.RgbdFrame").param("wait_for_publisher_s", 5.0).param("qos", "lossless");
+    sub.param("report_loss", true);
+    sub.open();
+    const std::pair<int, int> sizes[] = {{64, 48}, {64, 48}, {160, 120}, {160, 120}, {32, 24}, {32, 24}, {160, 120}};
+    int i = 0;
+    for (const auto& [w, h] : sizes) {
+      auto f = dds::testing::test_frame(i, w, h);
+      pub.push("in", f);
+      pub.tick();
+      ASSERT_TRUE(sub.tick()) << color << " frame " << i;
+      const auto g = sub.output<RgbdFrame>("out");
+      ASSERT_TRUE(g) << color << " frame " << i << " (" << w << "x" << h << ")";
+      EXPECT_EQ(g->rgb.width, w);
+      EXPECT_EQ(g->rgb.data, f->rgb.data) << color << " frame " << i;
+      ASSERT_EQ(g->depth.data.size(), f->depth.data.size()) << color << " frame " << i;
+      for (std::size_t k = 0; k < f->depth.data.size(); ++k)
+        ASSERT_NEAR(g->depth.data[k], f->depth.data[k], 0.0005f + 1e-6f) << "pixel " << k << " frame " << i;
+      ++i;
+    }
+    pub.finish();
+    sub.finish();
+    const auto loss = sub.output<Metrics>("loss");
+    ASSERT_TRUE(loss);
+    double zero_copy = -1;
+    for (const auto& [key, v] : loss->values)
+      if (key == "dds_zero_copy_images") zero_copy = v;
+    // Without a copy: frames 1, 3 (same size as the last), 4, 5 (smaller: they fit). Copied:
+    // frame 0 (no size known yet), 2 and 6 (larger than the last: read again, whole), colour
+    // and depth each.
+    EXPECT_EQ(zero_copy, 2.0 * 4) << color << " / " << depth;
   }
 }
 
@@ -210,7 +244,7 @@ TEST(DdsRoundTrip, Rgb8And16UC1AreRos2sConventions) {
 
 TEST(DdsRoundTrip, PerceptionMatrixIsBitExact) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
-  auto p = perception();
+  auto p = dds::testing::test_perception();
   MessagePtr out = round_trip("/rt/perception", p);
   ASSERT_TRUE(out);
   EXPECT_EQ(out->content_hash(), p->content_hash());
@@ -218,112 +252,7 @@ TEST(DdsRoundTrip, PerceptionMatrixIsBitExact) {
 
 TEST(DdsRoundTrip, EveryOtherMappedTypeIsBitExact) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
-  std::vector<MessagePtr> msgs;
-  {
-    auto h = std::make_shared<HeadPoses>();
-    h->index = 4;
-    HeadPose a;
-    a.id = 7;
-    a.centre_K = {2.0, 0.1, 0.3};
-    a.T_K_H = pose_from_ypr({1.9, 0.1, 0.35}, 2.9, -0.1, 0.05);
-    a.confidence = 0.75;
-    h->heads = {a, a};
-    h->heads[1].id = 8;
-    h->T_R_K = camera_mount(0.575, deg2rad(26.0));
-    msgs.push_back(h);
-  }
-  {
-    auto h = std::make_shared<HeadPositions>();
-    h->index = 4;
-    h->positions_K = {{2.0, 0.3, 0.4}, {2.5, -0.3, 0.45}};
-    h->T_R_K = camera_mount(0.5, 0.2);
-    msgs.push_back(h);
-  }
-  {
-    auto o = std::make_shared<Objects>();
-    o->index = 4;
-    o->objects = {Object{1, "cup", {1.0, 0.2, 0.7}, 0.05, 0.9}, Object{2, "box", {1.2, -0.2, 0.8}, 0.12, 1.0}};
-    msgs.push_back(o);
-  }
-  {
-    auto s = std::make_shared<VisibilityMatrix>();
-    s->index = 2;
-    s->heads = 1;
-    s->objects = 2;
-    s->head_ids = {1};
-    s->object_ids = {1, 2};
-    s->object_labels = {"a", "b"};
-    s->traces = {LineOfSight{true, {1, 2, 3}, {4, 5, 6}, {4, 5, 6}}, LineOfSight{false, {1, 2, 3}, {7, 8, 9}, {5, 6, 7}}};
-    msgs.push_back(s);
-  }
-  {
-    auto l = std::make_shared<SideMatrix>();
-    l->index = 2;
-    l->heads = 1;
-    l->objects = 2;
-    l->head_ids = {1};
-    l->object_ids = {1, 2};
-    l->object_labels = {"a", "b"};
-    l->sides = {Side::left, Side::right};
-    l->azimuth_rad = {0.4, -0.3};
-    msgs.push_back(l);
-  }
-  {
-    auto m = std::make_shared<Metrics>();
-    m->index = 9;
-    m->set("accuracy", 0.875);
-    m->set("undefined", std::nan(""));
-    msgs.push_back(m);
-  }
-  {
-    auto c = std::make_shared<PointCloud>();
-    c->index = 3;
-    c->width = 4;
-    c->points = {{0.1f, 0.2f, 0.3f}, {1, 2, 3}, {std::nanf(""), 0, 0}, {-1, -2, -3}};
-    c->colors = {{{1, 2, 3}}, {{4, 5, 6}}, {{7, 8, 9}}, {{250, 251, 252}}};
-    c->T_R_K = camera_mount(0.5, 0.3);
-    msgs.push_back(c);
-  }
-  {
-    auto t = std::make_shared<ObjectTrack>();
-    t->index = 11;
-    t->sequence = 2;
-    t->valid = true;
-    t->box = Rect{10, 20, 30, 40};
-    t->point = {25, 35};
-    t->score = 0.93;
-    t->depth_m = 0.8;
-    msgs.push_back(t);
-  }
-  {
-    auto tr = std::make_shared<Trajectory>();
-    tr->name = "demo";
-    tr->dims = {"x", "y"};
-    tr->t = {0, 0.1, 0.2};
-    tr->samples.resize(3, 2);
-    tr->samples << 1, 2, 3, 4, 5, 6;
-    msgs.push_back(tr);
-  }
-  {
-    auto im = std::make_shared<ImageMessage>();
-    im->index = 6;
-    im->name = "view_1";
-    im->image = ColorImage(8, 4);
-    for (std::size_t i = 0; i < im->image.data.size(); ++i) im->image.data[i] = std::uint8_t(i * 7);
-    msgs.push_back(im);
-  }
-  {
-    auto s = std::make_shared<SceneTruth>();
-    s->index = 5;
-    s->heads = *std::static_pointer_cast<const HeadPoses>(msgs[0]);
-    s->objects = *std::static_pointer_cast<const Objects>(msgs[2]);
-    s->visibility = *std::static_pointer_cast<const VisibilityMatrix>(msgs[3]);
-    s->sides = *std::static_pointer_cast<const SideMatrix>(msgs[4]);
-    s->skeleton.positions_K = {{1, 2, 3}};
-    s->object_poses_K = {camera_mount(1, 0.2), camera_mount(2, 0.1)};
-    s->T_W_R = pose_from_ypr({3, 2, 1}, 0.1, 0.2, 0.3);
-    msgs.push_back(s);
-  }
+  const std::vector<MessagePtr> msgs = dds::testing::every_other_mapped_message();
   int k = 0;
   for (const MessagePtr& m : msgs) {
     SCOPED_TRACE(std::string(m->type_name()));

@@ -52,6 +52,10 @@ class Codec {
   // deserialised into. Called only when the reader holds the message's last reference. No-op
   // for types without images.
   virtual void reclaim(Message& m, std::vector<PixelBuffer>& into) const {}
+  // After a take into primed storage: true when part `part`'s pixels did not fit (a larger image
+  // than the last), with the sample detached from the storage so that deserialising it again
+  // reads them whole (image_encoding.hpp, unprime_if_cut_short). False for parts without pixels.
+  virtual bool unprime_if_cut_short(std::size_t part, OwnedSample& s) const { return false; }
   // The pixel data size of a taken sample of part `part` (the next prime's size); 0 without pixels.
   virtual PixelSize pixel_size(std::size_t part, const void* sample) const { return {}; }
   // Header stamp of a part's sample in nanoseconds (time matching of ROS 2 peers' parts).
