@@ -31,3 +31,19 @@ perspecta_fuzz_if_built(image image.cpp sensor_image_files)
 perspecta_fuzz_if_built(mcap mcap.cpp perspecta_mcap)
 perspecta_fuzz_if_built(rosbag2 rosbag2.cpp perspecta_rosbag2)
 perspecta_fuzz_if_built(cdr cdr.cpp perspecta_cdr)
+# The DDS decoders (issue 13's dds.subscribe, issue 16): Cyclone's checks and deserialisation,
+# then the codecs. Its seeds are real encodings, written by fuzz_dds_sample_seeds (a second
+# fixture of the corpus; scripts/fuzz runs it too).
+if(TARGET dds_bridge)
+  perspecta_fuzz_if_built(dds_sample dds_sample.cpp dds_bridge)
+  add_executable(fuzz_dds_sample_seeds dds_sample_seeds.cpp)
+  target_include_directories(fuzz_dds_sample_seeds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${CMAKE_SOURCE_DIR}/tests/plugins/transport/dds)
+  target_link_libraries(fuzz_dds_sample_seeds PRIVATE dds_bridge)
+  add_dependencies(perspecta_fuzz_targets fuzz_dds_sample_seeds)
+  if(PERSPECTA_BUILD_TESTS)
+    add_test(NAME fuzz.dds_sample.seeds
+             COMMAND fuzz_dds_sample_seeds ${PERSPECTA_FUZZ_CORPUS_DIR}/dds_sample)
+    set_tests_properties(fuzz.dds_sample.seeds PROPERTIES FIXTURES_SETUP perspecta_fuzz_corpus TIMEOUT 120)
+  endif()
+endif()

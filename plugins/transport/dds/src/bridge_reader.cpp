@@ -6,6 +6,7 @@
 
 #include <dds/ddsi/ddsi_serdata.h>
 
+#include "perspecta/dds/received_text.hpp"
 #include "perspecta/dds/ros_names.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta_msgs.h"
@@ -175,7 +176,7 @@ void BridgeReader::check_discovery() const {
       const Part& part = codec_.parts()[k];
       const std::string name = "rt" + topic_ + part.suffix;
       if (name == e->topic_name && std::string(e->type_name) != part.descriptor->m_typename)
-        problem = "topic '" + topic_ + part.suffix + "': the publisher sends type '" + e->type_name +
+        problem = "topic '" + topic_ + part.suffix + "': the publisher sends type '" + received_text(e->type_name) +
                   "' but this subscriber expects " + part.ros_type + " ('" + part.descriptor->m_typename +
                   "'): the two processes disagree on the message type";
     }

@@ -1,6 +1,7 @@
 // perspecta.Image <-> sensor_msgs/msg/Image (colour), plus FrameInfo for the index.
 #include "perspecta/dds/codec.hpp"
 #include "perspecta/dds/image_encoding.hpp"
+#include "perspecta/dds/received_text.hpp"
 #include "perspecta/dds/ros_time.hpp"
 #include "perspecta/messages/image_message.hpp"
 #include "perspecta_msgs.h"
@@ -59,7 +60,7 @@ class ImageCodec final : public Codec {
     const auto& img = *static_cast<const sensor_msgs_msg_dds__Image_*>(s[0]);
     auto out = std::make_shared<ImageMessage>();
     out->image = read_color(img, topic, pixels);
-    out->name = img.header.frame_id ? img.header.frame_id : "";
+    out->name = received_text(img.header.frame_id);
     if (s[1]) out->index = static_cast<const perspecta_msgs_msg_dds__FrameInfo_*>(s[1])->index;
     return out;
   }

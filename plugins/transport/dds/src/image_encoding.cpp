@@ -5,6 +5,7 @@
 #include <cstring>
 #include <utility>
 
+#include "perspecta/dds/received_text.hpp"
 #include "perspecta/errors.hpp"
 
 namespace perspecta::dds {
@@ -21,7 +22,7 @@ void set_shape(sensor_msgs_msg_dds__Image_& out, int w, int h, std::uint32_t byt
 
 // Checks a received image's geometry; returns the bytes per pixel of the encoding.
 void check_shape(const sensor_msgs_msg_dds__Image_& in, std::uint32_t bytes_per_pixel, const std::string& topic) {
-  const std::string enc = in.encoding ? in.encoding : "";
+  const std::string enc = received_text(in.encoding);
   auto bad = [&](const std::string& why) {
     return InvalidInput("topic '" + topic + "': malformed sensor_msgs/msg/Image (" + enc + ", " +
                         std::to_string(in.width) + "x" + std::to_string(in.height) + "): " + why);
@@ -133,7 +134,7 @@ void zero_invalid_depth(float* f, std::size_t n) {
 }  // namespace
 
 ColorImage read_color(const sensor_msgs_msg_dds__Image_& in, const std::string& topic, PixelBuffer* b) {
-  const std::string enc = in.encoding ? in.encoding : "";
+  const std::string enc = received_text(in.encoding);
   if (enc != "bgr8" && enc != "rgb8")
     throw InvalidInput("topic '" + topic + "': colour image encoding '" + enc + "' is not supported (expected bgr8 or rgb8)");
   check_shape(in, 3, topic);
@@ -173,7 +174,7 @@ ColorImage read_color(const sensor_msgs_msg_dds__Image_& in, const std::string& 
 }
 
 DepthImage read_depth(const sensor_msgs_msg_dds__Image_& in, const std::string& topic, PixelBuffer* b) {
-  const std::string enc = in.encoding ? in.encoding : "";
+  const std::string enc = received_text(in.encoding);
   const bool mm = enc == "16UC1" || enc == "mono16";
   if (!mm && enc != "32FC1")
     throw InvalidInput("topic '" + topic + "': depth image encoding '" + enc + "' is not supported (expected 32FC1 or 16UC1)");

@@ -3,6 +3,7 @@
 
 #include "perspecta/dds/borrow.hpp"
 #include "perspecta/dds/codec.hpp"
+#include "perspecta/dds/received_text.hpp"
 #include "perspecta/dds/ros_time.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta/messages/head_poses.hpp"
@@ -33,7 +34,7 @@ void borrow_labels(Seq& seq, const std::vector<std::string>& labels, Arena& aren
 }
 std::vector<std::string> labels_of(const dds_sequence_string& s) {
   std::vector<std::string> out;
-  for (std::uint32_t i = 0; i < s._length; ++i) out.push_back(s._buffer[i] ? s._buffer[i] : "");
+  for (std::uint32_t i = 0; i < s._length; ++i) out.push_back(received_text(s._buffer[i]));
   return out;
 }
 template <class Seq>
@@ -140,7 +141,7 @@ Objects read(const perspecta_msgs_msg_dds__Objects_& in) {
     const auto& o = in.objects._buffer[i];
     Object x;
     x.id = o.id;
-    x.label = o.label ? o.label : "";
+    x.label = received_text(o.label);
     x.position_R = get3(o.position_r);
     x.radius = o.radius;
     x.confidence = o.confidence;
@@ -275,7 +276,7 @@ class TrajectoryCodec final
                       std::to_string(c.samples._length) + " samples for " + std::to_string(c.rows) + " rows x " +
                           std::to_string(c.cols) + " columns");
     Trajectory m;
-    m.name = c.name ? c.name : "";
+    m.name = received_text(c.name);
     m.dims = labels_of(c.dims);
     m.t = vector_of(c.t);
     m.samples.resize(c.rows, c.cols);
@@ -329,7 +330,7 @@ Metrics MetricsCodec::read_message(const perspecta_msgs_msg_dds__Metrics_& c, co
   Metrics m;
   m.index = c.index;
   for (std::uint32_t k = 0; k < c.values._length; ++k)
-    m.values.emplace_back(c.values._buffer[k].name ? c.values._buffer[k].name : "", c.values._buffer[k].value);
+    m.values.emplace_back(received_text(c.values._buffer[k].name), c.values._buffer[k].value);
   return m;
 }
 

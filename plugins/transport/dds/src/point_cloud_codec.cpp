@@ -6,6 +6,7 @@
 
 #include "perspecta/dds/borrow.hpp"
 #include "perspecta/dds/codec.hpp"
+#include "perspecta/dds/received_text.hpp"
 #include "perspecta/dds/ros_time.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta/messages/point_cloud.hpp"
@@ -98,7 +99,7 @@ class PointCloudCodec final : public Codec {
     int ox = -1, oy = -1, oz = -1, orgb = -1;
     for (std::uint32_t i = 0; i < pc.fields._length; ++i) {
       const auto& f = pc.fields._buffer[i];
-      const std::string name = f.name ? f.name : "";
+      const std::string name = received_text(f.name);
       int* o = name == "x" ? &ox : name == "y" ? &oy : name == "z" ? &oz : (name == "rgb" || name == "rgba") ? &orgb : nullptr;
       if (!o) continue;
       if (f.datatype != kFloat32 && !(o == &orgb && (f.datatype == 6 || f.datatype == 5)))
@@ -113,7 +114,7 @@ class PointCloudCodec final : public Codec {
       throw bad("data has " + std::to_string(pc.data._length) + " bytes, expected row_step * height = " +
                 std::to_string(std::uint64_t(pc.row_step) * pc.height));
     auto c = std::make_shared<PointCloud>();
-    c->frame = perspecta_frame(pc.header.frame_id ? pc.header.frame_id : "");
+    c->frame = perspecta_frame(received_text(pc.header.frame_id));
     c->height = int(pc.height);
     c->width = int(pc.width);
     c->points.resize(n);

@@ -4,6 +4,7 @@
 
 #include "perspecta/dds/codec.hpp"
 #include "perspecta/dds/image_encoding.hpp"
+#include "perspecta/dds/received_text.hpp"
 #include "perspecta/dds/ros_time.hpp"
 #include "perspecta/errors.hpp"
 #include "perspecta/geometry.hpp"
@@ -152,8 +153,8 @@ class RgbdFrameCodec final : public Codec {
       const auto& tf = *static_cast<const tf2_msgs_msg_dds__TFMessage_*>(s[3]);
       for (std::uint32_t i = 0; i < tf.transforms._length; ++i) {
         const auto& t = tf.transforms._buffer[i];
-        const std::string parent = t.header.frame_id ? t.header.frame_id : "";
-        const std::string child = t.child_frame_id ? t.child_frame_id : "";
+        const std::string parent = received_text(t.header.frame_id);
+        const std::string child = received_text(t.child_frame_id);
         if (parent == kRobot && child == kCamera) f->T_R_K = transform_of(t.transform);
         if (parent == kWorld && child == kRobot) {
           f->T_W_R = transform_of(t.transform);
@@ -167,7 +168,7 @@ class RgbdFrameCodec final : public Codec {
       f->index = fi.index;
       f->sequence = fi.recording;
       f->stamp = fi.stamp;
-      f->source = fi.source ? fi.source : "";
+      f->source = received_text(fi.source);
       f->has_world_pose = fi.has_world_pose;
       f->T_R_K = get_pose(fi.t_r_k);
       f->T_W_R = get_pose(fi.t_w_r);

@@ -1,6 +1,8 @@
 // Bad input at the bridges: a clear InvalidInput naming the topic, never a crash or a hang.
 #include <gtest/gtest.h>
 
+#include "perspecta/data_text.hpp"
+#include "perspecta/dds/codec.hpp"
 #include "perspecta/dds/domain.hpp"
 #include "perspecta/dds/publish_node.hpp"
 #include "perspecta/dds/subscribe_node.hpp"
@@ -9,6 +11,8 @@
 #include "perspecta/testing/harness.hpp"
 #include "loopback_params.hpp"
 #include "private_network.hpp"
+#include "perspecta/messages/objects.hpp"
+#include "perspecta_msgs.h"
 #include "ros2_msgs.h"
 
 using namespace perspecta;
@@ -113,6 +117,15 @@ TEST(DdsBadInput, MalformedImageSampleNamesTopicAndWhatIsWrong) {
   const std::string e2 = invalid_input([&] { sub.tick(); });
   EXPECT_NE(e2.find("'/bad/image'"), std::string::npos) << e2;
   EXPECT_NE(e2.find("yuv422"), std::string::npos) << e2;
+
+  // A peer's bytes that are not UTF-8 (the dds_sample fuzz target's first finding): escaped in
+  // the message, which stays UTF-8 and names the topic.
+  img.encoding = const_cast<char*>("b\xE7r8");
+  ASSERT_EQ(dds_write(writer, &img), 0);
+  const std::string e3 = invalid_input([&] { sub.tick(); });
+  EXPECT_NE(e3.find("'/bad/image'"), std::string::npos) << e3;
+  EXPECT_NE(e3.find("encoding 'b\\xE7r8' is not supported"), std::string::npos) << e3;
+  EXPECT_FALSE(invalid_utf8_at(e3)) << e3;
   dds_delete(writer);
   dds_delete(topic);
 }
@@ -134,4 +147,22 @@ TEST(DdsBadInput, BadTopicNameIsRefusedAtOpen) {
   const std::string e = invalid_input([&] { pub.open(); });
   EXPECT_NE(e.find("'camera'"), std::string::npos) << e;
   EXPECT_NE(e.find("must start with '/'"), std::string::npos) << e;
+}
+
+// Strings a peer sends are kept with the bytes that are not UTF-8 escaped, so that a label or
+// a frame id of a remote publisher cannot break a JSON sink or an error message downstream.
+TEST(DdsBadInput, ReceivedStringsThatAreNotUtf8AreEscaped) {
+  const dds::Codec* codec = dds::find_codec(Objects::kType);
+  ASSERT_TRUE(codec);
+  perspecta_msgs_msg_dds__Object_ o{};
+  o.label = const_cast<char*>("cup\xFF\xC3");
+  perspecta_msgs_msg_dds__Objects_ msg{};
+  msg.header.frame_id = const_cast<char*>("camera");
+  msg.objects._buffer = &o;
+  msg.objects._length = msg.objects._maximum = 1;
+  const MessagePtr m = codec->decode({&msg}, "/peer/objects");
+  ASSERT_TRUE(m);
+  const auto& objects = static_cast<const Objects&>(*m);
+  ASSERT_EQ(objects.objects.size(), 1u);
+  EXPECT_EQ(objects.objects[0].label, "cup\\xFF\\xC3");
 }
