@@ -62,6 +62,13 @@ void read_shape(const C& in, M& m, std::uint32_t entries, const std::string& top
     throw malformed(topic, type,
                     std::to_string(entries) + " entries for " + std::to_string(in.heads) + " heads x " +
                         std::to_string(in.objects) + " objects");
+  // With no entries, N heads x 0 objects passes for any N: bounded, so that no consumer loops
+  // over billions of heads (as a Trajectory's rows x 0 columns did, the dds_sample fuzz target).
+  constexpr std::int32_t kMaxExtent = 1 << 20;
+  if (in.heads > kMaxExtent || in.objects > kMaxExtent)
+    throw malformed(topic, type,
+                    std::to_string(in.heads) + " heads x " + std::to_string(in.objects) +
+                        " objects is implausible (at most " + std::to_string(kMaxExtent) + " each)");
   m.index = in.index;
   m.heads = in.heads;
   m.objects = in.objects;
@@ -275,13 +282,20 @@ class TrajectoryCodec final
       throw malformed(topic, "perspecta_msgs/msg/Trajectory",
                       std::to_string(c.samples._length) + " samples for " + std::to_string(c.rows) + " rows x " +
                           std::to_string(c.cols) + " columns");
+    // With no samples, rows x 0 or 0 x cols passes the check above for any count: a bound keeps
+    // such a shape from making every consumer loop over billions of empty rows (the dds_sample
+    // fuzz target's second finding: 4 billion rows of 0 columns took minutes here).
+    constexpr std::uint32_t kMaxExtent = 1u << 24;
+    if (c.rows > kMaxExtent || c.cols > kMaxExtent)
+      throw malformed(topic, "perspecta_msgs/msg/Trajectory",
+                      std::to_string(c.rows) + " rows x " + std::to_string(c.cols) + " columns is implausible (at most " +
+                          std::to_string(kMaxExtent) + " each)");
     Trajectory m;
     m.name = received_text(c.name);
     m.dims = labels_of(c.dims);
     m.t = vector_of(c.t);
     m.samples.resize(c.rows, c.cols);
-    for (std::uint32_t r = 0; r < c.rows; ++r)
-      for (std::uint32_t k = 0; k < c.cols; ++k) m.samples(r, k) = c.samples._buffer[std::size_t(r) * c.cols + k];
+    for (std::uint32_t i = 0; i < c.samples._length; ++i) m.samples(i / c.cols, i % c.cols) = c.samples._buffer[i];
     return m;
   }
 };

@@ -104,7 +104,7 @@ class PointCloudCodec final : public Codec {
       if (!o) continue;
       if (f.datatype != kFloat32 && !(o == &orgb && (f.datatype == 6 || f.datatype == 5)))
         throw bad("field '" + name + "' has datatype " + std::to_string(f.datatype) + ", expected FLOAT32 (7)");
-      if (f.offset + 4 > pc.point_step) throw bad("field '" + name + "' lies outside point_step");
+      if (std::uint64_t(f.offset) + 4 > pc.point_step) throw bad("field '" + name + "' lies outside point_step");
       *o = int(f.offset);
     }
     if (ox < 0 || oy < 0 || oz < 0) throw bad("fields x, y and z are required");
@@ -136,7 +136,7 @@ class PointCloudCodec final : public Codec {
       const auto& fi = *static_cast<const perspecta_msgs_msg_dds__FrameInfo_*>(s[1]);
       c->index = fi.index;
       c->T_R_K = get_pose(fi.t_r_k);
-      if (fi.source && *fi.source) c->frame = fi.source;
+      if (fi.source && *fi.source) c->frame = received_text(fi.source);
     }
     return c;
   }

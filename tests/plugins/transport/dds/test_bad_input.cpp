@@ -12,6 +12,7 @@
 #include "loopback_params.hpp"
 #include "private_network.hpp"
 #include "perspecta/messages/objects.hpp"
+#include "perspecta/messages/trajectory.hpp"
 #include "perspecta_msgs.h"
 #include "ros2_msgs.h"
 
@@ -165,4 +166,30 @@ TEST(DdsBadInput, ReceivedStringsThatAreNotUtf8AreEscaped) {
   const auto& objects = static_cast<const Objects&>(*m);
   ASSERT_EQ(objects.objects.size(), 1u);
   EXPECT_EQ(objects.objects[0].label, "cup\\xFF\\xC3");
+}
+
+// Shapes whose product matches an empty payload for any count (the dds_sample fuzz target's
+// second finding, 4 billion rows of 0 columns: minutes in the decoder, and every consumer would
+// loop as long): refused with the topic and the shape named.
+TEST(DdsBadInput, EmptyMatricesOfImplausibleShapeAreRefused) {
+  const dds::Codec* trajectory = dds::find_codec(Trajectory::kType);
+  ASSERT_TRUE(trajectory);
+  perspecta_msgs_msg_dds__Trajectory_ t{};
+  t.name = const_cast<char*>("demo");
+  t.rows = 4000000000u;
+  t.cols = 0;
+  const std::string e = invalid_input([&] { trajectory->decode({&t}, "/peer/trajectory"); });
+  EXPECT_NE(e.find("'/peer/trajectory'"), std::string::npos) << e;
+  EXPECT_NE(e.find("4000000000 rows x 0 columns is implausible"), std::string::npos) << e;
+  t.rows = 3;   // 3 x 0 with no samples: a legitimate empty shape
+  EXPECT_EQ(invalid_input([&] { trajectory->decode({&t}, "/peer/trajectory"); }), "");
+
+  const dds::Codec* visibility = dds::find_codec(VisibilityMatrix::kType);
+  ASSERT_TRUE(visibility);
+  perspecta_msgs_msg_dds__VisibilityMatrix_ v{};
+  v.heads = 2000000000;
+  v.objects = 0;
+  const std::string e2 = invalid_input([&] { visibility->decode({&v}, "/peer/visibility"); });
+  EXPECT_NE(e2.find("'/peer/visibility'"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("2000000000 heads x 0 objects is implausible"), std::string::npos) << e2;
 }
