@@ -49,6 +49,54 @@ MessagePtr round_trip(const std::string& topic, MessagePtr m, const std::map<std
 }
 
 
+// A lossless publisher and subscriber of RgbdFrames on `topic`, with the given encodings: send()
+// publishes a frame and returns what the subscriber emits for it; zero_copy_images() (after
+// finish()) is the subscriber's count of images received without a copy.
+class FrameLink {
+ public:
+  FrameLink(const std::string& topic, const char* color = "bgr8", const char* depth = "32FC1")
+      : pub_(std::make_unique<dds::DdsPublish>(), "pub"), sub_(std::make_unique<dds::DdsSubscribe>(), "sub") {
+    on_loopback(pub_, topic, "perspecta.RgbdFrame").param("color_encoding", color).param("depth_encoding", depth);
+    pub_.param("qos", "lossless").open();
+    on_loopback(sub_, topic, "perspecta.RgbdFrame").param("wait_for_publisher_s", 5.0).param("qos", "lossless");
+    sub_.param("report_loss", true).open();
+  }
+  std::shared_ptr<const RgbdFrame> send(const std::shared_ptr<RgbdFrame>& f) {
+    pub_.push("in", f);
+    pub_.tick();
+    if (!sub_.tick()) return nullptr;
+    return sub_.output<RgbdFrame>("out");
+  }
+  void finish() {
+    pub_.finish();
+    sub_.finish();
+  }
+  double zero_copy_images() {
+    const auto loss = sub_.output<Metrics>("loss");
+    if (loss)
+      for (const auto& [k, v] : loss->values)
+        if (k == "dds_zero_copy_images") return v;
+    return -1;
+  }
+
+ private:
+  Harness pub_, sub_;
+};
+
+// The received frame's pixels against the sent ones: colour exact, depth exact for 32FC1 and to
+// the rounding to millimetres for 16UC1.
+void expect_same_pixels(const RgbdFrame& got, const RgbdFrame& sent, const std::string& depth, const std::string& what) {
+  EXPECT_EQ(got.rgb.width, sent.rgb.width) << what;
+  EXPECT_EQ(got.rgb.data, sent.rgb.data) << what;
+  if (depth == "32FC1") {
+    EXPECT_EQ(got.depth.data, sent.depth.data) << what;
+    return;
+  }
+  ASSERT_EQ(got.depth.data.size(), sent.depth.data.size()) << what;
+  for (std::size_t k = 0; k < sent.depth.data.size(); ++k)
+    ASSERT_NEAR(got.depth.data[k], sent.depth.data[k], 0.0005f + 1e-6f) << "pixel " << k << ", " << what;
+}
+
 }  // namespace
 
 TEST(DdsRoundTrip, FrameIsBitExactWithBgr8And32FC1) {
@@ -72,41 +120,17 @@ TEST(DdsRoundTrip, FrameIsBitExactWithBgr8And32FC1) {
 TEST(DdsRoundTrip, PixelsAreDeserialisedIntoTheImagesOwnStorage) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   for (const auto& [color, depth] : {std::pair<const char*, const char*>{"bgr8", "32FC1"}, {"rgb8", "16UC1"}}) {
-    const std::string topic = std::string("/rt/zero_copy_") + color;
-    Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
-    on_loopback(pub, topic, "perspecta.RgbdFrame").param("color_encoding", color).param("depth_encoding", depth);
-    pub.param("qos", "lossless");
-    pub.open();
-    Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
-    on_loopback(sub, topic, "perspecta.RgbdFrame").param("wait_for_publisher_s", 5.0).param("qos", "lossless");
-    sub.param("report_loss", true);
-    sub.open();
+    FrameLink link(std::string("/rt/zero_copy_") + color, color, depth);
     constexpr int kFrames = 4;
     for (int i = 0; i < kFrames; ++i) {
       auto f = dds::testing::test_frame(i);
-      pub.push("in", f);
-      pub.tick();
-      ASSERT_TRUE(sub.tick()) << color << " frame " << i;
-      const auto g = sub.output<RgbdFrame>("out");
-      ASSERT_TRUE(g);
-      EXPECT_EQ(g->rgb.data, f->rgb.data) << color << " frame " << i;
-      if (std::string(depth) == "32FC1") {
-        EXPECT_EQ(g->depth.data, f->depth.data) << "frame " << i;
-      } else {
-        ASSERT_EQ(g->depth.data.size(), f->depth.data.size());
-        for (std::size_t k = 0; k < f->depth.data.size(); ++k)
-          ASSERT_NEAR(g->depth.data[k], f->depth.data[k], 0.0005f + 1e-6f) << "pixel " << k << " frame " << i;
-      }
+      const auto g = link.send(f);
+      ASSERT_TRUE(g) << color << " frame " << i;
+      expect_same_pixels(*g, *f, depth, std::string(color) + " frame " + std::to_string(i));
     }
-    pub.finish();
-    sub.finish();
-    const auto loss = sub.output<Metrics>("loss");
-    ASSERT_TRUE(loss);
-    double zero_copy = -1;
-    for (const auto& [k, v] : loss->values)
-      if (k == "dds_zero_copy_images") zero_copy = v;
+    link.finish();
     // Colour and depth of every frame but the first (its size is not known before it arrives).
-    EXPECT_EQ(zero_copy, 2.0 * (kFrames - 1)) << color << " / " << depth;
+    EXPECT_EQ(link.zero_copy_images(), 2.0 * (kFrames - 1)) << color << " / " << depth;
   }
 }
 
@@ -117,42 +141,20 @@ TEST(DdsRoundTrip, PixelsAreDeserialisedIntoTheImagesOwnStorage) {
 TEST(DdsRoundTrip, FramesThatChangeSizeMidStreamArriveWhole) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
   for (const auto& [color, depth] : {std::pair<const char*, const char*>{"bgr8", "32FC1"}, {"rgb8", "16UC1"}}) {
-    const std::string topic = std::string("/rt/resize_") + color;
-    Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
-    on_loopback(pub, topic, "perspecta.RgbdFrame").param("color_encoding", color).param("depth_encoding", depth);
-    pub.param("qos", "lossless");
-    pub.open();
-    Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
-    on_loopback(sub, topic, "perspecta.RgbdFrame").param("wait_for_publisher_s", 5.0).param("qos", "lossless");
-    sub.param("report_loss", true);
-    sub.open();
+    FrameLink link(std::string("/rt/resize_") + color, color, depth);
     const std::pair<int, int> sizes[] = {{64, 48}, {64, 48}, {160, 120}, {160, 120}, {32, 24}, {32, 24}, {160, 120}};
     int i = 0;
     for (const auto& [w, h] : sizes) {
       auto f = dds::testing::test_frame(i, w, h);
-      pub.push("in", f);
-      pub.tick();
-      ASSERT_TRUE(sub.tick()) << color << " frame " << i;
-      const auto g = sub.output<RgbdFrame>("out");
+      const auto g = link.send(f);
       ASSERT_TRUE(g) << color << " frame " << i << " (" << w << "x" << h << ")";
-      EXPECT_EQ(g->rgb.width, w);
-      EXPECT_EQ(g->rgb.data, f->rgb.data) << color << " frame " << i;
-      ASSERT_EQ(g->depth.data.size(), f->depth.data.size()) << color << " frame " << i;
-      for (std::size_t k = 0; k < f->depth.data.size(); ++k)
-        ASSERT_NEAR(g->depth.data[k], f->depth.data[k], 0.0005f + 1e-6f) << "pixel " << k << " frame " << i;
-      ++i;
+      expect_same_pixels(*g, *f, depth, std::string(color) + " frame " + std::to_string(i++));
     }
-    pub.finish();
-    sub.finish();
-    const auto loss = sub.output<Metrics>("loss");
-    ASSERT_TRUE(loss);
-    double zero_copy = -1;
-    for (const auto& [key, v] : loss->values)
-      if (key == "dds_zero_copy_images") zero_copy = v;
+    link.finish();
     // Without a copy: frames 1, 3 (same size as the last), 4, 5 (smaller: they fit). Copied:
     // frame 0 (no size known yet), 2 and 6 (larger than the last: read again, whole), colour
     // and depth each.
-    EXPECT_EQ(zero_copy, 2.0 * 4) << color << " / " << depth;
+    EXPECT_EQ(link.zero_copy_images(), 2.0 * 4) << color << " / " << depth;
   }
 }
 
@@ -161,13 +163,7 @@ TEST(DdsRoundTrip, FramesThatChangeSizeMidStreamArriveWhole) {
 // storage) turn NaN, infinities and negative depths into 0 and leave valid ones bit-exact.
 TEST(DdsRoundTrip, InvalidDepthArrivesAsZeroOnBothPaths) {
   PERSPECTA_REQUIRE_PRIVATE_NETWORK();
-  const std::string topic = "/rt/invalid_depth";
-  Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
-  on_loopback(pub, topic, "perspecta.RgbdFrame").param("qos", "lossless");
-  pub.open();
-  Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
-  on_loopback(sub, topic, "perspecta.RgbdFrame").param("wait_for_publisher_s", 5.0).param("qos", "lossless");
-  sub.open();
+  FrameLink link("/rt/invalid_depth");
   const float bad[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
                        -std::numeric_limits<float>::infinity(), -1.f, -1e-30f};
   for (int i = 0; i < 3; ++i) {
@@ -177,15 +173,12 @@ TEST(DdsRoundTrip, InvalidDepthArrivesAsZeroOnBothPaths) {
       f->depth.data[k] = bad[(k / 7) % 5];
       expected[k] = 0.f;
     }
-    pub.push("in", f);
-    pub.tick();
-    ASSERT_TRUE(sub.tick()) << "frame " << i;
-    const auto g = sub.output<RgbdFrame>("out");
-    ASSERT_TRUE(g);
+    const auto g = link.send(f);
+    ASSERT_TRUE(g) << "frame " << i;
     EXPECT_EQ(g->depth.data, expected) << "frame " << i;
   }
-  pub.finish();
-  sub.finish();
+  link.finish();
+  EXPECT_EQ(link.zero_copy_images(), 2.0 * 2) << "the zero-copy path was not taken";
 }
 
 // Once the graph lets go of a received frame, its pixel storage receives a later frame (no
