@@ -270,7 +270,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       if (t >= 0 && t <= k_zone) return blocked(point(t / n), k);
     }
     // Empty-space skipping (exact: the answers are the sample-by-sample ones). A run of
-    // samples inside one block of pixels (64 pixels square; where that fails, 16, then 4)
+    // samples inside one block of pixels (32 pixels square; where that fails, 16, 8, then 4)
     // changes nothing but the state at its last sample when every sample and every pixel
     // it crosses is (a) in front of the noise band of every depth of the block, or (b)
     // behind every depth and span of the block by more than the band and the thickness

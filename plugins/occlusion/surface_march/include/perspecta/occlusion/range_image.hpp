@@ -69,15 +69,17 @@ class RangeImage {
   };
   Local local(int u, int v, int r, float band) const;
 
-  // Bounds of the depths over square blocks of pixels, at three levels: blocks of 64, 16
-  // and 4 pixels square (level 0, 1, 2), each the union of 16 blocks of the next. For the
+  // Bounds of the depths over square blocks of pixels, at four levels: blocks of 32, 16, 8
+  // and 4 pixels square (level 0 to 3), each the union of 4 blocks of the next. (Session 7:
+  // with blocks of 64, 16 and 4 pixels march_line took 6,190 instructions per demo sight
+  // line, with these 5,302: fewer attempts fail, docs/benchmarks/perspective.md.) For the
   // measured pixels of the block (those with a depth, filled holes included): the nearest
   // depth and the farthest of their depths and spans' backs; `holes`, whether a pixel of
   // the block has no measurement. A block without any measurement has nearest kNone and
   // farthest 0. The march skips a run of samples inside a block when the line stays in
   // front of its nearest or behind its farthest (surface_march.cpp).
-  static constexpr int kLevels = 3;
-  static constexpr int block_shift(int level) { return 6 - 2 * level; }
+  static constexpr int kLevels = 4;
+  static constexpr int block_shift(int level) { return 5 - level; }
   struct Tile {
     float nearest, farthest;
     bool holes;
