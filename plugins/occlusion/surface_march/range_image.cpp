@@ -25,6 +25,7 @@ RangeImage::RangeImage(const RangeImageParams& p) : p_(p) {
   cy_ = height_ / 2.0;
   depth_.assign(std::size_t(width_) * std::size_t(height_), kNone);
   back_.assign(depth_.size(), 0.0f);
+  measured_.assign(depth_.size(), 0);
   band_.assign(depth_.size(), kNone);
   row_.assign(std::size_t(width_), kNone);
   columns_.assign(3 * std::size_t(width_), 0.0f);
@@ -149,6 +150,8 @@ void RangeImage::build(const Eigen::Vector3f* points, std::size_t count, const E
     for (int v = bv * kFineSize, v1 = std::min(height_, v + kFineSize); v < v1; ++v) {
       const float* const rd = depth + std::size_t(v) * Wz;
       const float* const rb = back + std::size_t(v) * Wz;
+      std::uint8_t* const rm = measured_.data() + std::size_t(v) * Wz;
+      for (std::size_t u = 0; u < Wz; ++u) rm[u] = rd[u] != kNone;
       for (std::size_t u = 0; u < Wz; ++u) {
         // All read, selects on values: no branch in the loop. kNone is infinite: no
         // change to the nearest.

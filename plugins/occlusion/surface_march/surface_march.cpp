@@ -219,11 +219,11 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       // the depths without clamping.
       const int ua = int(u0 + k * du), ub = int(u0 + ke * du), va = int(v0 + k * dv), vb = int(v0 + ke * dv);
       if (std::min(ua, ub) >= 0 && std::max(ua, ub) < w && std::min(va, vb) >= 0 && std::max(va, vb) < h) {
-        const float* const depths = img.depths();
+        const std::uint8_t* const measured = img.measured();   // a quarter of the depths' bytes
         const std::size_t W = std::size_t(w);
         double kd = k;   // kk as a double, exactly (counted, not converted per sample)
         for (int kk = k; kk <= ke; ++kk, kd += 1.0)
-          if (depths[std::size_t(int(v0 + kd * dv)) * W + std::size_t(int(u0 + kd * du))] == RangeImage::kNone)
+          if (measured[std::size_t(int(v0 + kd * dv)) * W + std::size_t(int(u0 + kd * du))] == 0)
             holes += kd <= k_zone;
           else
             last_measured = kk;

@@ -2,7 +2,9 @@
 // edges do not, unobserved space is flagged, the person's and the target's own zones.
 #define PERSPECTA_CONFORMANCE_HELPERS_ONLY
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -409,5 +411,43 @@ TEST(RangeImage, TheBuildIsThePixelByPixelReference) {
     }
     EXPECT_EQ(tiles_differ, 0u);
     EXPECT_GT(tiles_with_holes, 100u);
+  }
+}
+
+TEST(RangeImage, MeasuredIsOneExactlyWhereAPixelHasADepth) {
+  // RangeImage::measured() (what the march's walks through blocks with holes read) against
+  // the depths pixel by pixel (filled holes count as measured), after a build and after a
+  // rebuild of the same image from a sparser cloud seen from a moved camera (no pixel of
+  // the first build may stay marked).
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<float> y(-2.2f, 2.2f), z(-1.6f, 1.6f), pick(0.0f, 1.0f);
+  const auto cloud = [&](int count) {
+    PointCloud c;
+    for (int i = 0; i < count; ++i) {
+      const float yy = y(rng), zz = z(rng), r = pick(rng);
+      c.points.emplace_back(r < 0.3f ? 1.2f + 0.1f * yy : 2.5f, yy, zz);
+      if (i % 5000 == 0) c.points.emplace_back(std::nanf(""), yy, zz);
+    }
+    return c;
+  };
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  moved.translation() = Eigen::Vector3d(0.05, -0.1, 0.02);
+  RangeImage img;
+  const PointCloud dense = cloud(80000), sparse = cloud(20000);
+  for (const auto& [c, T] : {std::pair<const PointCloud*, Eigen::Isometry3d>{&dense, Eigen::Isometry3d::Identity()},
+                             std::pair<const PointCloud*, Eigen::Isometry3d>{&sparse, moved}}) {
+    img.build(c->points.data(), c->points.size(), T);
+    std::size_t differ = 0, ones = 0, zeros = 0;
+    for (int v = 0; v < img.height(); ++v)
+      for (int u = 0; u < img.width(); ++u) {
+        const std::uint8_t m = img.measured()[std::size_t(v) * std::size_t(img.width()) + std::size_t(u)];
+        const bool has_depth = img.depth(u, v) != RangeImage::kNone;
+        differ += m != (has_depth ? 1 : 0);
+        ones += m == 1, zeros += m == 0;
+      }
+    EXPECT_EQ(differ, 0u);
+    EXPECT_EQ(ones, img.filled());
+    EXPECT_GT(zeros, 1000u);   // both kinds occur
   }
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -58,6 +59,10 @@ class RangeImage {
   float depth(int u, int v) const { return depth_[at(u, v)]; }
   float back(int u, int v) const { return back_[at(u, v)]; }
   const float* depths() const { return depth_.data(); }   // row by row, width() per row
+  // Per pixel 1 where it has a measurement (depth() is not kNone; filled holes included), 0
+  // where not, row by row: a quarter of the depths' bytes, for the march's walks through
+  // blocks with holes (session 7: 0.96x the time of the same walk over depths()).
+  const std::uint8_t* measured() const { return measured_.data(); }
 
   // The surface about pixel (u, v) (measured): the mean of the depths within `band` of the
   // pixel's own over the (2r+1)² window (the depth noise averaged down), and whether one of
@@ -109,6 +114,7 @@ class RangeImage {
   std::size_t at(int u, int v) const { return std::size_t(v) * std::size_t(width_) + std::size_t(u); }
 
   std::vector<float> depth_, back_;
+  std::vector<std::uint8_t> measured_;
   std::vector<float> band_;   // build only: the noise band of each pixel's nearest depth
   std::vector<float> row_;    // build only: one row of depths before its holes are filled
   std::vector<float> columns_;   // build only: per column of a row of blocks, their bounds
