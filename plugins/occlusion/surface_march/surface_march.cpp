@@ -28,6 +28,10 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       if (g0 < 0) tb = -1.0;
       return;
     }
+    // Most segments lie inside the frustum: t = -g0 / g1 is then <= 0 where g1 > 0 (ta >= 0
+    // stays) or >= 1 where g1 < 0 (tb <= 1 stays), decided without the division (exactly:
+    // the quotient is rounded correctly, -g0 / g1 >= 1 iff g0 >= -g1).
+    if (g1 > 0 ? g0 >= 0 : g0 >= -g1) return;
     const double t = -g0 / g1;
     if (g1 > 0) ta = std::max(ta, t);
     else tb = std::min(tb, t);
