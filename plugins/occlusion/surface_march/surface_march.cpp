@@ -28,6 +28,10 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       if (g0 < 0) tb = -1.0;
       return;
     }
+    // Most segments lie inside the frustum: t = -g0 / g1 is then <= 0 where g1 > 0 (ta >= 0
+    // stays) or >= 1 where g1 < 0 (tb <= 1 stays), decided without the division (exactly:
+    // the quotient is rounded correctly, -g0 / g1 >= 1 iff g0 >= -g1).
+    if (g1 > 0 ? g0 >= 0 : g0 >= -g1) return;
     const double t = -g0 / g1;
     if (g1 > 0) ta = std::max(ta, t);
     else tb = std::min(tb, t);
@@ -219,11 +223,11 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       // the depths without clamping.
       const int ua = int(u0 + k * du), ub = int(u0 + ke * du), va = int(v0 + k * dv), vb = int(v0 + ke * dv);
       if (std::min(ua, ub) >= 0 && std::max(ua, ub) < w && std::min(va, vb) >= 0 && std::max(va, vb) < h) {
-        const float* const depths = img.depths();
+        const std::uint8_t* const measured = img.measured();   // a quarter of the depths' bytes
         const std::size_t W = std::size_t(w);
         double kd = k;   // kk as a double, exactly (counted, not converted per sample)
         for (int kk = k; kk <= ke; ++kk, kd += 1.0)
-          if (depths[std::size_t(int(v0 + kd * dv)) * W + std::size_t(int(u0 + kd * du))] == RangeImage::kNone)
+          if (measured[std::size_t(int(v0 + kd * dv)) * W + std::size_t(int(u0 + kd * du))] == 0)
             holes += kd <= k_zone;
           else
             last_measured = kk;
@@ -270,7 +274,7 @@ MarchResult march_line(const RangeImage& img, const Eigen::Vector3d& from, const
       if (t >= 0 && t <= k_zone) return blocked(point(t / n), k);
     }
     // Empty-space skipping (exact: the answers are the sample-by-sample ones). A run of
-    // samples inside one block of pixels (64 pixels square; where that fails, 16, then 4)
+    // samples inside one block of pixels (32 pixels square; where that fails, 16, 8, then 4)
     // changes nothing but the state at its last sample when every sample and every pixel
     // it crosses is (a) in front of the noise band of every depth of the block, or (b)
     // behind every depth and span of the block by more than the band and the thickness

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -58,6 +59,10 @@ class RangeImage {
   float depth(int u, int v) const { return depth_[at(u, v)]; }
   float back(int u, int v) const { return back_[at(u, v)]; }
   const float* depths() const { return depth_.data(); }   // row by row, width() per row
+  // Per pixel 1 where it has a measurement (depth() is not kNone; filled holes included), 0
+  // where not, row by row: a quarter of the depths' bytes, for the march's walks through
+  // blocks with holes (session 7: 0.96x the time of the same walk over depths()).
+  const std::uint8_t* measured() const { return measured_.data(); }
 
   // The surface about pixel (u, v) (measured): the mean of the depths within `band` of the
   // pixel's own over the (2r+1)² window (the depth noise averaged down), and whether one of
@@ -69,15 +74,17 @@ class RangeImage {
   };
   Local local(int u, int v, int r, float band) const;
 
-  // Bounds of the depths over square blocks of pixels, at three levels: blocks of 64, 16
-  // and 4 pixels square (level 0, 1, 2), each the union of 16 blocks of the next. For the
+  // Bounds of the depths over square blocks of pixels, at four levels: blocks of 32, 16, 8
+  // and 4 pixels square (level 0 to 3), each the union of 4 blocks of the next. (Session 7:
+  // with blocks of 64, 16 and 4 pixels march_line took 6,190 instructions per demo sight
+  // line, with these 5,302: fewer attempts fail, docs/benchmarks/perspective.md.) For the
   // measured pixels of the block (those with a depth, filled holes included): the nearest
   // depth and the farthest of their depths and spans' backs; `holes`, whether a pixel of
   // the block has no measurement. A block without any measurement has nearest kNone and
   // farthest 0. The march skips a run of samples inside a block when the line stays in
   // front of its nearest or behind its farthest (surface_march.cpp).
-  static constexpr int kLevels = 3;
-  static constexpr int block_shift(int level) { return 6 - 2 * level; }
+  static constexpr int kLevels = 4;
+  static constexpr int block_shift(int level) { return 5 - level; }
   struct Tile {
     float nearest, farthest;
     bool holes;
@@ -107,6 +114,7 @@ class RangeImage {
   std::size_t at(int u, int v) const { return std::size_t(v) * std::size_t(width_) + std::size_t(u); }
 
   std::vector<float> depth_, back_;
+  std::vector<std::uint8_t> measured_;
   std::vector<float> band_;   // build only: the noise band of each pixel's nearest depth
   std::vector<float> row_;    // build only: one row of depths before its holes are filled
   std::vector<float> columns_;   // build only: per column of a row of blocks, their bounds
