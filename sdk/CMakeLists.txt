@@ -26,6 +26,15 @@ set_source_files_properties(src/data.cpp PROPERTIES
   COMPILE_DEFINITIONS "PERSPECTA_DEFAULT_DATA_DIR=\"${PERSPECTA_DEFAULT_DATA_DIR}\"")
 set_target_properties(perspecta_sdk PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1
                                                EXPORT_NAME sdk OUTPUT_NAME perspecta_sdk)
+# A sanitizer build's SDK is instrumented: whatever links the installed package (a plugin
+# author's test, sdk/examples/occlusion_tracer under scripts/test --sanitize) must link the
+# sanitizer runtimes first ("ASan runtime does not come first" otherwise), so the exported
+# target carries the flags. Install interface only: the build tree has them already.
+if(PERSPECTA_SANITIZE)
+  target_compile_options(perspecta_sdk INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined;-fno-omit-frame-pointer>)
+  target_link_options(perspecta_sdk INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+  target_compile_definitions(perspecta_sdk INTERFACE $<INSTALL_INTERFACE:EIGEN_MALLOC_ALREADY_ALIGNED=1>)
+endif()
 
 # GTest-based helpers for plugin tests: the harness (in perspecta_sdk), the role
 # conformance suites and data skips (headers under perspecta/testing/). Installed and

@@ -9,8 +9,19 @@
 
 namespace perspecta {
 
+#if defined(__SANITIZE_ADDRESS__)
+#define PERSPECTA_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PERSPECTA_ASAN 1
+#endif
+#endif
+
 std::string keep_freed_memory(int mb) {
-#if defined(__GLIBC__)
+#if defined(PERSPECTA_ASAN)
+  // AddressSanitizer's allocator replaces glibc's: mallopt refuses, and there is nothing to keep.
+  return mb > 0 ? "malloc settings do not apply under AddressSanitizer (its allocator replaces glibc's)" : "";
+#elif defined(__GLIBC__)
   static std::mutex m;
   static long kept = 0;   // bytes of freed memory glibc keeps, as set by the largest request so far
   std::lock_guard<std::mutex> lock(m);

@@ -14,7 +14,22 @@
 
 using perspecta::keep_freed_memory;
 
-#if defined(__GLIBC__)
+#if defined(__SANITIZE_ADDRESS__)
+#define PERSPECTA_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PERSPECTA_ASAN 1
+#endif
+#endif
+
+#if defined(PERSPECTA_ASAN)
+
+TEST(Heap, SaysItDoesNotApplyUnderAddressSanitizer) {
+  EXPECT_EQ(keep_freed_memory(0), "");
+  EXPECT_NE(keep_freed_memory(64).find("do not apply under AddressSanitizer"), std::string::npos);
+}
+
+#elif defined(__GLIBC__)
 
 namespace {
 

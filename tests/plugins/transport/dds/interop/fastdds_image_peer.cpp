@@ -26,6 +26,15 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+// In the sanitizer build (scripts/test --sanitize) this program's operator delete is ASan's, and
+// Debian's libfastrtps 2.9 (not instrumented, not ours) deletes its StatisticsReaderImpl (64
+// bytes) through a 56-byte RTPSReader when the participant's entities are deleted: ASan's
+// new-delete-type-mismatch, inside Fast DDS. That one check is off for this peer only (every
+// other ASan check stays on, and nothing of perspecta runs in this process).
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
+#endif
+
 using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
