@@ -163,6 +163,12 @@ bool BridgeReader::publisher_alive(std::size_t part) const {
   return live.alive_count > 0 && matched.current_count > 0;
 }
 
+bool BridgeReader::publisher_matched_once(std::size_t part) const {
+  const PartReader& r = part < parts_.size() ? parts_[part] : tick_;
+  dds_subscription_matched_status_t matched;
+  return dds_get_subscription_matched_status(r.reader, &matched) == 0 && matched.total_count > 0;
+}
+
 void BridgeReader::check_discovery() const {
   void* ptrs[16] = {nullptr};
   dds_sample_info_t infos[16];
@@ -194,11 +200,15 @@ void BridgeReader::check_discovery() const {
 
 void BridgeReader::wait_for_publisher() {
   const auto deadline = Clock::now() + std::chrono::duration<double>(opt_.wait_for_publisher_s);
+  // A publisher that has been matched counts even when it is gone again: a short stream can be
+  // written, acknowledged and its writer deleted before this first tick (a split run whose other
+  // part opens slowly); what it sent is in the reader, and the stream then ends after it.
+  auto seen = [&](std::size_t k) { return publisher_alive(k) || publisher_matched_once(k); };
   for (;;) {
     check_discovery();
-    bool all = !opt_.ticks || publisher_alive(parts_.size());
+    bool all = !opt_.ticks || seen(parts_.size());
     for (std::size_t k = 0; k < parts_.size(); ++k)
-      if (codec_.parts()[k].required || opt_.ticks) all = all && publisher_alive(k);
+      if (codec_.parts()[k].required || opt_.ticks) all = all && seen(k);
     if (all) {
       ever_matched_ = true;
       return;

@@ -1,5 +1,6 @@
 #include "perspecta/dds/publish_node.hpp"
 
+#include <algorithm>
 #include <thread>
 
 #include "perspecta/errors.hpp"
@@ -19,7 +20,10 @@ void DdsPublish::setup(Spec& s) {
   s.param(wait_for_subscribers_, "wait_for_subscribers", "before the first message, wait for this many subscribers "
                                                          "(volatile topics: earlier messages would miss them)", 0)
       .range(0, 1000);
-  s.param(wait_for_subscribers_s_, "wait_for_subscribers_s", "how long to wait for them before failing", 10.0).range(0, 3600);
+  s.param(wait_for_subscribers_s_, "wait_for_subscribers_s",
+          "how long to wait for them before failing, and at the end (at least 5 s) for every matched reader to "
+          "acknowledge what was written", 10.0)
+      .range(0, 3600);
   s.param(max_rate_hz_, "max_rate_hz", "publish at most this often (0 = as fast as the graph runs)", 0.0).range(0, 10000);
 }
 
@@ -55,7 +59,10 @@ void DdsPublish::process(Context& c) {
 
 void DdsPublish::close() {
   if (!writer_) return;
-  writer_->finish(5.0);
+  // Returns as soon as every matched reader acknowledged (or left): a long wait costs nothing
+  // when all is well, and on a loaded machine a reader can take seconds to discover this writer
+  // and ask for what it missed (a split run under the sanitizers lost a topic with 5 s).
+  writer_->finish(std::max(5.0, wait_for_subscribers_s_));
   const WriterFlow f = writer_->flow();
   if (ctx_)
     ctx_->log("dds.publish topic '" + p_.topic + "': " + std::to_string(writer_->written()) + " messages written; " +

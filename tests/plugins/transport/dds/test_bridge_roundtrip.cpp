@@ -158,6 +158,38 @@ TEST(DdsRoundTrip, FramesThatChangeSizeMidStreamArriveWhole) {
   }
 }
 
+// A short stream written, acknowledged and its writer gone before the subscriber's first tick
+// (the other part of a split graph opened slowly: once under the sanitizers, the perception part
+// waited 60 s for a publisher that had come and gone): what was sent is received, then the
+// stream ends, instead of "no publisher".
+TEST(DdsRoundTrip, AStreamWrittenAndGoneBeforeTheFirstTickIsReceived) {
+  PERSPECTA_REQUIRE_PRIVATE_NETWORK();
+  const std::string topic = "/rt/gone_early";
+  Harness sub(std::make_unique<dds::DdsSubscribe>(), "sub");
+  on_loopback(sub, topic, "perspecta.PerceptionMatrix").param("wait_for_publisher_s", 3.0).param("qos", "lossless");
+  sub.open();
+  auto p = dds::testing::test_perception();
+  {
+    Harness pub(std::make_unique<dds::DdsPublish>(), "pub");
+    on_loopback(pub, topic, "perspecta.PerceptionMatrix").param("qos", "lossless").param("wait_for_subscribers", 1);
+    pub.open();
+    for (int i = 0; i < 3; ++i) {
+      pub.push("in", p);
+      pub.tick();
+    }
+    pub.finish();   // waits for the reader's acknowledgements
+    pub.close();
+  }
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(sub.tick()) << "message " << i;
+    const auto m = sub.output_message("out");
+    ASSERT_TRUE(m) << "message " << i;
+    EXPECT_EQ(m->content_hash(), p->content_hash());
+  }
+  EXPECT_FALSE(sub.tick()) << "the stream of a publisher that left goes on";
+  sub.finish();
+}
+
 // A ROS 2 camera marks missing 32FC1 depth with NaN (or infinity); perspecta's convention is
 // 0. Both receiving paths (the first frame copied, later ones deserialised into the image's own
 // storage) turn NaN, infinities and negative depths into 0 and leave valid ones bit-exact.

@@ -76,6 +76,9 @@ class BridgeReader {
   void recycle();
   bool wait(std::chrono::milliseconds d);
   bool publisher_alive(std::size_t part) const;
+  // A writer of the part (or the tick topic for parts_.size()) has matched this reader at some
+  // time, even if it has left since.
+  bool publisher_matched_once(std::size_t part) const;
   void check_discovery() const;
   Received tick_message(std::int64_t tick, bool finishing);
   Received stamped_message();
