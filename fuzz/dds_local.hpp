@@ -16,17 +16,19 @@
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include "perspecta/dds/codec.hpp"
+#include "perspecta/dds/domain.hpp"
 
 namespace perspecta::fuzz {
 
 class LocalDds {
  public:
   LocalDds() {
-    const char* xml =
-        "<CycloneDDS><Domain><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
-        "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>none</ParticipantIndex>"
-        "</Discovery></Domain></CycloneDDS>";
-    domain_ = dds_create_domain(kDomain, xml);
+    // The bridges' own configuration (domain.hpp), on loopback without multicast or peers.
+    dds::NetworkSettings n;
+    n.domain_id = int(kDomain);
+    n.interface = "lo";
+    n.multicast = false;
+    domain_ = dds_create_domain(kDomain, n.cyclone_xml().c_str());
     participant_ = dds_create_participant(kDomain, nullptr, nullptr);
     if (participant_ < 0) throw std::runtime_error(std::string("local DDS participant: ") + dds_strretcode(participant_));
   }

@@ -17,6 +17,14 @@ namespace perspecta {
 #endif
 #endif
 
+bool malloc_settings_apply() {
+#if defined(PERSPECTA_ASAN) || !defined(__GLIBC__)
+  return false;
+#else
+  return true;
+#endif
+}
+
 std::string keep_freed_memory(int mb) {
 #if defined(PERSPECTA_ASAN)
   // AddressSanitizer's allocator replaces glibc's: mallopt refuses, and there is nothing to keep.

@@ -14,22 +14,18 @@
 
 using perspecta::keep_freed_memory;
 
-#if defined(__SANITIZE_ADDRESS__)
-#define PERSPECTA_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define PERSPECTA_ASAN 1
-#endif
-#endif
+#if defined(__GLIBC__)
 
-#if defined(PERSPECTA_ASAN)
-
-TEST(Heap, SaysItDoesNotApplyUnderAddressSanitizer) {
+// What a run's log says: the setting in force with glibc's malloc, and that it does not apply
+// under AddressSanitizer (scripts/test --sanitize), whose allocator replaces glibc's.
+TEST(Heap, SaysWhetherTheSettingsApply) {
   EXPECT_EQ(keep_freed_memory(0), "");
-  EXPECT_NE(keep_freed_memory(64).find("do not apply under AddressSanitizer"), std::string::npos);
+  const std::string said = keep_freed_memory(64);
+  if (perspecta::malloc_settings_apply())
+    EXPECT_EQ(said.rfind("malloc: blocks below 32 MiB from the heap, up to 64 MiB", 0), 0u) << said;
+  else
+    EXPECT_NE(said.find("do not apply under AddressSanitizer"), std::string::npos) << said;
 }
-
-#elif defined(__GLIBC__)
 
 namespace {
 
@@ -43,11 +39,13 @@ void* touched(std::size_t bytes) {
 }  // namespace
 
 TEST(Heap, NothingAskedForSaysNothing) {
+  if (!perspecta::malloc_settings_apply()) GTEST_SKIP() << "AddressSanitizer's allocator: the settings do not apply";
   EXPECT_EQ(keep_freed_memory(0), "");
   EXPECT_EQ(keep_freed_memory(-5), "");
 }
 
 TEST(Heap, ALaterSmallerRequestDoesNotLowerTheSetting) {
+  if (!perspecta::malloc_settings_apply()) GTEST_SKIP() << "AddressSanitizer's allocator: the settings do not apply";
   EXPECT_NE(keep_freed_memory(64).find("up to 64 MiB of freed memory kept"), std::string::npos);
   EXPECT_NE(keep_freed_memory(32).find("up to 64 MiB"), std::string::npos) << keep_freed_memory(32);
   EXPECT_NE(keep_freed_memory(0).find("up to 64 MiB"), std::string::npos);
@@ -62,6 +60,7 @@ TEST(Heap, ALaterSmallerRequestDoesNotLowerTheSetting) {
 // comes from the heap (mallinfo2's hblks counts the mapped blocks), and when it is freed the
 // memory stays with the process (keepcost: the top of the heap glibc could give back).
 TEST(Heap, MegabyteBlocksComeFromTheHeapAndStayAfterFree) {
+  if (!perspecta::malloc_settings_apply()) GTEST_SKIP() << "AddressSanitizer's allocator: the settings do not apply";
   ASSERT_FALSE(keep_freed_memory(64).empty());
   const std::size_t mapped = mallinfo2().hblks;
   void* b = touched(16u << 20);

@@ -15,4 +15,8 @@ namespace perspecta {
 // nothing was ever asked for or off glibc), or the reason mallopt refused.
 std::string keep_freed_memory(int mb);
 
+// Whether keep_freed_memory can change anything in this build: glibc's malloc, and not
+// AddressSanitizer's allocator in its place (a sanitizer build).
+bool malloc_settings_apply();
+
 }  // namespace perspecta

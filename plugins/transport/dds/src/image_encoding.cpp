@@ -122,8 +122,8 @@ void pack_rows(std::uint8_t* p, std::uint32_t height, std::size_t row_bytes, std
 }
 
 // perspecta's convention: invalid depth is 0, never NaN, infinite or negative. Written as a
-// select on every pixel (not a store under a branch) so that the compiler vectorises it: 35 us
-// instead of 125 us for 640x480 on this machine, a tenth of a frame's one-way latency.
+// select on every pixel (not a store under a branch) so that the compiler vectorises it: a frame
+// is decoded 0.04 ms after its last part instead of 0.17 (bench_dds_latency's stages, idle).
 void zero_invalid_depth(float* f, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     const float v = f[i];

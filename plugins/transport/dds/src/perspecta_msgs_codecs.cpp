@@ -284,7 +284,7 @@ class TrajectoryCodec final
                           std::to_string(c.cols) + " columns");
     // With no samples, rows x 0 or 0 x cols passes the check above for any count: a bound keeps
     // such a shape from making every consumer loop over billions of empty rows (the dds_sample
-    // fuzz target's second finding: 4 billion rows of 0 columns took minutes here).
+    // fuzz target's second finding: 4 billion rows of 0 columns ran past its 10 s limit).
     constexpr std::uint32_t kMaxExtent = 1u << 24;
     if (c.rows > kMaxExtent || c.cols > kMaxExtent)
       throw malformed(topic, "perspecta_msgs/msg/Trajectory",

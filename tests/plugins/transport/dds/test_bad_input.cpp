@@ -169,7 +169,7 @@ TEST(DdsBadInput, ReceivedStringsThatAreNotUtf8AreEscaped) {
 }
 
 // Shapes whose product matches an empty payload for any count (the dds_sample fuzz target's
-// second finding, 4 billion rows of 0 columns: minutes in the decoder, and every consumer would
+// second finding, 4 billion rows of 0 columns: past its 10 s limit in the decoder, and every consumer would
 // loop as long): refused with the topic and the shape named.
 TEST(DdsBadInput, EmptyMatricesOfImplausibleShapeAreRefused) {
   const dds::Codec* trajectory = dds::find_codec(Trajectory::kType);
