@@ -187,6 +187,23 @@ PcdHeader read_pcd_header(const fs::path& file) {
   }
   h.data_offset = offset;
   h.header_lines = n;
+  // PCL's header reader (1.13) does not stop at DATA: it reads on while the next lines look like
+  // header lines (empty, '#', VERSION, FIELDS / COLUMNS, SIZE, ...), so data that begins like one
+  // redefines the header from the data's own bytes, and pcl::PCDReader::read then crashes (a
+  // binary cloud whose first point's bytes read "COLUMNS...\n": the pcd fuzz target, session 7).
+  for (int k = 1; k <= 64 && std::getline(in, line); ++k) {
+    std::istringstream ss(line);
+    std::string type;
+    ss >> type;
+    if (line.empty() || type.rfind('#', 0) == 0 || type.rfind("VERSION", 0) == 0) continue;
+    for (const char* key : {"FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"})
+      if (type.rfind(key, 0) == 0)
+        bad(file, n + k,
+            "the data after the DATA line begins like a header line (" + quoted_text(type, 40) +
+                "): PCL would read it as the header (a corrupt file)");
+    break;
+  }
+  in.clear();
   if (!seen_fields) bad(file, 0, "the header has no FIELDS line");
   if (sizes.size() != h.fields.size() || types.size() != h.fields.size())
     bad(file, 0,

@@ -160,3 +160,29 @@ TEST(PcdHostile, CorruptLzfStreamIsRefusedBeforePclAllocates) {
   const fs::path g = write("lzf_short.pcd", shorter);
   expect_invalid([&] { load_pcd_cloud(g); }, {g.string(), "corrupt binary_compressed data"});
 }
+
+// The pcd fuzz target's finding (session 7): PCL reads header lines on past DATA, so binary data
+// whose first bytes read like one ("COLUMNS...\n") redefined the fields and crashed inside
+// pcl::PCDReader::read. Refused before PCL sees it; binary data that does not look like a header
+// line still loads.
+TEST(PcdHostile, DataThatReadsLikeAHeaderLineIsRefused) {
+  const std::string header =
+      "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 8\nTYPE F F F\n"
+      "COUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA binary\n";
+  const std::string point("COLUMNS\xb8\xb8inary\n9", 16);
+  const fs::path f = write("data_like_header.pcd", header + point);
+  expect_invalid([&] { load_pcd_cloud(f); }, {f.string(), "begins like a header line", "COLUMNS"});
+  for (const std::string& first : {std::string("SIZE 4\n"), std::string("\n\n# x\nPOINTS")}) {
+    std::string p = first + std::string(16, 'a');
+    const fs::path g = write("data_like_header_2.pcd", header + p.substr(0, 16));
+    expect_invalid([&] { load_pcd_cloud(g); }, {g.string(), "begins like a header line"});
+  }
+  std::string fine(16, '\0');
+  const float x = 1.f, y = 2.f;
+  const double z = 3.0;
+  std::memcpy(&fine[0], &x, 4);
+  std::memcpy(&fine[4], &y, 4);
+  std::memcpy(&fine[8], &z, 8);
+  const fs::path h = write("binary_fine.pcd", header + fine);
+  EXPECT_EQ(load_pcd_cloud(h).points.size(), 1u);
+}
