@@ -113,7 +113,13 @@ PcdHeader read_pcd_header(const fs::path& file) {
       bad(file, n, "the header line is not text (not a PCD file, or a corrupt header)");
     std::istringstream ss(line);
     std::string key;
-    if (!(ss >> key) || key[0] == '#') continue;
+    if (!(ss >> key)) {
+      // PCL skips an empty line but ends its header at one of only whitespace ("\r\r"), and then
+      // read the cloud without fields (a crash inside pcl::PCDReader::read: the pcd fuzz target).
+      if (!line.empty()) bad(file, n, "a header line of only whitespace (PCL would end the header there)");
+      continue;
+    }
+    if (key[0] == '#') continue;
     std::vector<std::string> v;
     for (std::string t; ss >> t;) v.push_back(t);
     auto need_values = [&](std::size_t k) {

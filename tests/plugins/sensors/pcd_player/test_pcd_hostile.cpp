@@ -185,4 +185,10 @@ TEST(PcdHostile, DataThatReadsLikeAHeaderLineIsRefused) {
   std::memcpy(&fine[8], &z, 8);
   const fs::path h = write("binary_fine.pcd", header + fine);
   EXPECT_EQ(load_pcd_cloud(h).points.size(), 1u);
+  // The fuzz target's second finding: a line of only whitespace ends PCL's header (a crash
+  // inside PCL when it then reads a cloud without fields); an empty line it skips, as here.
+  const fs::path w = write("whitespace_line.pcd", "\r\r\n" + header + fine);
+  expect_invalid([&] { load_pcd_cloud(w); }, {w.string(), "a header line of only whitespace"});
+  const fs::path e = write("empty_line.pcd", "\n" + header + fine);
+  EXPECT_EQ(load_pcd_cloud(e).points.size(), 1u);
 }
